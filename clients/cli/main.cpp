@@ -1,0 +1,24 @@
+// `lightscope`: the command-line front end. Each subcommand lives in its own file.
+#include "demo_scene_command.h"
+#include "render_command.h"
+
+#include <spdlog/spdlog.h>
+
+#include <exception>
+
+int main(int argc, char** argv) {
+    CLI::App app{"Lightscope: see how light travels through a 3D scene (photon mapping of glTF scenes)"};
+    app.require_subcommand(1);
+    int exitCode = 0;
+    ls::cli::addRenderCommand(app, exitCode);
+    ls::cli::addDemoSceneCommand(app, exitCode);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const std::exception& e) {
+        spdlog::error("{}", e.what());
+        return 1;
+    }
+    return exitCode;
+}

@@ -1,0 +1,174 @@
+// `lightscope render`; see render_command.h.
+#include "render_command.h"
+
+#include "core/thread_pool.h"
+#include "image/image_io.h"
+#include "progress.h"
+#include "scene_source.h"
+#include "sppm/render_job.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+
+namespace ls::cli {
+
+namespace {
+
+struct RenderOptions {
+    std::string scene = "demo";
+    std::vector<std::string> outputs{"lightscope-render.png"};
+    int width = 512;
+    int height = 512;
+    int iterations = 64;
+    double timeBudget = 0;
+    uint64_t photons = 200000;
+    uint64_t seed = 1;
+    unsigned threads = 0;
+    std::string exposure = "0";
+    int maxDepth = 16;
+    float radius = 0;
+    float alpha = 2.0f / 3.0f;
+};
+
+std::string millions(double perSecond) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f M", perSecond * 1e-6);
+    return text;
+}
+
+float parseExposure(const std::string& text) {
+    size_t used = 0;
+    float ev = 0;
+    try {
+        ev = std::stof(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || !std::isfinite(ev)) {
+        throw std::runtime_error("--exposure: expected a number of EV or 'auto', got '" + text + "'");
+    }
+    return ev;
+}
+
+int runRender(const RenderOptions& o, bool iterationsGiven) {
+    const Scene scene = loadScene(o.scene);
+    for (const auto& w : scene.warnings) {
+        spdlog::warn("{}: {}", scene.source, w);
+    }
+    if (scene.lights.empty()) {
+        spdlog::warn("{}: the scene has no lights; the image will be black", scene.source);
+    }
+    ThreadPool pool(o.threads);
+    RenderSettings settings;
+    settings.sppm.width = o.width;
+    settings.sppm.height = o.height;
+    settings.sppm.alpha = o.alpha;
+    settings.sppm.initialRadius = o.radius;
+    settings.sppm.seed = o.seed;
+    settings.trace.seed = o.seed;
+    settings.trace.maxDepth = o.maxDepth;
+    settings.photonsPerIteration = o.photons;
+    spdlog::info("{}: {} objects, {} triangles, {} lights; {}x{} px, {} photons/iteration, {} threads",
+                 scene.source, scene.objects.size(), scene.triangleCount(), scene.lights.size(),
+                 o.width, o.height, o.photons, pool.size());
+    RenderJob job(scene, settings, pool);
+
+    const int maxIterations =
+        (o.timeBudget > 0 && !iterationsGiven) ? std::numeric_limits<int>::max() : o.iterations;
+    Progress progress("render");
+    const auto start = std::chrono::steady_clock::now();
+    double traceSeconds = 0, elapsed = 0;
+    uint64_t photons = 0, segments = 0;
+    for (int i = 0; i < maxIterations; ++i) {
+        const IterationStats s = job.iterate();
+        traceSeconds += s.traceSeconds;
+        photons += s.photons;
+        segments += s.segments;
+        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double byIterations = double(i + 1) / double(maxIterations);
+        const double byTime = o.timeBudget > 0 ? elapsed / o.timeBudget : 0.0;
+        char detail[128];
+        std::snprintf(detail, sizeof detail, "iteration %d, radius %.2f mm, %s photons/s", i + 1,
+                      1e3 * s.radius, millions(double(photons) / elapsed).c_str());
+        progress.update(std::min(1.0, std::max(byIterations, byTime)), detail);
+        if (o.timeBudget > 0 && elapsed >= o.timeBudget) {
+            break;
+        }
+    }
+    progress.finish();
+
+    const Image image = job.image();
+    ToneMap toneMap;
+    toneMap.exposure = o.exposure == "auto" ? automaticExposure(image) : parseExposure(o.exposure);
+    const ImageMetadata metadata = {
+        {"lightscope:scene", scene.source},
+        {"lightscope:iterations", std::to_string(job.renderer().iterations())},
+        {"lightscope:photons", std::to_string(photons)},
+        {"lightscope:seed", std::to_string(o.seed)},
+    };
+    for (const std::string& output : o.outputs) {
+        writeImage(output, image, toneMap, metadata);
+        std::printf("wrote %s (%dx%d px, %d iterations, %.1f M photons, exposure %+.2f EV)\n",
+                    output.c_str(), o.width, o.height, job.renderer().iterations(),
+                    double(photons) * 1e-6, toneMap.exposure);
+    }
+    std::printf("time %s; tracing %s photons/s, %s segments/s (%s segments/s over the whole run)\n",
+                formatDuration(elapsed).c_str(), millions(double(photons) / traceSeconds).c_str(),
+                millions(double(segments) / traceSeconds).c_str(),
+                millions(double(segments) / elapsed).c_str());
+    return 0;
+}
+
+} // namespace
+
+void addRenderCommand(CLI::App& app, int& exitCode) {
+    auto options = std::make_shared<RenderOptions>();
+    CLI::App* cmd = app.add_subcommand("render", "Render a scene with progressive photon mapping (SPPM)");
+    cmd->add_option("scene", options->scene, kSceneHelp)->capture_default_str();
+    cmd->add_option("-o,--output", options->outputs,
+                    "Output image, repeatable: .exr (linear radiance, W/(m^2 sr)) or .png/.jpg "
+                    "(tone-mapped sRGB)")
+        ->capture_default_str();
+    cmd->add_option("-W,--width", options->width, "Image width (pixels)")->capture_default_str()->check(CLI::Range(1, 16384));
+    cmd->add_option("-H,--height", options->height, "Image height (pixels)")->capture_default_str()->check(CLI::Range(1, 16384));
+    auto* iterations = cmd->add_option("-n,--iterations", options->iterations,
+                                       "Iterations (photon passes) to run")
+                           ->capture_default_str()
+                           ->check(CLI::Range(1, 100000000));
+    cmd->add_option("-t,--time", options->timeBudget,
+                    "Time budget (seconds); with it the render stops when the time is up "
+                    "(or at --iterations if that is also given); 0 = no budget")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("-p,--photons", options->photons, "Photons emitted per iteration")
+        ->capture_default_str()
+        ->check(CLI::Range(uint64_t(1), uint64_t(1) << 32));
+    cmd->add_option("-s,--seed", options->seed, "Random seed; same seed and settings give the same image")
+        ->capture_default_str();
+    cmd->add_option("-j,--threads", options->threads, "Worker threads, each pinned to a core (0 = one per core)")
+        ->capture_default_str();
+    cmd->add_option("-e,--exposure", options->exposure,
+                    "PNG/JPEG exposure in EV (stops): 0 maps 1 cd/m^2 to white; 'auto' maps the "
+                    "99th-percentile luminance to 90 % white. Ignored for EXR")
+        ->capture_default_str();
+    cmd->add_option("--max-depth", options->maxDepth, "Maximum interactions per photon path and specular bounces per camera path")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 250));
+    cmd->add_option("--radius", options->radius,
+                    "Initial gather radius r1 (metres); 0 = automatic from the surface area and photon count")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--alpha", options->alpha, "SPPM radius reduction alpha in (0, 1)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.01f, 0.99f));
+    cmd->callback([options, iterations, &exitCode] {
+        exitCode = runRender(*options, iterations->count() > 0);
+    });
+}
+
+} // namespace ls::cli

@@ -1,0 +1,28 @@
+# Finds every third-party dependency (all from Debian 12 packages; scripts/setup-debian.sh installs them).
+find_package(Threads REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenImageIO REQUIRED)
+
+# Debian's OpenImageIO config lists /usr/include/opencv4 among its include directories even when
+# OpenCV is not installed, which breaks the generate step; drop include directories that do not exist.
+foreach(oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+  if(TARGET ${oiio_target})
+    get_target_property(oiio_includes ${oiio_target} INTERFACE_INCLUDE_DIRECTORIES)
+    if(oiio_includes)
+      set(existing_includes "")
+      foreach(dir IN LISTS oiio_includes)
+        if(EXISTS "${dir}" OR dir MATCHES "^\\$<")
+          list(APPEND existing_includes "${dir}")
+        endif()
+      endforeach()
+      set_target_properties(${oiio_target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${existing_includes}")
+    endif()
+  endif()
+endforeach()
+
+if(LIGHTSCOPE_TESTS)
+  find_package(GTest REQUIRED)
+endif()

@@ -1,0 +1,127 @@
+// Embree 3 implementation of Accel; see accel.h.
+#include "accel/accel.h"
+
+#include <embree3/rtcore.h>
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace ls {
+
+struct Accel::Impl {
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
+};
+
+namespace {
+
+void throwOnEmbreeError(RTCDevice device, const char* what) {
+    const RTCError error = rtcGetDeviceError(device);
+    if (error != RTC_ERROR_NONE) {
+        throw std::runtime_error(std::string("Embree failed to ") + what + " (error " +
+                                 std::to_string(static_cast<int>(error)) + ")");
+    }
+}
+
+} // namespace
+
+Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()) {
+    impl_->device = rtcNewDevice("threads=1,set_affinity=0");
+    if (!impl_->device) {
+        throw std::runtime_error("Embree: could not create a device");
+    }
+    impl_->scene = rtcNewScene(impl_->device);
+    rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+    for (uint32_t shapeIndex = 0; shapeIndex < scene.shapes.size(); ++shapeIndex) {
+        const Shape& shape = scene.shapes[shapeIndex];
+        RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        auto* vertices = static_cast<float*>(
+            rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                    sizeof(Vec3), shape.positions.size()));
+        std::memcpy(vertices, shape.positions.data(), shape.positions.size() * sizeof(Vec3));
+        auto* indices = static_cast<uint32_t*>(
+            rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                    3 * sizeof(uint32_t), shape.triangleCount()));
+        std::memcpy(indices, shape.indices.data(), shape.indices.size() * sizeof(uint32_t));
+        rtcCommitGeometry(geometry);
+        rtcAttachGeometryByID(impl_->scene, geometry, shapeIndex);
+        rtcReleaseGeometry(geometry);
+    }
+    rtcCommitScene(impl_->scene);
+    throwOnEmbreeError(impl_->device, "build the scene");
+}
+
+Accel::~Accel() {
+    rtcReleaseScene(impl_->scene);
+    rtcReleaseDevice(impl_->device);
+}
+
+void* Accel::embreeScene() const { return impl_->scene; }
+
+bool Accel::intersect(const Ray& ray, Hit& hit) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rayHit;
+    rayHit.ray.org_x = ray.origin.x;
+    rayHit.ray.org_y = ray.origin.y;
+    rayHit.ray.org_z = ray.origin.z;
+    rayHit.ray.dir_x = ray.direction.x;
+    rayHit.ray.dir_y = ray.direction.y;
+    rayHit.ray.dir_z = ray.direction.z;
+    rayHit.ray.tnear = ray.tmin;
+    rayHit.ray.tfar = ray.tmax;
+    rayHit.ray.time = 0;
+    rayHit.ray.mask = 0xFFFFFFFFu;
+    rayHit.ray.id = 0;
+    rayHit.ray.flags = 0;
+    rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(impl_->scene, &context, &rayHit);
+    if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+        return false;
+    }
+    hit.t = rayHit.ray.tfar;
+    hit.shape = rayHit.hit.geomID;
+    hit.triangle = rayHit.hit.primID;
+    hit.u = rayHit.hit.u;
+    hit.v = rayHit.hit.v;
+    return true;
+}
+
+SurfaceInteraction Accel::surface(const Ray& ray, const Hit& hit) const {
+    const Shape& shape = scene_.shapes[hit.shape];
+    const uint32_t* tri = &shape.indices[3 * size_t(hit.triangle)];
+    const float b0 = 1.0f - hit.u - hit.v;
+    const Vec3 p0 = shape.positions[tri[0]], p1 = shape.positions[tri[1]],
+               p2 = shape.positions[tri[2]];
+
+    SurfaceInteraction si;
+    si.position = ray.origin + ray.direction * hit.t;
+    si.geometricNormal = normalize(cross(p1 - p0, p2 - p0));
+    Vec3 ns = normalize(shape.normals[tri[0]] * b0 + shape.normals[tri[1]] * hit.u +
+                        shape.normals[tri[2]] * hit.v);
+    if (!(dot(ns, ns) > 0.5f)) {
+        ns = si.geometricNormal;
+    } else if (dot(ns, si.geometricNormal) < 0) {
+        ns = -ns; // authored normals disagree with the winding, which defines the front (glTF)
+    }
+    si.shadingNormal = ns;
+    if (!shape.uvs.empty()) {
+        si.uv = shape.uvs[tri[0]] * b0 + shape.uvs[tri[1]] * hit.u + shape.uvs[tri[2]] * hit.v;
+    }
+    si.object = shape.object;
+    si.material = shape.material;
+    si.shape = hit.shape;
+    si.triangle = hit.triangle;
+    return si;
+}
+
+Vec3 offsetRayOrigin(Vec3 position, Vec3 geometricNormal, Vec3 towards) {
+    const float scale = 1e-4f * std::max(1.0f, maxComponent(max(position, -position)));
+    const float side = dot(geometricNormal, towards) >= 0 ? 1.0f : -1.0f;
+    return position + geometricNormal * (side * scale);
+}
+
+} // namespace ls

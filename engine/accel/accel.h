@@ -1,0 +1,63 @@
+// Ray queries against the scene: an Embree 3 BVH over every shape in world space. Maps each hit to
+// the object id, material, geometric and shading normal and texture coordinates of the surface.
+#pragma once
+
+#include "scene/scene.h"
+
+#include <cmath>
+#include <memory>
+
+namespace ls {
+
+struct Ray {
+    Vec3 origin;
+    Vec3 direction; // need not be unit length; t is in units of its length
+    float tmin = 0.0f;
+    float tmax = INFINITY;
+};
+
+// What a ray hit, before any shading work.
+struct Hit {
+    float t = INFINITY;
+    uint32_t shape = kNoId;
+    uint32_t triangle = kNoId;
+    float u = 0, v = 0; // barycentrics of vertices 1 and 2
+};
+
+// The surface at a hit, in world space.
+struct SurfaceInteraction {
+    Vec3 position;
+    Vec3 geometricNormal; // unit, front side by the triangle's counter-clockwise winding
+    Vec3 shadingNormal;   // unit, interpolated vertex normal, on the geometric normal's side
+    Vec2 uv;
+    ObjectId object = kNoId;
+    MaterialId material = 0;
+    uint32_t shape = kNoId;
+    uint32_t triangle = kNoId;
+};
+
+class Accel {
+public:
+    explicit Accel(const Scene& scene);
+    ~Accel();
+    Accel(const Accel&) = delete;
+    Accel& operator=(const Accel&) = delete;
+
+    // Closest hit along the ray within [tmin, tmax]; false when the ray escapes.
+    bool intersect(const Ray& ray, Hit& hit) const;
+    SurfaceInteraction surface(const Ray& ray, const Hit& hit) const;
+
+    const Scene& scene() const { return scene_; }
+    // Raw Embree handle, for benchmarks that measure the bare ray rate.
+    void* embreeScene() const;
+
+private:
+    struct Impl;
+    const Scene& scene_;
+    std::unique_ptr<Impl> impl_;
+};
+
+// Ray origin nudged off a surface to the side of `towards`, so the next ray does not hit it again.
+Vec3 offsetRayOrigin(Vec3 position, Vec3 geometricNormal, Vec3 towards);
+
+} // namespace ls

@@ -1,0 +1,4 @@
+# Core utilities: vectors, random numbers, sampling, discrete distributions, the pinned thread pool.
+add_library(lightscope_core STATIC thread_pool.cpp)
+target_include_directories(lightscope_core PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+target_link_libraries(lightscope_core PUBLIC Threads::Threads)

@@ -1,0 +1,98 @@
+// Pinned worker pool; see thread_pool.h.
+#include "core/thread_pool.h"
+
+#include <pthread.h>
+#include <sched.h>
+
+namespace ls {
+
+void pinCurrentThread(unsigned coreIndex) {
+    cpu_set_t allowed;
+    CPU_ZERO(&allowed);
+    if (sched_getaffinity(0, sizeof(allowed), &allowed) != 0) {
+        return;
+    }
+    const int cores = CPU_COUNT(&allowed);
+    if (cores <= 0) {
+        return;
+    }
+    int wanted = static_cast<int>(coreIndex % static_cast<unsigned>(cores));
+    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+        if (CPU_ISSET(cpu, &allowed) && wanted-- == 0) {
+            cpu_set_t one;
+            CPU_ZERO(&one);
+            CPU_SET(cpu, &one);
+            pthread_setaffinity_np(pthread_self(), sizeof(one), &one);
+            return;
+        }
+    }
+}
+
+ThreadPool::ThreadPool(unsigned threads) {
+    if (threads == 0) {
+        threads = std::max(1u, std::thread::hardware_concurrency());
+    }
+    pinCurrentThread(0);
+    for (unsigned i = 1; i < threads; ++i) {
+        workers_.emplace_back([this, i] { workerLoop(i); });
+    }
+}
+
+ThreadPool::~ThreadPool() {
+    {
+        std::lock_guard lock(mutex_);
+        stop_ = true;
+    }
+    wake_.notify_all();
+    for (auto& worker : workers_) {
+        worker.join();
+    }
+}
+
+void ThreadPool::runItems(unsigned threadIndex) {
+    std::unique_lock lock(mutex_);
+    while (next_ < count_) {
+        const size_t item = next_++;
+        lock.unlock();
+        (*body_)(item, threadIndex);
+        lock.lock();
+    }
+}
+
+void ThreadPool::workerLoop(unsigned index) {
+    pinCurrentThread(index);
+    unsigned long seen = 0;
+    std::unique_lock lock(mutex_);
+    for (;;) {
+        wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+        if (stop_) {
+            return;
+        }
+        seen = generation_;
+        ++busy_;
+        lock.unlock();
+        runItems(index);
+        lock.lock();
+        if (--busy_ == 0) {
+            done_.notify_all();
+        }
+    }
+}
+
+void ThreadPool::parallelFor(size_t count, const std::function<void(size_t, unsigned)>& body) {
+    {
+        std::lock_guard lock(mutex_);
+        body_ = &body;
+        count_ = count;
+        next_ = 0;
+        ++generation_;
+    }
+    wake_.notify_all();
+    runItems(0);
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, [&] { return busy_ == 0 && next_ >= count_; });
+    body_ = nullptr;
+    count_ = 0;
+}
+
+} // namespace ls

@@ -1,0 +1,48 @@
+// A fixed pool of worker threads, each pinned to one core, running indexed work items.
+// Work is handed out dynamically, but every item writes only its own output slot, so results do
+// not depend on which thread ran what.
+#pragma once
+
+#include <condition_variable>
+#include <cstddef>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace ls {
+
+class ThreadPool {
+public:
+    // threads == 0 means one per available core.
+    explicit ThreadPool(unsigned threads = 0);
+    ~ThreadPool();
+    ThreadPool(const ThreadPool&) = delete;
+    ThreadPool& operator=(const ThreadPool&) = delete;
+
+    unsigned size() const { return static_cast<unsigned>(workers_.size()) + 1; }
+
+    // Runs body(item, threadIndex) for item in [0, count) on all threads (the caller included)
+    // and returns when every item is done. threadIndex is in [0, size()).
+    void parallelFor(size_t count, const std::function<void(size_t, unsigned)>& body);
+
+private:
+    void workerLoop(unsigned index);
+    void runItems(unsigned threadIndex);
+
+    std::vector<std::thread> workers_;
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    std::condition_variable done_;
+    const std::function<void(size_t, unsigned)>* body_ = nullptr;
+    size_t count_ = 0;
+    size_t next_ = 0;
+    unsigned busy_ = 0;
+    unsigned long generation_ = 0;
+    bool stop_ = false;
+};
+
+// Pins the calling thread to one core (index modulo the cores this process may use).
+void pinCurrentThread(unsigned coreIndex);
+
+} // namespace ls

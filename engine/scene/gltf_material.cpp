@@ -1,0 +1,141 @@
+// Material conversion; see gltf_material.h.
+#include "scene/gltf_material.h"
+
+#include "scene/gltf_image.h"
+#include "scene/gltf_values.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <map>
+#include <string_view>
+#include <utility>
+
+namespace ls::gltf {
+
+namespace {
+
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
+// Scene::textures entries of the glTF textures materials use, decoded on first use.
+class TextureTable {
+public:
+    TextureTable(const tinygltf::Model& model, const Diagnostics& diag,
+                 std::vector<Texture>& textures)
+        : model_(model), diag_(diag), textures_(textures) {}
+
+    // Index into Scene::textures for `info` in the given colour space; -1 when there is no
+    // texture or it cannot be used.
+    int add(const tinygltf::TextureInfo& info, bool srgb, std::string_view slot,
+            std::string_view where) {
+        if (info.index < 0) {
+            return -1;
+        }
+        const std::string at = fmt::format("{} of {}", slot, where);
+        if (info.texCoord != 0) {
+            diag_.warn(fmt::format("texCoord {} is not supported (only 0); texture ignored",
+                                   info.texCoord),
+                       at);
+            return -1;
+        }
+        const auto [it, added] = known_.try_emplace({info.index, srgb}, -1);
+        if (added) {
+            if (std::optional<Texture> texture =
+                    decodeTexture(model_, info.index, srgb, diag_, at)) {
+                it->second = static_cast<int>(textures_.size());
+                textures_.push_back(std::move(*texture));
+            }
+        }
+        return it->second;
+    }
+
+private:
+    const tinygltf::Model& model_;
+    const Diagnostics& diag_;
+    std::vector<Texture>& textures_;
+    std::map<std::pair<int, bool>, int> known_; // (glTF texture, sRGB) -> Scene::textures or -1
+};
+
+// `value` clamped to [lo, hi], with a warning when it was outside.
+float factor(double value, double lo, double hi, std::string_view name, const Diagnostics& diag,
+             std::string_view where) {
+    if (!std::isfinite(value)) {
+        diag.fail(fmt::format("{} is not finite", name), where);
+    }
+    if (value < lo || value > hi) {
+        diag.warn(fmt::format("{} {} clamped to [{}, {}]", name, value, lo, hi), where);
+    }
+    return static_cast<float>(std::clamp(value, lo, hi));
+}
+
+Rgb colourFactor(const std::vector<double>& values, size_t size, std::string_view name,
+                 const Diagnostics& diag, std::string_view where) {
+    requireNumbers(values, size, size, name, diag, where);
+    return {factor(values[0], 0, 1, name, diag, where), factor(values[1], 0, 1, name, diag, where),
+            factor(values[2], 0, 1, name, diag, where)};
+}
+
+// A number of a KHR_materials_* extension object, or `fallback` when the extension or the
+// number is absent.
+double extensionNumber(const tinygltf::Material& material, const std::string& extension,
+                       const std::string& key, double fallback, const Diagnostics& diag,
+                       std::string_view where) {
+    const tinygltf::Value* object = extensionObject(material.extensions, extension, diag, where);
+    return object ? numberMember(*object, key, fallback, diag, where) : fallback;
+}
+
+void warnIfTextured(const tinygltf::Value* extension, const std::string& key,
+                    const Diagnostics& diag, std::string_view where) {
+    if (extension && extension->Has(key)) {
+        diag.warn(fmt::format("{} is not supported; ignored", key), where);
+    }
+}
+
+Material convertMaterial(const tinygltf::Material& material, size_t index, TextureTable& table,
+                         const Diagnostics& diag) {
+    const std::string where = describe("material", index, material.name);
+    const tinygltf::PbrMetallicRoughness& pbr = material.pbrMetallicRoughness;
+    Material out;
+    out.name = material.name.empty() ? fmt::format("material {}", index) : material.name;
+    out.baseColor = colourFactor(pbr.baseColorFactor, 4, "baseColorFactor", diag, where);
+    out.baseColorTexture = table.add(pbr.baseColorTexture, true, "baseColorTexture", where);
+    out.metallic = factor(pbr.metallicFactor, 0, 1, "metallicFactor", diag, where);
+    out.roughness = factor(pbr.roughnessFactor, 0, 1, "roughnessFactor", diag, where);
+    out.metallicRoughnessTexture =
+        table.add(pbr.metallicRoughnessTexture, false, "metallicRoughnessTexture", where);
+
+    const double strength = extensionNumber(material, "KHR_materials_emissive_strength",
+                                            "emissiveStrength", 1.0, diag, where);
+    out.emission = colourFactor(material.emissiveFactor, 3, "emissiveFactor", diag, where) *
+                   factor(strength, 0, kUnbounded, "emissiveStrength", diag, where);
+    out.emissiveTexture = table.add(material.emissiveTexture, true, "emissiveTexture", where);
+
+    const double transmission = extensionNumber(material, "KHR_materials_transmission",
+                                                "transmissionFactor", 0.0, diag, where);
+    out.transmission = factor(transmission, 0, 1, "transmissionFactor", diag, where);
+    warnIfTextured(extensionObject(material.extensions, "KHR_materials_transmission", diag, where),
+                   "transmissionTexture", diag, where);
+    const double ior = extensionNumber(material, "KHR_materials_ior", "ior", 1.5, diag, where);
+    out.ior = factor(ior, 1, kUnbounded, "ior", diag, where);
+    out.doubleSided = material.doubleSided;
+    if (material.normalTexture.index >= 0) {
+        diag.warn("normalTexture is not supported; ignored", where);
+    }
+    return out;
+}
+
+} // namespace
+
+std::vector<Material> convertMaterials(const tinygltf::Model& model, const Diagnostics& diag,
+                                       std::vector<Texture>& textures) {
+    TextureTable table(model, diag, textures);
+    std::vector<Material> materials;
+    materials.reserve(model.materials.size());
+    for (size_t i = 0; i < model.materials.size(); ++i) {
+        materials.push_back(convertMaterial(model.materials[i], i, table, diag));
+    }
+    return materials;
+}
+
+} // namespace ls::gltf

@@ -1,0 +1,18 @@
+// glTF materials to Materials: metallic-roughness factors and textures, emission with
+// KHR_materials_emissive_strength, KHR_materials_transmission, KHR_materials_ior, doubleSided.
+#pragma once
+
+#include "scene/gltf_diagnostics.h"
+#include "scene/scene.h"
+
+#include <tiny_gltf.h>
+#include <vector>
+
+namespace ls::gltf {
+
+// The materials in glTF order (MaterialId = glTF material index). The textures they use are
+// decoded once per (texture, colour space) and appended to `textures`.
+std::vector<Material> convertMaterials(const tinygltf::Model& model, const Diagnostics& diag,
+                                       std::vector<Texture>& textures);
+
+} // namespace ls::gltf

@@ -1,0 +1,3 @@
+# Shading: material parameters at a surface point, BSDF lobes and their sampling.
+add_library(lightscope_shading STATIC material_eval.cpp bsdf.cpp)
+target_link_libraries(lightscope_shading PUBLIC lightscope_accel)

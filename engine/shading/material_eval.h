@@ -1,0 +1,24 @@
+// Material parameters at one surface point: the glTF factors multiplied by their textures.
+#pragma once
+
+#include "accel/accel.h"
+
+namespace ls {
+
+struct ShadingParams {
+    Rgb baseColor{1, 1, 1};
+    float metallic = 0;
+    float roughness = 1;
+    float transmission = 0;
+    float ior = 1.5f;
+    Rgb emission{0, 0, 0}; // nits (glTF units), front side only unless doubleSided
+    bool doubleSided = false;
+};
+
+ShadingParams evaluateMaterial(const Scene& scene, const SurfaceInteraction& si);
+
+// Emitted radiance leaving the surface towards `wo` (unit, pointing away from the surface), in
+// glTF units (nits).
+Rgb emittedRadiance(const ShadingParams& params, const SurfaceInteraction& si, Vec3 wo);
+
+} // namespace ls

@@ -1,0 +1,40 @@
+// RenderJob: one iteration = trace a photon pass, then gather it; see render_job.h.
+#include "sppm/render_job.h"
+
+#include <chrono>
+
+namespace ls {
+
+namespace {
+
+SppmSettings withPhotonCount(SppmSettings s, uint64_t photons) {
+    s.photonsPerPass = photons;
+    return s;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+} // namespace
+
+RenderJob::RenderJob(const Scene& scene, RenderSettings settings, ThreadPool& pool)
+    : settings_(settings), pool_(pool), accel_(scene), tracer_(accel_, pool, settings.trace),
+      renderer_(accel_, defaultCamera(scene), withPhotonCount(settings.sppm, settings.photonsPerIteration)) {}
+
+IterationStats RenderJob::iterate() {
+    IterationStats stats;
+    const auto start = std::chrono::steady_clock::now();
+    const SegmentBatch batch = tracer_.trace(static_cast<uint32_t>(renderer_.iterations()),
+                                             settings_.photonsPerIteration);
+    stats.traceSeconds = secondsSince(start);
+    stats.photons = batch.photonCount;
+    stats.segments = batch.segmentCount();
+    stats.radius = renderer_.currentRadius();
+    const auto gatherStart = std::chrono::steady_clock::now();
+    renderer_.consume(batch, pool_);
+    stats.gatherSeconds = secondsSince(gatherStart);
+    return stats;
+}
+
+} // namespace ls

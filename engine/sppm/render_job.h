@@ -1,0 +1,44 @@
+// One progressive render of a scene: the accelerator, the photon tracer and the SPPM renderer
+// wired together, advanced one iteration (one photon pass) at a time.
+#pragma once
+
+#include "sppm/sppm_renderer.h"
+#include "trace/embree/cpu_photon_tracer.h"
+
+#include <memory>
+
+namespace ls {
+
+struct RenderSettings {
+    SppmSettings sppm;
+    TraceSettings trace;
+    uint64_t photonsPerIteration = 200000;
+};
+
+struct IterationStats {
+    uint64_t photons = 0;
+    uint64_t segments = 0;
+    double traceSeconds = 0;  // photon tracing
+    double gatherSeconds = 0; // camera paths and gather
+    float radius = 0;         // gather radius used (m)
+};
+
+class RenderJob {
+public:
+    // The scene must outlive the job. Uses the scene's first camera (or a framing one).
+    RenderJob(const Scene& scene, RenderSettings settings, ThreadPool& pool);
+
+    IterationStats iterate();
+    const SppmRenderer& renderer() const { return renderer_; }
+    const CpuPhotonTracer& tracer() const { return tracer_; }
+    Image image() const { return renderer_.image(); }
+
+private:
+    RenderSettings settings_;
+    ThreadPool& pool_;
+    Accel accel_;
+    CpuPhotonTracer tracer_;
+    SppmRenderer renderer_;
+};
+
+} // namespace ls

@@ -1,0 +1,54 @@
+// Stochastic progressive photon mapping (Knaus & Zwicker 2011), the probabilistic formulation:
+// every iteration is an independent photon-mapping estimate with the global radius
+//   r_i^2 = r_1^2 * prod_{k=1}^{i-1} (k + alpha) / (k + 1),
+// and the image is the running average of the estimates. Consumes one SegmentBatch per iteration.
+#pragma once
+
+#include "image/image.h"
+#include "sppm/photon_grid.h"
+#include "sppm/visible_points.h"
+#include "trace/segment_batch.h"
+
+namespace ls {
+
+struct SppmSettings {
+    int width = 512;            // pixels
+    int height = 512;           // pixels
+    float alpha = 2.0f / 3.0f;  // radius reduction, (0, 1)
+    float initialRadius = 0;    // r_1 in metres; 0 = automatic (see automaticRadius)
+    uint64_t photonsPerPass = 100000; // only used for the automatic radius
+    int maxCameraDepth = 16;    // specular bounces followed from the camera
+    uint64_t seed = 1;          // camera sample seed
+};
+
+// r_1 such that a pass of `photonsPerPass` photons spread over the scene's surface area puts about
+// `targetPhotons` photons into a gather disc, clamped to [1e-4, 0.05] x the scene diagonal.
+float automaticRadius(const Scene& scene, uint64_t photonsPerPass, float targetPhotons = 20.0f);
+
+class SppmRenderer final : public SegmentConsumer {
+public:
+    SppmRenderer(const Accel& accel, const Camera& camera, SppmSettings settings);
+
+    // One iteration: camera visible points for the batch's pass, then the gather.
+    void consume(const SegmentBatch& batch, ThreadPool& pool) override;
+
+    int iterations() const { return iterations_; }
+    float currentRadius() const; // radius of the next iteration (m)
+    // Running average radiance, W/(m^2 sr), linear RGB.
+    Image image() const;
+    // Clears the image (a camera change); the radius schedule restarts too.
+    void reset();
+    void setCamera(const Camera& camera);
+
+private:
+    const Accel& accel_;
+    Camera camera_;
+    SppmSettings settings_;
+    std::vector<VisiblePoint> points_;
+    std::vector<double> sum_; // sum of per-iteration radiance estimates, RGB per pixel
+    PhotonGrid grid_;
+    double radius2_ = 0;      // r_i^2 of the next iteration
+    int iterations_ = 0;
+};
+
+} // namespace ls

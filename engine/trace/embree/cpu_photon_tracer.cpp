@@ -1,0 +1,156 @@
+// Photon paths on the CPU; see cpu_photon_tracer.h.
+#include "trace/embree/cpu_photon_tracer.h"
+
+#include "core/rng.h"
+#include "shading/bsdf.h"
+
+namespace ls {
+
+namespace {
+
+void addFlux(double (&tally)[3], Rgb flux) {
+    tally[0] += flux.x, tally[1] += flux.y, tally[2] += flux.z;
+}
+
+// Distance along a ray (origin inside or outside) to where it leaves the box, at least `minimum`.
+float exitDistance(const Bounds3& box, Vec3 origin, Vec3 dir, float minimum) {
+    float tExit = INFINITY;
+    for (int a = 0; a < 3; ++a) {
+        if (dir[a] != 0.0f) {
+            const float t0 = (box.lo[a] - origin[a]) / dir[a];
+            const float t1 = (box.hi[a] - origin[a]) / dir[a];
+            tExit = std::min(tExit, std::max(t0, t1));
+        }
+    }
+    return std::isfinite(tExit) ? std::max(tExit, minimum) : minimum;
+}
+
+// The event recorded at an interaction: what the sampled lobe did, or what it would have done
+// when the photon is absorbed there.
+Event lobeEvent(Lobe lobe, const BsdfSample& sample) {
+    if (sample.event != Event::None) {
+        return sample.event;
+    }
+    constexpr Event events[] = {Event::Diffuse, Event::Glossy, Event::Specular, Event::Transmission};
+    return events[static_cast<int>(lobe)];
+}
+
+} // namespace
+
+CpuPhotonTracer::CpuPhotonTracer(const Accel& accel, ThreadPool& pool, TraceSettings settings)
+    : accel_(accel), pool_(pool), settings_(settings), lights_(accel.scene()) {
+    settings_.maxDepth = std::clamp(settings_.maxDepth, 1, 250);
+    settings_.photonsPerBlock = std::max(1u, settings_.photonsPerBlock);
+    escapeBounds_ = accel.scene().bounds;
+    if (escapeBounds_.empty()) {
+        escapeBounds_.add(Vec3{});
+    }
+    const float margin = 0.01f * std::max(1.0f, escapeBounds_.diagonal());
+    escapeBounds_.lo -= Vec3{margin, margin, margin};
+    escapeBounds_.hi += Vec3{margin, margin, margin};
+}
+
+SegmentBatch CpuPhotonTracer::trace(uint32_t pass, uint64_t photonCount) {
+    SegmentBatch batch;
+    batch.pass = pass;
+    batch.photonCount = lights_.empty() ? 0 : photonCount;
+    const uint32_t perBlock = settings_.photonsPerBlock;
+    const size_t blockCount = size_t((batch.photonCount + perBlock - 1) / perBlock);
+    batch.blocks.resize(blockCount);
+    std::vector<EnergyTally> tallies(blockCount);
+    const float share = batch.photonCount > 0 ? 1.0f / float(batch.photonCount) : 0.0f;
+    pool_.parallelFor(blockCount, [&](size_t b, unsigned) {
+        PhotonBlock& block = batch.blocks[b];
+        block.firstPhoton = static_cast<uint32_t>(b * perBlock);
+        block.photonCount =
+            static_cast<uint32_t>(std::min<uint64_t>(perBlock, batch.photonCount - block.firstPhoton));
+        block.vertices.reserve(size_t(block.photonCount) * 4);
+        for (uint32_t i = 0; i < block.photonCount; ++i) {
+            tracePhoton(pass, block.firstPhoton + i, share, block, tallies[b]);
+        }
+    });
+    for (const auto& t : tallies) {
+        batch.energy.add(t);
+    }
+    return batch;
+}
+
+void CpuPhotonTracer::tracePhoton(uint32_t pass, uint32_t photon, float photonShare,
+                                  PhotonBlock& block, EnergyTally& energy) const {
+    Rng rng(settings_.seed, mixStream(pass, photon));
+    float u[6];
+    for (float& x : u) {
+        x = rng.uniform();
+    }
+    const PhotonEmission emission = lights_.sample(u);
+    const Scene& scene = accel_.scene();
+
+    PathVertex vertex;
+    vertex.position = emission.origin;
+    vertex.object = emission.object;
+    vertex.flux = emission.flux * photonShare;
+    vertex.photon = photon;
+    vertex.light = static_cast<uint16_t>(emission.light);
+    vertex.history.push(Event::Emission);
+    block.vertices.push_back(vertex);
+    addFlux(energy.emitted, vertex.flux);
+
+    // Each loop turn records the vertex where the current ray ends, with the flux arriving there.
+    Ray ray{emission.origin, emission.direction};
+    if (emission.object != kNoId) {
+        ray.origin = offsetRayOrigin(emission.origin, emission.surfaceNormal, emission.direction);
+    }
+    for (int depth = 1;; ++depth) {
+        vertex.depth = static_cast<uint8_t>(depth);
+        Hit hit;
+        if (!accel_.intersect(ray, hit)) {
+            const float far = exitDistance(escapeBounds_, ray.origin, ray.direction, 1e-3f);
+            vertex.position = ray.origin + ray.direction * far;
+            vertex.object = kNoId;
+            vertex.end = kPathEscaped;
+            block.vertices.push_back(vertex);
+            addFlux(energy.escaped, vertex.flux);
+            return;
+        }
+        const SurfaceInteraction si = accel_.surface(ray, hit);
+        const ShadingParams params = evaluateMaterial(scene, si);
+        const Lobe lobe = chooseLobe(params, rng.uniform());
+        BsdfSample bs;
+        const float u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
+        const bool scattered = sampleLobe(lobe, params, si, -ray.direction, u1, u2, u3, bs);
+
+        vertex.position = si.position;
+        vertex.object = si.object;
+        vertex.history.push(lobeEvent(lobe, bs));
+        if (!scattered || !(maxComponent(bs.weight) > 0)) {
+            vertex.end = kPathAbsorbed;
+            block.vertices.push_back(vertex);
+            addFlux(energy.absorbed, vertex.flux);
+            return;
+        }
+        if (depth >= settings_.maxDepth) {
+            vertex.end = kPathTruncated;
+            block.vertices.push_back(vertex);
+            addFlux(energy.truncated, vertex.flux);
+            return;
+        }
+        const Rgb scatteredFlux = vertex.flux * bs.weight;
+        addFlux(energy.absorbed, vertex.flux - scatteredFlux);
+        float survive = 1.0f;
+        if (depth >= settings_.rouletteStartDepth) {
+            survive = std::min(1.0f, maxComponent(scatteredFlux) / maxComponent(vertex.flux));
+        }
+        if (rng.uniform() >= survive) {
+            vertex.end = kPathAbsorbed;
+            block.vertices.push_back(vertex);
+            addFlux(energy.roulette, scatteredFlux);
+            return;
+        }
+        block.vertices.push_back(vertex);
+        vertex.flux = scatteredFlux / survive;
+        addFlux(energy.roulette, scatteredFlux - vertex.flux);
+        ray = Ray{offsetRayOrigin(si.position, si.geometricNormal, bs.wi), bs.wi};
+    }
+}
+
+} // namespace ls

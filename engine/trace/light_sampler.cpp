@@ -1,0 +1,178 @@
+// Photon emission from every kind of light; see light_sampler.h.
+#include "trace/light_sampler.h"
+
+#include "core/sampling.h"
+#include "core/units.h"
+#include "shading/material_eval.h"
+
+namespace ls {
+
+namespace {
+
+float spotCos(float angle) { return std::cos(std::clamp(angle, 0.0f, kPi / 2)); }
+
+// glTF KHR_lights_punctual spot falloff for the cosine of the angle to the axis.
+float spotAttenuation(const Light& light, float cosTheta) {
+    const float cosOuter = spotCos(light.outerConeAngle);
+    const float cosInner = spotCos(light.innerConeAngle);
+    const float scale = 1.0f / std::max(1e-3f, cosInner - cosOuter);
+    const float t = std::clamp((cosTheta - cosOuter) * scale, 0.0f, 1.0f);
+    return t * t;
+}
+
+float triangleArea(const Shape& shape, uint32_t triangle) {
+    const uint32_t* t = &shape.indices[3 * size_t(triangle)];
+    return 0.5f * length(cross(shape.positions[t[1]] - shape.positions[t[0]],
+                               shape.positions[t[2]] - shape.positions[t[0]]));
+}
+
+// Mean emitted radiance of a material (nits), with the texture's mean for textured emission.
+Rgb meanEmission(const Scene& scene, const Material& m) {
+    Rgb e = m.emission;
+    if (m.emissiveTexture >= 0) {
+        e *= scene.textures[size_t(m.emissiveTexture)].average();
+    }
+    return e;
+}
+
+} // namespace
+
+Rgb punctualLightPower(const Light& light, float sceneRadius) {
+    const Rgb radiometric = light.intensity / kLumensPerWatt;
+    switch (light.type) {
+    case LightType::Point:
+        return radiometric * (4.0f * kPi);
+    case LightType::Spot: {
+        const float cosOuter = spotCos(light.outerConeAngle);
+        const float cosInner = spotCos(light.innerConeAngle);
+        // Integral of the falloff over the sphere: full inside the inner cone, t^2 in the rim.
+        return radiometric * (2.0f * kPi * ((1.0f - cosInner) + (cosInner - cosOuter) / 3.0f));
+    }
+    case LightType::Directional:
+        return radiometric * (kPi * sceneRadius * sceneRadius);
+    case LightType::Emissive:
+        break;
+    }
+    return {};
+}
+
+LightSampler::LightSampler(const Scene& scene) : scene_(scene) {
+    sceneCentre_ = scene.bounds.empty() ? Vec3{} : scene.bounds.centre();
+    sceneRadius_ = std::max(1e-3f, 0.5f * scene.bounds.diagonal()) * 1.01f;
+    lightPower_.assign(scene.lights.size(), Rgb{});
+    std::vector<double> weights;
+    for (LightId id = 0; id < scene.lights.size(); ++id) {
+        const Light& light = scene.lights[id];
+        if (light.type != LightType::Emissive) {
+            lightPower_[id] = punctualLightPower(light, sceneRadius_);
+            emitters_.push_back({id, kNoId, kNoId});
+            weights.push_back(average(lightPower_[id]));
+            continue;
+        }
+        for (uint32_t shapeIndex : scene.objects[light.object].shapes) {
+            const Shape& shape = scene.shapes[shapeIndex];
+            const Material& m = scene.materials[shape.material];
+            const Rgb radiance = meanEmission(scene, m) / kLumensPerWatt;
+            if (!(maxComponent(radiance) > 0)) {
+                continue;
+            }
+            const float sides = m.doubleSided ? 2.0f : 1.0f;
+            for (uint32_t t = 0; t < shape.triangleCount(); ++t) {
+                const Rgb power = radiance * (kPi * sides * triangleArea(shape, t));
+                if (!(average(power) > 0)) {
+                    continue;
+                }
+                lightPower_[id] += power;
+                emitters_.push_back({id, shapeIndex, t});
+                weights.push_back(average(power));
+            }
+        }
+    }
+    for (const Rgb& p : lightPower_) {
+        totalPower_ += p;
+    }
+    distribution_ = DiscreteDistribution(weights);
+    if (distribution_.empty()) {
+        emitters_.clear();
+    }
+}
+
+PhotonEmission LightSampler::sample(const float u[6]) const {
+    const size_t index = distribution_.sample(u[0]);
+    const Emitter& e = emitters_[index];
+    const float pick = static_cast<float>(distribution_.probability(index));
+    PhotonEmission emission = e.shape == kNoId ? samplePunctual(scene_.lights[e.light], u)
+                                               : sampleTriangle(e, u);
+    emission.flux = emission.flux / pick;
+    emission.light = e.light;
+    return emission;
+}
+
+PhotonEmission LightSampler::samplePunctual(const Light& light, const float u[6]) const {
+    PhotonEmission out;
+    const Rgb radiometric = light.intensity / kLumensPerWatt;
+    switch (light.type) {
+    case LightType::Point:
+        out.origin = light.position;
+        out.direction = sampleUniformSphere(u[1], u[2]);
+        out.flux = radiometric * (4.0f * kPi);
+        break;
+    case LightType::Spot: {
+        const float cosOuter = spotCos(light.outerConeAngle);
+        const Vec3 local = sampleUniformCone(u[1], u[2], cosOuter);
+        out.origin = light.position;
+        out.direction = Frame(light.direction).toWorld(local);
+        out.flux = radiometric * (spotAttenuation(light, local.z) * 2.0f * kPi * (1.0f - cosOuter));
+        break;
+    }
+    case LightType::Directional: {
+        const Frame frame(light.direction);
+        const Vec2 d = sampleUniformDisc(u[1], u[2]);
+        out.origin = sceneCentre_ - light.direction * (1.01f * sceneRadius_) +
+                     (frame.t * d.x + frame.b * d.y) * sceneRadius_;
+        out.direction = light.direction;
+        out.flux = radiometric * (kPi * sceneRadius_ * sceneRadius_);
+        break;
+    }
+    case LightType::Emissive:
+        break;
+    }
+    return out;
+}
+
+PhotonEmission LightSampler::sampleTriangle(const Emitter& e, const float u[6]) const {
+    const Shape& shape = scene_.shapes[e.shape];
+    const uint32_t* t = &shape.indices[3 * size_t(e.triangle)];
+    const Vec2 b = sampleUniformTriangle(u[1], u[2]);
+    const float b0 = 1.0f - b.x - b.y;
+
+    SurfaceInteraction si;
+    const Vec3 p0 = shape.positions[t[0]], p1 = shape.positions[t[1]], p2 = shape.positions[t[2]];
+    si.position = p0 * b0 + p1 * b.x + p2 * b.y;
+    si.geometricNormal = normalize(cross(p1 - p0, p2 - p0));
+    si.shadingNormal = si.geometricNormal;
+    if (!shape.uvs.empty()) {
+        si.uv = shape.uvs[t[0]] * b0 + shape.uvs[t[1]] * b.x + shape.uvs[t[2]] * b.y;
+    }
+    si.object = shape.object;
+    si.material = shape.material;
+    const ShadingParams params = evaluateMaterial(scene_, si);
+
+    Vec3 normal = si.geometricNormal;
+    float sides = 1.0f;
+    if (params.doubleSided) {
+        sides = 2.0f;
+        if (u[5] < 0.5f) {
+            normal = -normal;
+        }
+    }
+    PhotonEmission out;
+    out.origin = si.position;
+    out.surfaceNormal = normal;
+    out.direction = Frame(normal).toWorld(sampleCosineHemisphere(u[3], u[4]));
+    out.flux = params.emission / kLumensPerWatt * (kPi * sides * triangleArea(shape, e.triangle));
+    out.object = shape.object;
+    return out;
+}
+
+} // namespace ls

@@ -1,0 +1,56 @@
+// Photon emission: picks a light in proportion to its power and samples a photon from it. Point
+// lights emit isotropically, spot lights within their outer cone with the glTF smooth falloff,
+// directional lights as parallel rays from a disc covering the scene bounds, emissive triangles
+// uniformly over their area (triangles picked by power) with cosine-distributed directions.
+#pragma once
+
+#include "core/discrete_distribution.h"
+#include "scene/scene.h"
+
+namespace ls {
+
+struct PhotonEmission {
+    Vec3 origin;
+    Vec3 direction;          // unit
+    Rgb flux;                // W carried by this photon if it were the only one emitted
+    Vec3 surfaceNormal;      // emitting surface's geometric normal (zero for punctual lights)
+    LightId light = kNoId;
+    ObjectId object = kNoId; // emitting object (kNoId for punctual lights)
+};
+
+class LightSampler {
+public:
+    explicit LightSampler(const Scene& scene);
+
+    bool empty() const { return emitters_.empty(); }
+    // Total emitted power of the scene (W, RGB).
+    Rgb totalPower() const { return totalPower_; }
+    // Emitted power of one light (W, RGB).
+    Rgb lightPower(LightId light) const { return lightPower_[light]; }
+
+    // u: six uniform numbers in [0, 1).
+    PhotonEmission sample(const float u[6]) const;
+
+private:
+    struct Emitter {
+        LightId light = kNoId;
+        uint32_t shape = kNoId;    // emissive triangles only
+        uint32_t triangle = kNoId; // emissive triangles only
+    };
+
+    PhotonEmission samplePunctual(const Light& light, const float u[6]) const;
+    PhotonEmission sampleTriangle(const Emitter& e, const float u[6]) const;
+
+    const Scene& scene_;
+    std::vector<Emitter> emitters_;
+    DiscreteDistribution distribution_;
+    std::vector<Rgb> lightPower_;
+    Rgb totalPower_{};
+    Vec3 sceneCentre_{};
+    float sceneRadius_ = 1.0f;
+};
+
+// Emitted power of a punctual light in W (glTF intensity converted at kLumensPerWatt).
+Rgb punctualLightPower(const Light& light, float sceneRadius);
+
+} // namespace ls

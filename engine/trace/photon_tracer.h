@@ -1,0 +1,26 @@
+// The photon tracer interface. Backends (CPU on Embree here; OpenCL later) turn one pass of
+// photons into a SegmentBatch; results depend only on the seed, the pass index and the photon
+// count, never on thread scheduling.
+#pragma once
+
+#include "trace/segment_batch.h"
+
+#include <cstdint>
+
+namespace ls {
+
+struct TraceSettings {
+    uint64_t seed = 1;            // base seed; photon i of pass p uses its own stream
+    int maxDepth = 16;            // interactions per photon path, >= 1
+    int rouletteStartDepth = 3;   // Russian roulette from this interaction on (1 = always)
+    uint32_t photonsPerBlock = 1024; // work-item size; does not change the results
+};
+
+class PhotonTracer {
+public:
+    virtual ~PhotonTracer() = default;
+    // Emits `photonCount` photons of pass `pass` and traces their paths.
+    virtual SegmentBatch trace(uint32_t pass, uint64_t photonCount) = 0;
+};
+
+} // namespace ls

@@ -1,0 +1,2 @@
+# Core utility tests.
+lightscope_test(core_test core_test.cpp)

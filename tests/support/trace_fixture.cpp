@@ -1,0 +1,39 @@
+// Tracer test fixture; see trace_fixture.h.
+#include "support/trace_fixture.h"
+
+#include "scene/gltf_loader.h"
+
+#include <gtest/gtest.h>
+
+namespace ls::test {
+
+Scene loadBuilt(const GltfBuilder& builder, const std::string& name) {
+    const std::vector<uint8_t> glb = builder.toGlb();
+    return loadGltfMemory(glb, name);
+}
+
+ObjectId objectNamed(const Scene& scene, const std::string& name) {
+    for (ObjectId id = 0; id < scene.objects.size(); ++id) {
+        if (scene.objects[id].name == name) {
+            return id;
+        }
+    }
+    ADD_FAILURE() << "no object named " << name << " in " << scene.source;
+    return kNoId;
+}
+
+TracedScene::TracedScene(Scene s, unsigned threads, TraceSettings settings)
+    : scene(std::move(s)), accel(scene), pool(threads), tracer(accel, pool, settings) {}
+
+EnergyTally TracedScene::traceSegments(int passes, uint64_t photonsPerPass,
+                                       const std::function<void(const Segment&)>& visit) {
+    EnergyTally total;
+    for (int p = 0; p < passes; ++p) {
+        const SegmentBatch batch = tracer.trace(static_cast<uint32_t>(p), photonsPerPass);
+        batch.forEachSegment(visit);
+        total.add(batch.energy);
+    }
+    return total;
+}
+
+} // namespace ls::test

@@ -1,0 +1,36 @@
+// Test fixture pieces for tracer and SPPM tests: a scene loaded from a GltfBuilder through the
+// real GLB loader, with its accelerator, a thread pool and a CPU photon tracer.
+#pragma once
+
+#include "accel/accel.h"
+#include "core/thread_pool.h"
+#include "scene/gltf_builder.h"
+#include "scene/scene.h"
+#include "trace/embree/cpu_photon_tracer.h"
+
+#include <functional>
+#include <memory>
+
+namespace ls::test {
+
+// Writes the builder as GLB in memory and loads it with loadGltfMemory.
+Scene loadBuilt(const GltfBuilder& builder, const std::string& name);
+
+// The object id of the object named `name`; fails the test when there is none.
+ObjectId objectNamed(const Scene& scene, const std::string& name);
+
+struct TracedScene {
+    Scene scene;
+    Accel accel;
+    ThreadPool pool;
+    CpuPhotonTracer tracer;
+
+    TracedScene(Scene s, unsigned threads, TraceSettings settings = {});
+
+    // Traces `passes` passes of `photonsPerPass` photons and calls visit(segment) for every
+    // segment of each, in batch order. Returns the summed energy tally.
+    EnergyTally traceSegments(int passes, uint64_t photonsPerPass,
+                              const std::function<void(const Segment&)>& visit);
+};
+
+} // namespace ls::test

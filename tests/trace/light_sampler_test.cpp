@@ -1,0 +1,111 @@
+// Photon emission of every light type: the emitted flux equals the light's power (exactly or in
+// expectation), spot photons stay in the outer cone, directional photons travel parallel from a
+// disc that covers the scene, emissive photons leave the front face cosine-distributed.
+#include "core/rng.h"
+#include "core/units.h"
+#include "support/trace_fixture.h"
+#include "trace/light_sampler.h"
+
+#include <gtest/gtest.h>
+
+namespace ls {
+namespace {
+
+GltfBuilder floorWith(const std::function<void(GltfBuilder&)>& addLight) {
+    GltfBuilder b("light test");
+    const int floor = b.addMaterial(MaterialDesc::lambert("floor", {0.5f, 0.5f, 0.5f}));
+    b.addMeshNode("floor", mesh::quad({-2, 0, 2}, {4, 0, 0}, {0, 0, -4}), floor);
+    addLight(b);
+    return b;
+}
+
+struct EmissionStats {
+    Rgb total{};
+    std::vector<PhotonEmission> photons;
+};
+
+EmissionStats emit(const LightSampler& sampler, int n) {
+    EmissionStats s;
+    Rng rng(4, 2);
+    for (int i = 0; i < n; ++i) {
+        float u[6];
+        for (float& x : u) {
+            x = rng.uniform();
+        }
+        s.photons.push_back(sampler.sample(u));
+        s.total += s.photons.back().flux / float(n);
+    }
+    return s;
+}
+
+TEST(LightSampler, PointLightIsIsotropicWithPowerFourPiI) {
+    const Scene scene = test::loadBuilt(floorWith([](GltfBuilder& b) { b.addPointLight("lamp", {0, 1, 0}, 5.0f); }), "p");
+    const LightSampler sampler(scene);
+    const float power = 4 * kPi * 5.0f / kLumensPerWatt;
+    EXPECT_NEAR(sampler.totalPower().x, power, 1e-6f);
+    const EmissionStats s = emit(sampler, 100000);
+    EXPECT_NEAR(s.total.x / power, 1.0f, 1e-4f);
+    double meanY = 0;
+    for (const auto& p : s.photons) {
+        meanY += p.direction.y / 100000.0;
+    }
+    EXPECT_NEAR(meanY, 0.0, 0.006); // sd of a uniform cosine is 1/sqrt(3): 5 standard errors
+}
+
+TEST(LightSampler, SpotLightStaysInItsConeAndEmitsItsPower) {
+    const float inner = 0.3f, outer = 0.6f;
+    const Scene scene = test::loadBuilt(floorWith([&](GltfBuilder& b) {
+        b.addSpotLight("spot", {0, 1, 0}, {0, -1, 0}, 8.0f, inner, outer);
+    }), "s");
+    const LightSampler sampler(scene);
+    const EmissionStats s = emit(sampler, 400000);
+    for (const auto& p : s.photons) {
+        ASSERT_GE(-p.direction.y, std::cos(outer) - 1e-5f);
+    }
+    // Power = 2 pi I [(1 - cos inner) + (cos inner - cos outer) / 3]; the sampler's mean flux
+    // must match it (relative standard error below 0.1 % here).
+    const float expected = 2 * kPi * 8.0f / kLumensPerWatt *
+                           ((1 - std::cos(inner)) + (std::cos(inner) - std::cos(outer)) / 3);
+    EXPECT_NEAR(sampler.totalPower().x / expected, 1.0f, 1e-5f);
+    EXPECT_NEAR(s.total.x / expected, 1.0f, 0.005f);
+}
+
+TEST(LightSampler, DirectionalLightCoversTheSceneWithParallelRays) {
+    const Vec3 dir = normalize(Vec3{0.3f, -1, 0.2f});
+    const Scene scene = test::loadBuilt(floorWith([&](GltfBuilder& b) { b.addDirectionalLight("sun", dir, 100.0f); }), "d");
+    const LightSampler sampler(scene);
+    const EmissionStats s = emit(sampler, 20000);
+    const Vec3 c = scene.bounds.centre();
+    const float radius = 0.5f * scene.bounds.diagonal();
+    for (const auto& p : s.photons) {
+        ASSERT_NEAR(dot(p.direction, dir), 1.0f, 1e-5f);
+        // Starts outside the bounding sphere, on the light's side.
+        ASSERT_LT(dot(p.origin - c, dir), -radius);
+    }
+    // Irradiance on a plane facing the light = E / 683: power over the disc area.
+    const double discRadius = 1.01 * radius; // the sampler's documented margin
+    EXPECT_NEAR(sampler.totalPower().x / (kPi * discRadius * discRadius), 100.0 / kLumensPerWatt, 1e-3);
+}
+
+TEST(LightSampler, EmissiveQuadEmitsFromItsFrontWithCosineDistribution) {
+    GltfBuilder b("emitter");
+    const int m = b.addMaterial(MaterialDesc::emitter("light", 10.0f));
+    b.addMeshNode("panel", mesh::quad({-0.5f, 1, -0.5f}, {0, 0, 1}, {1, 0, 0}), m); // normal -Y
+    const Scene scene = test::loadBuilt(b, "e");
+    ASSERT_EQ(scene.lights.size(), 1u);
+    const LightSampler sampler(scene);
+    EXPECT_NEAR(sampler.totalPower().x, kPi * 10.0f * 1.0f / kLumensPerWatt, 1e-5f);
+    const EmissionStats s = emit(sampler, 100000);
+    double meanCos = 0;
+    for (const auto& p : s.photons) {
+        ASSERT_LT(p.direction.y, 0.0f);
+        ASSERT_NEAR(p.origin.y, 1.0f, 1e-5f);
+        ASSERT_EQ(p.object, scene.lights[0].object);
+        meanCos += -p.direction.y / 100000.0;
+    }
+    EXPECT_NEAR(meanCos, 2.0 / 3.0, 0.004); // 5 standard errors (sd 0.236)
+    EXPECT_NEAR(s.total.x / sampler.totalPower().x, 1.0f, 1e-4f);
+}
+
+} // namespace
+} // namespace ls
