@@ -6,12 +6,26 @@
 
 namespace ls {
 
+namespace {
+
+// The cores this process may use, read once before any thread of ours is pinned (pinned threads
+// pass their one-core mask on to the threads they create).
+const cpu_set_t& processCores() {
+    static const cpu_set_t cores = [] {
+        cpu_set_t set;
+        CPU_ZERO(&set);
+        if (sched_getaffinity(0, sizeof(set), &set) != 0) {
+            CPU_SET(0, &set);
+        }
+        return set;
+    }();
+    return cores;
+}
+
+} // namespace
+
 void pinCurrentThread(unsigned coreIndex) {
-    cpu_set_t allowed;
-    CPU_ZERO(&allowed);
-    if (sched_getaffinity(0, sizeof(allowed), &allowed) != 0) {
-        return;
-    }
+    const cpu_set_t& allowed = processCores();
     const int cores = CPU_COUNT(&allowed);
     if (cores <= 0) {
         return;
@@ -32,6 +46,11 @@ ThreadPool::ThreadPool(unsigned threads) {
     if (threads == 0) {
         threads = std::max(1u, std::thread::hardware_concurrency());
     }
+    processCores();
+    callerAffinity_ = std::make_unique<cpu_set_t>();
+    if (pthread_getaffinity_np(pthread_self(), sizeof(cpu_set_t), callerAffinity_.get()) != 0) {
+        callerAffinity_.reset();
+    }
     pinCurrentThread(0);
     for (unsigned i = 1; i < threads; ++i) {
         workers_.emplace_back([this, i] { workerLoop(i); });
@@ -46,6 +65,9 @@ ThreadPool::~ThreadPool() {
     wake_.notify_all();
     for (auto& worker : workers_) {
         worker.join();
+    }
+    if (callerAffinity_) {
+        pthread_setaffinity_np(pthread_self(), sizeof(cpu_set_t), callerAffinity_.get());
     }
 }
 

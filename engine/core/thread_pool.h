@@ -1,4 +1,5 @@
-// A fixed pool of worker threads, each pinned to one core, running indexed work items.
+// A fixed pool of worker threads, each pinned to one core, running indexed work items. The
+// creating thread takes part as thread 0, pinned to the first core while the pool lives.
 // Work is handed out dynamically, but every item writes only its own output slot, so results do
 // not depend on which thread ran what.
 #pragma once
@@ -6,9 +7,12 @@
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
+
+#include <sched.h>
 
 namespace ls {
 
@@ -40,9 +44,10 @@ private:
     unsigned busy_ = 0;
     unsigned long generation_ = 0;
     bool stop_ = false;
+    std::unique_ptr<cpu_set_t> callerAffinity_; // restored when the pool goes
 };
 
-// Pins the calling thread to one core (index modulo the cores this process may use).
+// Pins the calling thread to one core (index modulo the cores the process started with).
 void pinCurrentThread(unsigned coreIndex);
 
 } // namespace ls

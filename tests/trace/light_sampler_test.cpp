@@ -20,7 +20,7 @@ GltfBuilder floorWith(const std::function<void(GltfBuilder&)>& addLight) {
 }
 
 struct EmissionStats {
-    Rgb total{};
+    double totalX = 0; // mean photon flux, red channel (W)
     std::vector<PhotonEmission> photons;
 };
 
@@ -33,7 +33,7 @@ EmissionStats emit(const LightSampler& sampler, int n) {
             x = rng.uniform();
         }
         s.photons.push_back(sampler.sample(u));
-        s.total += s.photons.back().flux / float(n);
+        s.totalX += double(s.photons.back().flux.x) / n;
     }
     return s;
 }
@@ -44,7 +44,7 @@ TEST(LightSampler, PointLightIsIsotropicWithPowerFourPiI) {
     const float power = 4 * kPi * 5.0f / kLumensPerWatt;
     EXPECT_NEAR(sampler.totalPower().x, power, 1e-6f);
     const EmissionStats s = emit(sampler, 100000);
-    EXPECT_NEAR(s.total.x / power, 1.0f, 1e-4f);
+    EXPECT_NEAR(s.totalX / power, 1.0f, 1e-4f);
     double meanY = 0;
     for (const auto& p : s.photons) {
         meanY += p.direction.y / 100000.0;
@@ -67,7 +67,7 @@ TEST(LightSampler, SpotLightStaysInItsConeAndEmitsItsPower) {
     const float expected = 2 * kPi * 8.0f / kLumensPerWatt *
                            ((1 - std::cos(inner)) + (std::cos(inner) - std::cos(outer)) / 3);
     EXPECT_NEAR(sampler.totalPower().x / expected, 1.0f, 1e-5f);
-    EXPECT_NEAR(s.total.x / expected, 1.0f, 0.005f);
+    EXPECT_NEAR(s.totalX / expected, 1.0f, 0.005f);
 }
 
 TEST(LightSampler, DirectionalLightCoversTheSceneWithParallelRays) {
@@ -90,7 +90,7 @@ TEST(LightSampler, DirectionalLightCoversTheSceneWithParallelRays) {
 TEST(LightSampler, EmissiveQuadEmitsFromItsFrontWithCosineDistribution) {
     GltfBuilder b("emitter");
     const int m = b.addMaterial(MaterialDesc::emitter("light", 10.0f));
-    b.addMeshNode("panel", mesh::quad({-0.5f, 1, -0.5f}, {0, 0, 1}, {1, 0, 0}), m); // normal -Y
+    b.addMeshNode("panel", mesh::quad({-0.5f, 1, -0.5f}, {1, 0, 0}, {0, 0, 1}), m); // normal -Y
     const Scene scene = test::loadBuilt(b, "e");
     ASSERT_EQ(scene.lights.size(), 1u);
     const LightSampler sampler(scene);
@@ -104,7 +104,7 @@ TEST(LightSampler, EmissiveQuadEmitsFromItsFrontWithCosineDistribution) {
         meanCos += -p.direction.y / 100000.0;
     }
     EXPECT_NEAR(meanCos, 2.0 / 3.0, 0.004); // 5 standard errors (sd 0.236)
-    EXPECT_NEAR(s.total.x / sampler.totalPower().x, 1.0f, 1e-4f);
+    EXPECT_NEAR(s.totalX / sampler.totalPower().x, 1.0f, 1e-4f);
 }
 
 } // namespace
