@@ -50,6 +50,7 @@ Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()
         rtcReleaseGeometry(geometry);
     }
     rtcCommitScene(impl_->scene);
+    buildShadingRecords();
     throwOnEmbreeError(impl_->device, "build the scene");
 }
 
@@ -90,25 +91,44 @@ bool Accel::intersect(const Ray& ray, Hit& hit) const {
     return true;
 }
 
+void Accel::buildShadingRecords() {
+    shading_.resize(scene_.shapes.size());
+    needsUv_.resize(scene_.shapes.size());
+    for (size_t s = 0; s < scene_.shapes.size(); ++s) {
+        const Shape& shape = scene_.shapes[s];
+        const Material& m = scene_.materials[shape.material];
+        needsUv_[s] = !shape.uvs.empty() && (m.baseColorTexture >= 0 || m.metallicRoughnessTexture >= 0 ||
+                                             m.emissiveTexture >= 0);
+        shading_[s].resize(shape.triangleCount());
+        for (size_t t = 0; t < shape.triangleCount(); ++t) {
+            const uint32_t* tri = &shape.indices[3 * t];
+            TriangleShading& record = shading_[s][t];
+            const Vec3 p0 = shape.positions[tri[0]];
+            record.geometricNormal =
+                normalize(cross(shape.positions[tri[1]] - p0, shape.positions[tri[2]] - p0));
+            for (int k = 0; k < 3; ++k) {
+                Vec3 n = shape.normals[tri[k]];
+                // Authored normals that disagree with the winding (which defines the front in
+                // glTF) are turned to the front side.
+                record.normals[k] = dot(n, record.geometricNormal) < 0 ? -n : n;
+            }
+        }
+    }
+}
+
 SurfaceInteraction Accel::surface(const Ray& ray, const Hit& hit) const {
-    const Shape& shape = scene_.shapes[hit.shape];
-    const uint32_t* tri = &shape.indices[3 * size_t(hit.triangle)];
+    const TriangleShading& record = shading_[hit.shape][hit.triangle];
     const float b0 = 1.0f - hit.u - hit.v;
-    const Vec3 p0 = shape.positions[tri[0]], p1 = shape.positions[tri[1]],
-               p2 = shape.positions[tri[2]];
 
     SurfaceInteraction si;
     si.position = ray.origin + ray.direction * hit.t;
-    si.geometricNormal = normalize(cross(p1 - p0, p2 - p0));
-    Vec3 ns = normalize(shape.normals[tri[0]] * b0 + shape.normals[tri[1]] * hit.u +
-                        shape.normals[tri[2]] * hit.v);
-    if (!(dot(ns, ns) > 0.5f)) {
-        ns = si.geometricNormal;
-    } else if (dot(ns, si.geometricNormal) < 0) {
-        ns = -ns; // authored normals disagree with the winding, which defines the front (glTF)
-    }
-    si.shadingNormal = ns;
-    if (!shape.uvs.empty()) {
+    si.geometricNormal = record.geometricNormal;
+    const Vec3 ns = normalize(record.normals[0] * b0 + record.normals[1] * hit.u +
+                              record.normals[2] * hit.v);
+    si.shadingNormal = dot(ns, ns) > 0.5f ? ns : si.geometricNormal;
+    const Shape& shape = scene_.shapes[hit.shape];
+    if (needsUv_[hit.shape]) {
+        const uint32_t* tri = &shape.indices[3 * size_t(hit.triangle)];
         si.uv = shape.uvs[tri[0]] * b0 + shape.uvs[tri[1]] * hit.u + shape.uvs[tri[2]] * hit.v;
     }
     si.object = shape.object;

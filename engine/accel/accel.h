@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 namespace ls {
 
@@ -52,9 +53,19 @@ public:
     void* embreeScene() const;
 
 private:
+    void buildShadingRecords();
+
+    // Everything shading needs of one triangle in one cache line or two, so a hit on a large
+    // scene costs one or two memory misses instead of seven (indices, positions, normals).
+    struct TriangleShading {
+        Vec3 geometricNormal; // unit, counter-clockwise front
+        Vec3 normals[3];      // unit vertex normals, turned to the geometric normal's side
+    };
     struct Impl;
     const Scene& scene_;
     std::unique_ptr<Impl> impl_;
+    std::vector<std::vector<TriangleShading>> shading_; // per shape, per triangle
+    std::vector<bool> needsUv_;                          // per shape: its material has textures
 };
 
 // Ray origin nudged off a surface to the side of `towards`, so the next ray does not hit it again.
