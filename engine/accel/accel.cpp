@@ -1,6 +1,8 @@
 // Embree 3 implementation of Accel; see accel.h.
 #include "accel/accel.h"
 
+#include "core/oct_normal.h"
+
 #include <embree3/rtcore.h>
 
 #include <cstring>
@@ -88,44 +90,55 @@ bool Accel::intersect(const Ray& ray, Hit& hit) const {
     hit.triangle = rayHit.hit.primID;
     hit.u = rayHit.hit.u;
     hit.v = rayHit.hit.v;
+    // Embree's Ng points to the counter-clockwise front, as glTF's does (tests/accel checks it).
+    hit.ng = {rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z};
     return true;
 }
 
 void Accel::buildShadingRecords() {
-    shading_.resize(scene_.shapes.size());
     needsUv_.resize(scene_.shapes.size());
+    firstTriangle_.resize(scene_.shapes.size());
+    shading_.resize(scene_.triangleCount());
+    uint32_t next = 0;
     for (size_t s = 0; s < scene_.shapes.size(); ++s) {
         const Shape& shape = scene_.shapes[s];
         const Material& m = scene_.materials[shape.material];
         needsUv_[s] = !shape.uvs.empty() && (m.baseColorTexture >= 0 || m.metallicRoughnessTexture >= 0 ||
                                              m.emissiveTexture >= 0);
-        shading_[s].resize(shape.triangleCount());
+        firstTriangle_[s] = next;
         for (size_t t = 0; t < shape.triangleCount(); ++t) {
             const uint32_t* tri = &shape.indices[3 * t];
-            TriangleShading& record = shading_[s][t];
+            TriangleShading& record = shading_[next++];
             const Vec3 p0 = shape.positions[tri[0]];
-            record.geometricNormal =
-                normalize(cross(shape.positions[tri[1]] - p0, shape.positions[tri[2]] - p0));
+            const Vec3 ng = normalize(cross(shape.positions[tri[1]] - p0, shape.positions[tri[2]] - p0));
+            record.flat = 1;
             for (int k = 0; k < 3; ++k) {
-                Vec3 n = shape.normals[tri[k]];
+                const Vec3 n = shape.normals[tri[k]];
                 // Authored normals that disagree with the winding (which defines the front in
                 // glTF) are turned to the front side.
-                record.normals[k] = dot(n, record.geometricNormal) < 0 ? -n : n;
+                const Vec3 front = dot(n, ng) < 0 ? -n : n;
+                record.normals[k] = encodeOctNormal(front);
+                record.flat &= dot(front, ng) > 0.99999f ? 1u : 0u;
             }
         }
     }
 }
 
 SurfaceInteraction Accel::surface(const Ray& ray, const Hit& hit) const {
-    const TriangleShading& record = shading_[hit.shape][hit.triangle];
-    const float b0 = 1.0f - hit.u - hit.v;
-
     SurfaceInteraction si;
     si.position = ray.origin + ray.direction * hit.t;
-    si.geometricNormal = record.geometricNormal;
-    const Vec3 ns = normalize(record.normals[0] * b0 + record.normals[1] * hit.u +
-                              record.normals[2] * hit.v);
-    si.shadingNormal = dot(ns, ns) > 0.5f ? ns : si.geometricNormal;
+    si.geometricNormal = normalize(hit.ng);
+    si.shadingNormal = si.geometricNormal;
+    const TriangleShading& record = shading_[firstTriangle_[hit.shape] + hit.triangle];
+    const float b0 = 1.0f - hit.u - hit.v;
+    if (!record.flat) {
+        const Vec3 ns = normalize(decodeOctNormal(record.normals[0]) * b0 +
+                                  decodeOctNormal(record.normals[1]) * hit.u +
+                                  decodeOctNormal(record.normals[2]) * hit.v);
+        if (dot(ns, ns) > 0.5f) {
+            si.shadingNormal = ns;
+        }
+    }
     const Shape& shape = scene_.shapes[hit.shape];
     if (needsUv_[hit.shape]) {
         const uint32_t* tri = &shape.indices[3 * size_t(hit.triangle)];

@@ -23,6 +23,7 @@ struct Hit {
     uint32_t shape = kNoId;
     uint32_t triangle = kNoId;
     float u = 0, v = 0; // barycentrics of vertices 1 and 2
+    Vec3 ng;            // unnormalised geometric normal, counter-clockwise front
 };
 
 // The surface at a hit, in world space.
@@ -55,17 +56,19 @@ public:
 private:
     void buildShadingRecords();
 
-    // Everything shading needs of one triangle in one cache line or two, so a hit on a large
-    // scene costs one or two memory misses instead of seven (indices, positions, normals).
+    // The vertex normals of one triangle in 16 bytes, so a hit costs at most one memory miss
+    // instead of up to seven (indices, three positions, three normals); the geometric normal
+    // comes with Embree's hit.
     struct TriangleShading {
-        Vec3 geometricNormal; // unit, counter-clockwise front
-        Vec3 normals[3];      // unit vertex normals, turned to the geometric normal's side
+        uint32_t normals[3]; // octahedral unit vertex normals, on the geometric normal's side
+        uint32_t flat;       // 1 when all three equal the geometric normal (nothing to read)
     };
     struct Impl;
     const Scene& scene_;
     std::unique_ptr<Impl> impl_;
-    std::vector<std::vector<TriangleShading>> shading_; // per shape, per triangle
-    std::vector<bool> needsUv_;                          // per shape: its material has textures
+    std::vector<TriangleShading> shading_; // all triangles, shape after shape
+    std::vector<uint32_t> firstTriangle_;  // per shape: index of its first record
+    std::vector<bool> needsUv_;            // per shape: its material has textures
 };
 
 // Ray origin nudged off a surface to the side of `towards`, so the next ray does not hit it again.

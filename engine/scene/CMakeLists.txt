@@ -14,7 +14,5 @@ add_library(lightscope_scene STATIC
   gltf_material.cpp
   gltf_image.cpp
   gltf_lights.cpp
-  gltf_camera.cpp
-  gltf_builder.cpp
-  demo_scenes.cpp)
+  gltf_camera.cpp)
 target_link_libraries(lightscope_scene PUBLIC lightscope_core PRIVATE TinyGLTF::TinyGLTF spdlog::spdlog)

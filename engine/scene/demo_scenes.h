@@ -1,5 +1,5 @@
-// The built-in demo scene: the Cornell box of /work/shared/scenes/make_cornell.py, built with
-// GltfBuilder (same specification, names and units; not byte-identical to the script's output).
+// The built-in demo scene: the Cornell box specified at the top of shared/scenes/make_cornell.py,
+// built with GltfBuilder (same specification, names and units; not byte-identical to its output).
 //
 // Lengths in metres, glTF axes (+Y up). Interior x in [-1, 1], y in [0, 2], z in [-1, 1]; the side
 // z = +1 is open. Walls are single-sided, normals into the box, pure Lambertian (metallic 0,

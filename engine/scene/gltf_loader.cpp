@@ -33,8 +33,8 @@ constexpr std::string_view kSupportedExtensions[] = {
 };
 
 bool isSupported(std::string_view extension) {
-    return std::find(std::begin(kSupportedExtensions), std::end(kSupportedExtensions),
-                     extension) != std::end(kSupportedExtensions);
+    return std::find(std::begin(kSupportedExtensions), std::end(kSupportedExtensions), extension) !=
+           std::end(kSupportedExtensions);
 }
 
 void checkExtensions(const tinygltf::Model& model, const Diagnostics& diag) {
@@ -133,8 +133,7 @@ private:
                 diag_.fail("node reached twice (a cycle, or more than one parent)", where);
             }
             visited[index] = true;
-            const Transform world =
-                pending.parentWorld * gltf::localTransform(node, diag_, where);
+            const Transform world = pending.parentWorld * gltf::localTransform(node, diag_, where);
             if (!world.isFinite()) {
                 diag_.fail("world transform is not finite", where);
             }
@@ -155,7 +154,8 @@ private:
             scene_.lights.push_back(std::move(*light));
         }
         if (node.camera >= 0) {
-            if (std::optional<Camera> camera = gltf::nodeCamera(model_, node, world, diag_, where)) {
+            if (std::optional<Camera> camera =
+                    gltf::nodeCamera(model_, node, world, diag_, where)) {
                 scene_.cameras.push_back(std::move(*camera));
             }
         }

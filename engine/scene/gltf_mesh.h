@@ -13,8 +13,9 @@
 namespace ls::gltf {
 
 // Appends one Shape per triangle primitive of mesh `mesh` (an index into model.meshes) placed by
-// `world` to scene.shapes and to scene.objects[object].shapes. Primitives without a material get `defaultMaterial`; points
-// and lines are skipped with a warning. `where` names the instancing node.
+// `world` to scene.shapes and to scene.objects[object].shapes. Primitives without a material get
+// `defaultMaterial`; points and lines are skipped with a warning. `where` names the instancing
+// node.
 void appendMeshShapes(const tinygltf::Model& model, size_t mesh, const Transform& world,
                       ObjectId object, MaterialId defaultMaterial, const Diagnostics& diag,
                       std::string_view where, Scene& scene);

@@ -1,7 +1,6 @@
 // Container validation and the tinygltf call; see gltf_parse.h.
 #include "scene/gltf_parse.h"
 
-#include <algorithm>
 #include <bit>
 #include <cerrno>
 #include <cstring>
@@ -9,6 +8,8 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <limits>
+#include <string_view>
+#include <utility>
 
 namespace ls::gltf {
 
@@ -92,24 +93,42 @@ void checkJsonDepth(std::span<const uint8_t> json, const Diagnostics& diag) {
 // File access for tinygltf: only paths inside the base directory are read.
 struct FileAccess {
     std::string prefix;    // base directory with a trailing '/'; empty: no external files
-    std::string failedUri; // the last external file that could not be read
+    std::string failedUri; // the first external file that could not be read
     std::string failure;   // why, as a message
+
+    void record(const std::string& uri, std::string message) {
+        if (failedUri.empty()) {
+            failedUri = uri;
+            failure = std::move(message);
+        }
+    }
+    void refuse(const std::string& uri, std::string_view reason) {
+        record(uri, fmt::format("external file '{}' refused: {}", uri, reason));
+    }
 };
 
+// True when the relative URI path `uri` stays below its base directory.
+bool staysInside(const std::string& uri) {
+    const std::filesystem::path normal = std::filesystem::path(uri).lexically_normal();
+    return !normal.empty() && normal.is_relative() && *normal.begin() != "..";
+}
+
+// tinygltf looks for `<baseDir>/<uri>`, then `./<uri>` (the current directory, never allowed).
 bool fileExists(const std::string& path, void* user) {
     auto& access = *static_cast<FileAccess*>(user);
-    if (!access.prefix.empty()) {
-        // Existence is left to readWholeFile, which can say why a file is unreadable. Other
-        // paths (tinygltf also tries the current directory) are refused.
-        return path.starts_with(access.prefix);
+    if (access.prefix.empty()) {
+        access.refuse(path, "no base directory was given for external files");
+        return false;
     }
-    if (!path.starts_with("./")) {
-        access.failedUri = path;
-        access.failure = fmt::format("external file '{}' refused: no base directory was given for "
-                                     "external files",
-                                     path);
+    if (!path.starts_with(access.prefix)) {
+        return false;
     }
-    return false;
+    const std::string uri = path.substr(access.prefix.size());
+    if (!staysInside(uri)) {
+        access.refuse(uri, "it lies outside the base directory");
+        return false;
+    }
+    return true; // existence is left to readWholeFile, which can say why a file is unreadable
 }
 
 std::string keepPath(const std::string& path, void*) {
@@ -123,8 +142,8 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     if (readFile(path, *out, reason)) {
         return true;
     }
-    access.failedUri = path.substr(std::min(access.prefix.size(), path.size()));
-    access.failure = fmt::format("cannot read external file '{}': {}", path, reason);
+    access.record(path.substr(access.prefix.size()),
+                  fmt::format("cannot read external file '{}': {}", path, reason));
     *err = reason;
     return false;
 }

@@ -10,9 +10,10 @@ namespace ls::gltf {
 
 Vec3 Mat3d::operator()(Vec3 v) const {
     const double x = v.x, y = v.y, z = v.z;
-    return {static_cast<float>(m[0] * x + m[3] * y + m[6] * z),
-            static_cast<float>(m[1] * x + m[4] * y + m[7] * z),
-            static_cast<float>(m[2] * x + m[5] * y + m[8] * z)};
+    const auto row = [&](int r) {
+        return static_cast<float>(m[r] * x + m[3 + r] * y + m[6 + r] * z);
+    };
+    return {row(0), row(1), row(2)};
 }
 
 Transform::Transform() : m_{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1} {}
@@ -32,9 +33,11 @@ Transform Transform::operator*(const Transform& rhs) const {
 }
 
 Vec3 Transform::point(Vec3 p) const {
-    const Vec3 v = linear()(p);
-    return {static_cast<float>(v.x + m_[12]), static_cast<float>(v.y + m_[13]),
-            static_cast<float>(v.z + m_[14])};
+    const double x = p.x, y = p.y, z = p.z;
+    const auto row = [&](int r) {
+        return static_cast<float>(at(r, 0) * x + at(r, 1) * y + at(r, 2) * z + at(r, 3));
+    };
+    return {row(0), row(1), row(2)};
 }
 
 Mat3d Transform::linear() const {

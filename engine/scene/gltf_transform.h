@@ -13,7 +13,9 @@
 namespace ls::gltf {
 
 // True for a vector of (about) unit length: what normalize() gives for a usable direction.
-inline bool isUnitVector(Vec3 v) { return isFinite(v) && dot(v, v) > 0.5f; }
+inline bool isUnitVector(Vec3 v) {
+    return isFinite(v) && dot(v, v) > 0.5f;
+}
 
 // A 3x3 linear map, column-major.
 struct Mat3d {

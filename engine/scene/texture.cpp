@@ -57,10 +57,9 @@ Texture::Sample Texture::sample(Vec2 uv) const {
     float out[4] = {0, 0, 0, 0};
     for (int r = 0; r < 2; ++r) {
         for (int c = 0; c < 2; ++c) {
-            const float* texel =
-                &rgba[(static_cast<size_t>(rows[r]) * static_cast<size_t>(width) +
-                       static_cast<size_t>(cols[c])) *
-                      4];
+            const float* texel = &rgba[(static_cast<size_t>(rows[r]) * static_cast<size_t>(width) +
+                                        static_cast<size_t>(cols[c])) *
+                                       4];
             for (int k = 0; k < 4; ++k) {
                 out[k] += weights[r][c] * texel[k];
             }

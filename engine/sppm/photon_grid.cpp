@@ -8,8 +8,8 @@ namespace ls {
 void PhotonGrid::build(const SegmentBatch& batch, float radius) {
     radius_ = radius;
     invCell_ = 1.0f / (2.0f * radius);
-    std::vector<PhotonDeposit> unsorted;
-    unsorted.reserve(batch.segmentCount());
+    std::vector<PhotonDeposit>& unsorted = scratchDeposits_;
+    unsorted.clear();
     batch.forEachSegment([&](const Segment& s) {
         if (s.pathEnd() == kPathEscaped) {
             return;
@@ -20,7 +20,8 @@ void PhotonGrid::build(const SegmentBatch& batch, float radius) {
     const size_t tableSize = std::bit_ceil(std::max<size_t>(64, 2 * unsorted.size()));
     mask_ = tableSize - 1;
     cellStart_.assign(tableSize + 1, 0);
-    std::vector<uint32_t> cellOf(unsorted.size());
+    std::vector<uint32_t>& cellOf = scratchCells_;
+    cellOf.resize(unsorted.size());
     for (size_t i = 0; i < unsorted.size(); ++i) {
         const Vec3 p = unsorted[i].position;
         cellOf[i] = static_cast<uint32_t>(hash(cellCoord(p.x), cellCoord(p.y), cellCoord(p.z)));
@@ -30,7 +31,8 @@ void PhotonGrid::build(const SegmentBatch& batch, float radius) {
         cellStart_[c + 1] += cellStart_[c];
     }
     deposits_.resize(unsorted.size());
-    std::vector<uint32_t> cursor(cellStart_.begin(), cellStart_.end() - 1);
+    std::vector<uint32_t>& cursor = scratchCursor_;
+    cursor.assign(cellStart_.begin(), cellStart_.end() - 1);
     for (size_t i = 0; i < unsorted.size(); ++i) {
         deposits_[cursor[cellOf[i]]++] = unsorted[i];
     }

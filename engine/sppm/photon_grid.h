@@ -66,6 +66,9 @@ private:
     size_t mask_ = 0;
     std::vector<uint32_t> cellStart_;
     std::vector<PhotonDeposit> deposits_;
+    // Scratch space of build(), kept so that passes reuse their memory.
+    std::vector<PhotonDeposit> scratchDeposits_;
+    std::vector<uint32_t> scratchCells_, scratchCursor_;
 };
 
 } // namespace ls

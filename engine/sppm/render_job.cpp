@@ -25,8 +25,9 @@ RenderJob::RenderJob(const Scene& scene, RenderSettings settings, ThreadPool& po
 IterationStats RenderJob::iterate() {
     IterationStats stats;
     const auto start = std::chrono::steady_clock::now();
-    const SegmentBatch batch = tracer_.trace(static_cast<uint32_t>(renderer_.iterations()),
-                                             settings_.photonsPerIteration);
+    tracer_.trace(static_cast<uint32_t>(renderer_.iterations()), settings_.photonsPerIteration,
+                  batch_);
+    const SegmentBatch& batch = batch_;
     stats.traceSeconds = secondsSince(start);
     stats.photons = batch.photonCount;
     stats.segments = batch.segmentCount();

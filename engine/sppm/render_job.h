@@ -39,6 +39,7 @@ private:
     Accel accel_;
     CpuPhotonTracer tracer_;
     SppmRenderer renderer_;
+    SegmentBatch batch_; // reused by every iteration
 };
 
 } // namespace ls

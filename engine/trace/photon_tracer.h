@@ -19,8 +19,10 @@ struct TraceSettings {
 class PhotonTracer {
 public:
     virtual ~PhotonTracer() = default;
-    // Emits `photonCount` photons of pass `pass` and traces their paths.
-    virtual SegmentBatch trace(uint32_t pass, uint64_t photonCount) = 0;
+    // Emits `photonCount` photons of pass `pass` and traces their paths into `batch`, replacing
+    // its contents but reusing its memory (pass the same batch every time: fresh memory for every
+    // pass costs page faults that rival the ray casting).
+    virtual void trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) = 0;
 };
 
 } // namespace ls

@@ -2,6 +2,9 @@
 // For the demo scene and a generated scene of about 1 M triangles, on the same threads:
 //   raw_rays_per_s:  rtcIntersect1 on pre-generated random incoherent rays (origins uniform in the
 //                    scene bounds, directions uniform on the sphere), no shading;
+//   raw_rays_per_s_on_photon_rays: the same on the rays the tracer itself cast (segment starts
+//                    and directions of one pass), which separates ray-distribution effects from
+//                    the tracer's own cost;
 //   photons_per_s, segments_per_s: CpuPhotonTracer passes (emission, intersection, shading,
 //                    scattering, Russian roulette, SegmentBatch output).
 // Prints one JSON object; medians over --repeats runs. Goal: segments_per_s >= 0.7 x raw.
@@ -45,6 +48,18 @@ std::vector<Ray> randomRays(const Scene& scene, size_t count) {
     return rays;
 }
 
+// The rays the tracer cast in a batch (segment start and direction), for the bare rate on the
+// tracer's own ray distribution.
+std::vector<Ray> photonRays(const SegmentBatch& batch, size_t limit) {
+    std::vector<Ray> rays;
+    batch.forEachSegment([&](const Segment& s) {
+        if (rays.size() < limit) {
+            rays.push_back(Ray{s.start(), normalize(s.end() - s.start())});
+        }
+    });
+    return rays;
+}
+
 // Bare rtcIntersect1 over the rays, split into chunks across the pool; rays per second.
 double rawRayRate(const Accel& accel, ThreadPool& pool, const std::vector<Ray>& rays) {
     constexpr size_t kChunk = 4096;
@@ -60,7 +75,7 @@ double rawRayRate(const Accel& accel, ThreadPool& pool, const std::vector<Ray>& 
             RTCRayHit rh{};
             rh.ray.org_x = rays[i].origin.x, rh.ray.org_y = rays[i].origin.y, rh.ray.org_z = rays[i].origin.z;
             rh.ray.dir_x = rays[i].direction.x, rh.ray.dir_y = rays[i].direction.y, rh.ray.dir_z = rays[i].direction.z;
-            rh.ray.tnear = 0, rh.ray.tfar = INFINITY, rh.ray.mask = 0xFFFFFFFFu;
+            rh.ray.tnear = 1e-4f, rh.ray.tfar = INFINITY, rh.ray.mask = 0xFFFFFFFFu;
             rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
             rtcIntersect1(scene, &context, &rh);
             local += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
@@ -78,13 +93,16 @@ std::string benchScene(const std::string& name, const Scene& scene, unsigned thr
                        uint64_t photons, size_t rays) {
     test::TracedScene traced(scene, threads);
     const std::vector<Ray> rayList = randomRays(traced.scene, rays);
-    std::vector<double> raw, photonRate, segmentRate;
-    traced.tracer.trace(1000, photons / 10); // warm-up
+    std::vector<double> raw, rawPhotonRays, photonRate, segmentRate;
+    SegmentBatch batch;
+    traced.tracer.trace(1000, photons, batch); // warm-up: the batch's memory is then reused
     rawRayRate(traced.accel, traced.pool, rayList);
+    const std::vector<Ray> tracerRays = photonRays(batch, rays);
     for (int r = 0; r < repeats; ++r) {
         raw.push_back(rawRayRate(traced.accel, traced.pool, rayList));
+        rawPhotonRays.push_back(rawRayRate(traced.accel, traced.pool, tracerRays));
         const auto start = std::chrono::steady_clock::now();
-        const SegmentBatch batch = traced.tracer.trace(static_cast<uint32_t>(r), photons);
+        traced.tracer.trace(static_cast<uint32_t>(r), photons, batch);
         const double t = seconds(start);
         photonRate.push_back(double(batch.photonCount) / t);
         segmentRate.push_back(double(batch.segmentCount()) / t);
@@ -93,11 +111,12 @@ std::string benchScene(const std::string& name, const Scene& scene, unsigned thr
     char json[1024];
     std::snprintf(json, sizeof json,
                   "{\"scene\": \"%s\", \"triangles\": %zu, \"threads\": %u, \"repeats\": %d, "
-                  "\"photons_per_pass\": %llu, \"raw_rays_per_s\": %.0f, \"photons_per_s\": %.0f, "
+                  "\"photons_per_pass\": %llu, \"raw_rays_per_s\": %.0f, "
+                  "\"raw_rays_per_s_on_photon_rays\": %.0f, \"photons_per_s\": %.0f, "
                   "\"segments_per_s\": %.0f, \"segments_per_photon\": %.3f, "
                   "\"ratio_segments_to_raw\": %.3f, \"goal_ratio\": 0.7, \"meets_goal\": %s}",
                   name.c_str(), traced.scene.triangleCount(), traced.pool.size(), repeats,
-                  static_cast<unsigned long long>(photons), median(raw), median(photonRate),
+                  static_cast<unsigned long long>(photons), median(raw), median(rawPhotonRays), median(photonRate),
                   median(segmentRate), median(segmentRate) / median(photonRate), ratio,
                   ratio >= 0.7 ? "true" : "false");
     return json;

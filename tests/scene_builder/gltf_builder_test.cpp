@@ -1,7 +1,9 @@
 // Tests of GltfBuilder, the mesh generators, the Cornell demo scene and the generated test scenes:
-// every output is parsed back with tinygltf and checked against what was asked for.
+// every output is parsed back with tinygltf and checked against what was asked for, then loaded
+// with the engine's loader.
 #include "scene/demo_scenes.h"
 #include "scene/gltf_builder.h"
+#include "scene/gltf_loader.h"
 #include "support/test_scenes.h"
 
 #include <algorithm>
@@ -664,6 +666,136 @@ TEST(TestScenes, LargeTriangleSceneHitsItsTarget) {
                   0);
     }
     EXPECT_EQ(test::largeTriangleScene(5000).toGlb(), test::largeTriangleScene(5000).toGlb());
+}
+
+// ---- through the engine's loader -------------------------------------------------------------
+
+Scene load(const GltfBuilder& builder, const std::string& name) {
+    const std::vector<uint8_t> glb = builder.toGlb();
+    Scene scene = loadGltfMemory(glb, name);
+    EXPECT_TRUE(scene.warnings.empty()) << name << ": " << scene.warnings.front();
+    const std::string json = builder.toGltfJson();
+    const Scene fromJson = loadGltfMemory(
+        {reinterpret_cast<const uint8_t*>(json.data()), json.size()}, name + ".gltf");
+    EXPECT_EQ(fromJson.triangleCount(), scene.triangleCount());
+    EXPECT_EQ(fromJson.objects.size(), scene.objects.size());
+    return scene;
+}
+
+struct Expected {
+    std::vector<std::string> objects;
+    std::vector<LightType> lights;
+    size_t triangles;
+    Bounds3 bounds;
+};
+
+void expectScene(const Scene& scene, const Expected& expected) {
+    EXPECT_EQ(names(scene.objects), expected.objects);
+    std::vector<LightType> lights;
+    for (const Light& light : scene.lights) {
+        lights.push_back(light.type);
+    }
+    EXPECT_EQ(lights, expected.lights);
+    EXPECT_EQ(scene.triangleCount(), expected.triangles);
+    expectNear(scene.bounds.lo, expected.bounds.lo, 1e-5f);
+    expectNear(scene.bounds.hi, expected.bounds.hi, 1e-5f);
+    EXPECT_EQ(scene.cameras.size(), 1u);
+}
+
+Bounds3 box(Vec3 lo, Vec3 hi) {
+    Bounds3 b;
+    b.add(lo);
+    b.add(hi);
+    return b;
+}
+
+Bounds3 objectBounds(const Scene& scene, const std::string& name) {
+    Bounds3 bounds;
+    for (const Object& object : scene.objects) {
+        if (object.name == name) {
+            for (const uint32_t s : object.shapes) {
+                for (const Vec3& p : scene.shapes[s].positions) {
+                    bounds.add(p);
+                }
+            }
+        }
+    }
+    return bounds;
+}
+
+const std::vector<std::string> kCornellWalls = {"floor", "ceiling", "back_wall", "left_wall_red",
+                                                "right_wall_green"};
+
+std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+TEST(LoadedScenes, CornellAreaScene) {
+    const Scene scene = load(makeCornellBox(CornellLight::Area), "cornell_area.glb");
+    expectScene(scene, {concat(kCornellWalls, {"area_light", "mirror_box", "glass_sphere"}),
+                        {LightType::Emissive},
+                        16166,
+                        box({-1, 0, -1}, {1, 2, 1})});
+    EXPECT_EQ(scene.lights[0].name, "area_light");
+    EXPECT_EQ(scene.materials.size(), 6u);
+    expectNear(scene.materials.at(5).emission, {17, 17, 17});
+    const Bounds3 mirror = objectBounds(scene, "mirror_box");
+    EXPECT_NEAR(mirror.lo.y, 0.0f, 1e-6f);
+    EXPECT_NEAR(mirror.hi.y, 1.2f, 1e-6f);
+    const Bounds3 sphere = objectBounds(scene, "glass_sphere");
+    expectNear(sphere.centre(), {0.4f, 0.5f, 0.3f}, 1e-6f);
+    expectNear(sphere.extent(), {0.6f, 0.6f, 0.6f}, 1e-5f);
+    const Camera& camera = scene.cameras[0];
+    expectNear(camera.position, {0, 1, 3.8f});
+    expectNear(camera.forward, {0, 0, -1});
+    expectNear(camera.up, {0, 1, 0});
+    EXPECT_NEAR(camera.yfov, 40.0f * kPi / 180.0f, 1e-6f);
+    EXPECT_EQ(camera.aspectRatio, 1.0f);
+}
+
+TEST(LoadedScenes, CornellPointScene) {
+    const Scene scene = load(makeCornellBox(CornellLight::Point), "cornell_point.glb");
+    expectScene(scene, {concat(kCornellWalls, {"mirror_box", "glass_sphere"}),
+                        {LightType::Point},
+                        16166,
+                        box({-1, 0, -1}, {1, 2, 1})});
+    EXPECT_EQ(scene.lights[0].name, "point_light");
+    expectNear(scene.lights[0].position, {0, 1.9f, 0});
+    expectNear(scene.lights[0].intensity, {1.0625f, 1.0625f, 1.0625f});
+}
+
+TEST(LoadedScenes, SampleBuilderTransformsAndLights) {
+    const Scene scene = load(sampleBuilder(), "sample.glb");
+    const Bounds3 child = objectBounds(scene, "child");
+    expectNear(child.centre(), {1, 2, 3}, 1e-6f); // parent translation
+    expectNear(child.extent(), {2, 2, 2}, 1e-6f); // radius 0.5 scaled by 2
+    ASSERT_EQ(scene.lights.size(), 5u);           // point, spot, sun, then the two emissive objects
+    EXPECT_EQ(scene.lights[1].type, LightType::Spot);
+    expectNear(scene.lights[1].direction, {0, -1, 0});
+    EXPECT_NEAR(scene.lights[1].outerConeAngle, 0.5f, 1e-7f);
+    EXPECT_EQ(scene.lights[2].type, LightType::Directional);
+    expectNear(scene.lights[2].direction, normalize(Vec3{1, -1, 0}));
+    expectNear(scene.cameras.at(0).forward, {0, 0, -1});
+}
+
+TEST(LoadedScenes, GeneratedTestScenes) {
+    expectScene(load(test::pointLightOverFloor(100, 2, 50, {0.5f, 0.5f, 0.5f}), "floor.glb"),
+                {{"floor"}, {LightType::Point}, 2, box({-50, 0, -50}, {50, 0, 50})});
+    expectScene(load(test::furnaceBox(0.5f, 2.0f), "furnace.glb"),
+                {{"furnace"}, {LightType::Emissive}, 48, box({-1, -1, -1}, {1, 1, 1})});
+    expectScene(load(test::glassSphereOverFloor(), "glass.glb"), {{"floor", "glass_sphere"},
+                                                                  {LightType::Point},
+                                                                  2 + 2 * 128 * 63,
+                                                                  box({-5, 0, -5}, {5, 1.5f, 5})});
+
+    const GltfBuilder large = test::largeTriangleScene(20000);
+    const Scene scene = load(large, "large.glb");
+    EXPECT_EQ(scene.objects.size(), 2u + 64 + 1);
+    EXPECT_EQ(scene.triangleCount(), triangleCount(parse(large)));
+    EXPECT_EQ(scene.lights.size(), 2u); // the point light and the emissive ceiling quad
+    expectNear(scene.bounds.lo, {-10, -0.5f, -10});
+    expectNear(scene.bounds.hi, {10, 5, 10});
 }
 
 } // namespace

@@ -28,8 +28,9 @@ TracedScene::TracedScene(Scene s, unsigned threads, TraceSettings settings)
 EnergyTally TracedScene::traceSegments(int passes, uint64_t photonsPerPass,
                                        const std::function<void(const Segment&)>& visit) {
     EnergyTally total;
+    SegmentBatch batch;
     for (int p = 0; p < passes; ++p) {
-        const SegmentBatch batch = tracer.trace(static_cast<uint32_t>(p), photonsPerPass);
+        tracer.trace(static_cast<uint32_t>(p), photonsPerPass, batch);
         batch.forEachSegment(visit);
         total.add(batch.energy);
     }

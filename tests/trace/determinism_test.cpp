@@ -44,7 +44,9 @@ TEST(Determinism, SameSeedSameImageBitForBit) {
 TEST(Determinism, SameSeedSamePhotonPaths) {
     const Scene scene = test::loadBuilt(makeCornellBox(CornellLight::Area, 32, 16), "cornell");
     test::TracedScene one(scene, 1), two(scene, 2);
-    const SegmentBatch a = one.tracer.trace(3, 10000), b = two.tracer.trace(3, 10000);
+    SegmentBatch a, b;
+    one.tracer.trace(3, 10000, a);
+    two.tracer.trace(3, 10000, b);
     ASSERT_EQ(a.blocks.size(), b.blocks.size());
     for (size_t i = 0; i < a.blocks.size(); ++i) {
         const auto& va = a.blocks[i].vertices;

@@ -50,9 +50,9 @@ CpuPhotonTracer::CpuPhotonTracer(const Accel& accel, ThreadPool& pool, TraceSett
     escapeBounds_.hi += Vec3{margin, margin, margin};
 }
 
-SegmentBatch CpuPhotonTracer::trace(uint32_t pass, uint64_t photonCount) {
-    SegmentBatch batch;
+void CpuPhotonTracer::trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) {
     batch.pass = pass;
+    batch.energy = {};
     batch.photonCount = lights_.empty() ? 0 : photonCount;
     const uint32_t perBlock = settings_.photonsPerBlock;
     const size_t blockCount = size_t((batch.photonCount + perBlock - 1) / perBlock);
@@ -64,7 +64,7 @@ SegmentBatch CpuPhotonTracer::trace(uint32_t pass, uint64_t photonCount) {
         block.firstPhoton = static_cast<uint32_t>(b * perBlock);
         block.photonCount =
             static_cast<uint32_t>(std::min<uint64_t>(perBlock, batch.photonCount - block.firstPhoton));
-        block.vertices.reserve(size_t(block.photonCount) * 4);
+        block.vertices.clear();
         for (uint32_t i = 0; i < block.photonCount; ++i) {
             tracePhoton(pass, block.firstPhoton + i, share, block, tallies[b]);
         }
@@ -72,7 +72,6 @@ SegmentBatch CpuPhotonTracer::trace(uint32_t pass, uint64_t photonCount) {
     for (const auto& t : tallies) {
         batch.energy.add(t);
     }
-    return batch;
 }
 
 void CpuPhotonTracer::tracePhoton(uint32_t pass, uint32_t photon, float photonShare,

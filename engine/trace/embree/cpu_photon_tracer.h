@@ -14,7 +14,7 @@ class CpuPhotonTracer final : public PhotonTracer {
 public:
     CpuPhotonTracer(const Accel& accel, ThreadPool& pool, TraceSettings settings);
 
-    SegmentBatch trace(uint32_t pass, uint64_t photonCount) override;
+    void trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) override;
     const LightSampler& lights() const { return lights_; }
 
 private:
