@@ -51,6 +51,8 @@ struct Material {
     int emissiveTexture = -1;    // sRGB
     float transmission = 0.0f;   // KHR_materials_transmission, [0, 1]
     float ior = 1.5f;            // KHR_materials_ior
+    bool thinWalled = true;      // no KHR_materials_volume (or thickness 0): transmission does
+                                 // not bend light; a solid volume refracts
     bool doubleSided = false;
 
     bool isEmissive() const { return maxComponent(emission) > 0; }

@@ -127,9 +127,13 @@ bool sampleLobe(Lobe lobe, const ShadingParams& params, const SurfaceInteraction
             sample.event = Event::Specular;
             return true;
         }
-        const float sin2T = eta * eta * (1.0f - cosI * cosI);
-        const float cosT = std::sqrt(std::max(0.0f, 1.0f - sin2T));
-        sample.wi = normalize(-wo * eta + n * (eta * cosI - cosT));
+        if (params.thinWalled) {
+            sample.wi = -wo; // a thin sheet: through and out again without bending
+        } else {
+            const float sin2T = eta * eta * (1.0f - cosI * cosI);
+            const float cosT = std::sqrt(std::max(0.0f, 1.0f - sin2T));
+            sample.wi = normalize(-wo * eta + n * (eta * cosI - cosT));
+        }
         sample.weight = params.baseColor;
         sample.event = Event::Transmission;
         return true;

@@ -1,5 +1,6 @@
 // Scattering at a surface: the lobes of the glTF metallic-roughness model as the engine implements
-// them (Lambert diffuse, GGX glossy metal, perfect mirror, smooth Fresnel dielectric) and the
+// them (Lambert diffuse, GGX glossy metal, perfect mirror, smooth Fresnel dielectric, solid or
+// thin-walled as KHR_materials_volume says) and the
 // stochastic choice between them. Directions are world-space unit vectors pointing away from the
 // surface.
 #pragma once

@@ -11,6 +11,7 @@ ShadingParams evaluateMaterial(const Scene& scene, const SurfaceInteraction& si)
     p.roughness = m.roughness;
     p.transmission = m.transmission;
     p.ior = m.ior;
+    p.thinWalled = m.thinWalled;
     p.emission = m.emission;
     p.doubleSided = m.doubleSided;
     if (m.baseColorTexture >= 0) {

@@ -11,6 +11,7 @@ struct ShadingParams {
     float roughness = 1;
     float transmission = 0;
     float ior = 1.5f;
+    bool thinWalled = true;
     Rgb emission{0, 0, 0}; // nits (glTF units), front side only unless doubleSided
     bool doubleSided = false;
 };

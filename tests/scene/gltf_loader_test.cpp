@@ -542,6 +542,7 @@ TEST(GltfLoader, MaterialsReadFactorsAndKhrExtensions) {
     EXPECT_FLOAT_EQ(glass.ior, 1.33f);
     EXPECT_TRUE(glass.doubleSided);
     EXPECT_TRUE(glass.isEmissive());
+    EXPECT_FALSE(glass.thinWalled) << "KHR_materials_volume thickness 0.1 makes a solid";
 
     const Material& plain = scene.materials[1];
     EXPECT_EQ(plain.name, "material 1");
@@ -552,6 +553,7 @@ TEST(GltfLoader, MaterialsReadFactorsAndKhrExtensions) {
     EXPECT_EQ(plain.ior, 1.5f);
     EXPECT_FALSE(plain.doubleSided);
     EXPECT_FALSE(plain.isEmissive());
+    EXPECT_TRUE(plain.thinWalled);
 
     EXPECT_EQ(scene.materials[2].metallic, 1.0f);
     EXPECT_TRUE(hasWarning(scene, "metallicFactor 1.5 clamped"));

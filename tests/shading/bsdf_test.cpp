@@ -41,6 +41,7 @@ TEST(Bsdf, GlassConservesEnergyAndRefractsBySnell) {
     ShadingParams p;
     p.transmission = 1;
     p.ior = 1.5f;
+    p.thinWalled = false;
     const float theta = 0.6f;
     const Vec3 wo{std::sin(theta), 0, std::cos(theta)};
     BsdfSample s;
@@ -57,6 +58,17 @@ TEST(Bsdf, GlassConservesEnergyAndRefractsBySnell) {
 }
 
 // Mean weight of the GGX sampler against a Monte Carlo integral of f cos with uniform sampling.
+TEST(Bsdf, ThinWalledTransmissionDoesNotBend) {
+    ShadingParams p;
+    p.transmission = 1;
+    p.thinWalled = true;
+    const Vec3 wo = normalize(Vec3{0.6f, 0.2f, 0.7f});
+    BsdfSample s;
+    ASSERT_TRUE(sampleLobe(Lobe::Dielectric, p, flatSurface(), wo, 0, 0, 0.99f, s));
+    EXPECT_EQ(s.event, Event::Transmission);
+    EXPECT_NEAR(dot(s.wi, -wo), 1.0f, 1e-6f);
+}
+
 TEST(Bsdf, GgxSamplerMatchesItsEvaluation) {
     ShadingParams p;
     p.metallic = 1;
