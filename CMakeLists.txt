@@ -7,7 +7,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 option(LIGHTSCOPE_WERROR "Treat compiler warnings as errors" ON)
@@ -17,6 +17,8 @@ option(LIGHTSCOPE_TESTS "Build the test suite" ON)
 option(LIGHTSCOPE_BENCHMARKS "Build the benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt and friends never need errno here; without it they compile to single instructions.
+add_compile_options(-fno-math-errno)
 if(LIGHTSCOPE_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -16,7 +16,7 @@ if [ "${LIGHTSCOPE_QUICK:-0}" = "1" ]; then
 fi
 
 echo "== tracer and renderer tests under ThreadSanitizer (build-tsan)"
-cmake -S "$root" -B "$root/build-tsan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+cmake -S "$root" -B "$root/build-tsan" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DLIGHTSCOPE_TSAN=ON -DLIGHTSCOPE_BENCHMARKS=OFF >/dev/null
 cmake --build "$root/build-tsan" --parallel "$(nproc)" --target determinism_test core_test
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \

@@ -1,7 +1,7 @@
 // Embree 3 implementation of Accel; see accel.h.
 #include "accel/accel.h"
 
-#include "core/oct_normal.h"
+#include "core/packed_normal.h"
 
 #include <embree3/rtcore.h>
 
@@ -111,14 +111,14 @@ void Accel::buildShadingRecords() {
             TriangleShading& record = shading_[next++];
             const Vec3 p0 = shape.positions[tri[0]];
             const Vec3 ng = normalize(cross(shape.positions[tri[1]] - p0, shape.positions[tri[2]] - p0));
-            record.flat = 1;
+            record.flat = true;
             for (int k = 0; k < 3; ++k) {
                 const Vec3 n = shape.normals[tri[k]];
                 // Authored normals that disagree with the winding (which defines the front in
                 // glTF) are turned to the front side.
                 const Vec3 front = dot(n, ng) < 0 ? -n : n;
-                record.normals[k] = encodeOctNormal(front);
-                record.flat &= dot(front, ng) > 0.99999f ? 1u : 0u;
+                record.normals[k] = packNormal(front);
+                record.flat = record.flat && dot(front, ng) > 0.99999f;
             }
         }
     }
@@ -132,9 +132,9 @@ SurfaceInteraction Accel::surface(const Ray& ray, const Hit& hit) const {
     const TriangleShading& record = shading_[firstTriangle_[hit.shape] + hit.triangle];
     const float b0 = 1.0f - hit.u - hit.v;
     if (!record.flat) {
-        const Vec3 ns = normalize(decodeOctNormal(record.normals[0]) * b0 +
-                                  decodeOctNormal(record.normals[1]) * hit.u +
-                                  decodeOctNormal(record.normals[2]) * hit.v);
+        const Vec3 ns = normalize(unpackNormal(record.normals[0]) * b0 +
+                                  unpackNormal(record.normals[1]) * hit.u +
+                                  unpackNormal(record.normals[2]) * hit.v);
         if (dot(ns, ns) > 0.5f) {
             si.shadingNormal = ns;
         }

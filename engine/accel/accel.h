@@ -2,6 +2,7 @@
 // the object id, material, geometric and shading normal and texture coordinates of the surface.
 #pragma once
 
+#include "core/packed_normal.h"
 #include "scene/scene.h"
 
 #include <cmath>
@@ -56,12 +57,12 @@ public:
 private:
     void buildShadingRecords();
 
-    // The vertex normals of one triangle in 16 bytes, so a hit costs at most one memory miss
+    // The vertex normals of one triangle in 20 bytes, so a hit costs at most one memory miss
     // instead of up to seven (indices, three positions, three normals); the geometric normal
     // comes with Embree's hit.
     struct TriangleShading {
-        uint32_t normals[3]; // octahedral unit vertex normals, on the geometric normal's side
-        uint32_t flat;       // 1 when all three equal the geometric normal (nothing to read)
+        PackedNormal normals[3]; // unit vertex normals, on the geometric normal's side
+        bool flat;               // all three equal the geometric normal: nothing to interpolate
     };
     struct Impl;
     const Scene& scene_;

@@ -65,7 +65,7 @@ LightSampler::LightSampler(const Scene& scene) : scene_(scene) {
         const Light& light = scene.lights[id];
         if (light.type != LightType::Emissive) {
             lightPower_[id] = punctualLightPower(light, sceneRadius_);
-            emitters_.push_back({id, kNoId, kNoId});
+            emitters_.push_back(Emitter{.light = id});
             weights.push_back(average(lightPower_[id]));
             continue;
         }
@@ -83,7 +83,17 @@ LightSampler::LightSampler(const Scene& scene) : scene_(scene) {
                     continue;
                 }
                 lightPower_[id] += power;
-                emitters_.push_back({id, shapeIndex, t});
+                const uint32_t* tri = &shape.indices[3 * size_t(t)];
+                Emitter e{.light = id, .shape = shapeIndex, .triangle = t};
+                e.p0 = shape.positions[tri[0]];
+                e.e1 = shape.positions[tri[1]] - e.p0;
+                e.e2 = shape.positions[tri[2]] - e.p0;
+                e.normal = normalize(cross(e.e1, e.e2));
+                e.doubleSided = m.doubleSided;
+                if (m.emissiveTexture < 0) {
+                    e.uniformPower = m.emission / kLumensPerWatt * (kPi * sides * triangleArea(shape, t));
+                }
+                emitters_.push_back(e);
                 weights.push_back(average(power));
             }
         }
@@ -141,37 +151,31 @@ PhotonEmission LightSampler::samplePunctual(const Light& light, const float u[6]
 }
 
 PhotonEmission LightSampler::sampleTriangle(const Emitter& e, const float u[6]) const {
-    const Shape& shape = scene_.shapes[e.shape];
-    const uint32_t* t = &shape.indices[3 * size_t(e.triangle)];
     const Vec2 b = sampleUniformTriangle(u[1], u[2]);
-    const float b0 = 1.0f - b.x - b.y;
-
-    SurfaceInteraction si;
-    const Vec3 p0 = shape.positions[t[0]], p1 = shape.positions[t[1]], p2 = shape.positions[t[2]];
-    si.position = p0 * b0 + p1 * b.x + p2 * b.y;
-    si.geometricNormal = normalize(cross(p1 - p0, p2 - p0));
-    si.shadingNormal = si.geometricNormal;
-    if (!shape.uvs.empty()) {
-        si.uv = shape.uvs[t[0]] * b0 + shape.uvs[t[1]] * b.x + shape.uvs[t[2]] * b.y;
-    }
-    si.object = shape.object;
-    si.material = shape.material;
-    const ShadingParams params = evaluateMaterial(scene_, si);
-
-    Vec3 normal = si.geometricNormal;
-    float sides = 1.0f;
-    if (params.doubleSided) {
-        sides = 2.0f;
-        if (u[5] < 0.5f) {
-            normal = -normal;
-        }
-    }
     PhotonEmission out;
-    out.origin = si.position;
-    out.surfaceNormal = normal;
-    out.direction = Frame(normal).toWorld(sampleCosineHemisphere(u[3], u[4]));
-    out.flux = params.emission / kLumensPerWatt * (kPi * sides * triangleArea(shape, e.triangle));
-    out.object = shape.object;
+    out.origin = e.p0 + e.e1 * b.x + e.e2 * b.y;
+    out.surfaceNormal = e.normal;
+    if (e.doubleSided && u[5] < 0.5f) {
+        out.surfaceNormal = -e.normal;
+    }
+    out.direction = Frame(out.surfaceNormal).toWorld(sampleCosineHemisphere(u[3], u[4]));
+    out.object = scene_.shapes[e.shape].object;
+    out.flux = e.uniformPower;
+    if (maxComponent(e.uniformPower) <= 0) {
+        // Textured emission: the radiance at this point, over the triangle's area and sides.
+        const Shape& shape = scene_.shapes[e.shape];
+        const uint32_t* t = &shape.indices[3 * size_t(e.triangle)];
+        SurfaceInteraction si;
+        si.position = out.origin;
+        si.geometricNormal = si.shadingNormal = e.normal;
+        if (!shape.uvs.empty()) {
+            si.uv = shape.uvs[t[0]] * (1.0f - b.x - b.y) + shape.uvs[t[1]] * b.x + shape.uvs[t[2]] * b.y;
+        }
+        si.material = shape.material;
+        const float sides = e.doubleSided ? 2.0f : 1.0f;
+        out.flux = evaluateMaterial(scene_, si).emission / kLumensPerWatt *
+                   (kPi * sides * 0.5f * length(cross(e.e1, e.e2)));
+    }
     return out;
 }
 

@@ -36,6 +36,11 @@ private:
         LightId light = kNoId;
         uint32_t shape = kNoId;    // emissive triangles only
         uint32_t triangle = kNoId; // emissive triangles only
+        // Emissive triangles: corner, edges and unit front normal; the emitted power (W) when it
+        // is the same everywhere on the triangle (no emissive texture), else zero.
+        Vec3 p0{}, e1{}, e2{}, normal{};
+        Rgb uniformPower{};
+        bool doubleSided = false;
     };
 
     PhotonEmission samplePunctual(const Light& light, const float u[6]) const;

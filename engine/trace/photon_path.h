@@ -10,20 +10,21 @@
 
 namespace ls {
 
-// The events of a photon path, oldest first; keeps the newest kCapacity events (4 bits each) and
-// the total count.
+// The events of a photon path, oldest first, in one 64-bit word: the newest kCapacity events
+// (4 bits each) in the low 56 bits and the total count (saturating at 255) in the top 8.
 class EventHistory {
 public:
-    static constexpr int kCapacity = 16;
+    static constexpr int kCapacity = 14;
 
     void push(Event e) {
-        bits_ = (bits_ << 4) | static_cast<uint64_t>(e);
-        length_ = static_cast<uint8_t>(length_ < 255 ? length_ + 1 : 255);
+        const uint64_t length = bits_ >> 56;
+        const uint64_t events = ((bits_ << 4) | static_cast<uint64_t>(e)) & kEventMask;
+        bits_ = events | ((length < 255 ? length + 1 : 255) << 56);
     }
     // Number of events that happened (saturates at 255).
-    int length() const { return length_; }
+    int length() const { return static_cast<int>(bits_ >> 56); }
     // Number of events still stored.
-    int stored() const { return length_ < kCapacity ? length_ : kCapacity; }
+    int stored() const { return length() < kCapacity ? length() : kCapacity; }
     // The k-th most recent event (k = 0 is the latest); None beyond what is stored.
     Event back(int k = 0) const {
         return k < stored() ? static_cast<Event>((bits_ >> (4 * k)) & 0xFu) : Event::None;
@@ -40,8 +41,8 @@ public:
     bool operator==(const EventHistory&) const = default;
 
 private:
+    static constexpr uint64_t kEventMask = (uint64_t(1) << 56) - 1;
     uint64_t bits_ = 0;
-    uint8_t length_ = 0;
 };
 
 // How a photon path ended; set on its last vertex.
@@ -63,5 +64,6 @@ struct PathVertex {
     uint8_t depth = 0;       // 0 = emission
     PathEnd end = kPathContinues;
 };
+static_assert(sizeof(PathVertex) == 48, "a path vertex is 48 bytes");
 
 } // namespace ls

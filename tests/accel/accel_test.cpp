@@ -1,7 +1,7 @@
 // Ray queries: hit distance, object and material ids, the geometric normal's front side (glTF
 // counter-clockwise winding) and interpolated shading normals.
 #include "accel/accel.h"
-#include "core/oct_normal.h"
+#include "core/packed_normal.h"
 #include "scene/gltf_builder.h"
 #include "support/trace_fixture.h"
 
@@ -10,10 +10,12 @@
 namespace ls {
 namespace {
 
-TEST(OctNormal, RoundTripsWithinATinyAngle) {
+TEST(PackedNormal, RoundTripsToUnitLengthWithinATinyAngle) {
     for (const Vec3 n : {Vec3{0, 0, 1}, Vec3{0, 0, -1}, normalize(Vec3{1, -2, 3}), normalize(Vec3{-1, -1, -1}),
                          Vec3{1, 0, 0}, normalize(Vec3{0.3f, 0.9f, -0.2f})}) {
-        EXPECT_GT(dot(decodeOctNormal(encodeOctNormal(n)), n), 0.9999999f);
+        const Vec3 d = unpackNormal(packNormal(n));
+        EXPECT_NEAR(length(d), 1.0f, 1e-4f);
+        EXPECT_GT(dot(d, n), 0.99999f);
     }
 }
 

@@ -8,7 +8,7 @@
 namespace ls {
 namespace {
 
-TEST(EventHistory, KeepsTheNewestSixteenEvents) {
+TEST(EventHistory, KeepsTheNewestFourteenEventsAndCountsAll) {
     EventHistory h;
     h.push(Event::Emission);
     h.push(Event::Specular);
@@ -21,8 +21,13 @@ TEST(EventHistory, KeepsTheNewestSixteenEvents) {
         h.push(Event::Glossy);
     }
     EXPECT_EQ(h.length(), 23);
-    EXPECT_EQ(h.stored(), 16);
-    EXPECT_EQ(h.toString(), std::string(16, 'G'));
+    EXPECT_EQ(h.stored(), 14);
+    EXPECT_EQ(h.toString(), std::string(14, 'G'));
+    for (int i = 0; i < 300; ++i) {
+        h.push(Event::Diffuse);
+    }
+    EXPECT_EQ(h.length(), 255) << "the count saturates";
+    EXPECT_EQ(h.back(0), Event::Diffuse);
 }
 
 TEST(EnrichedState, SegmentsCarryAConsistentHistory) {
@@ -35,7 +40,9 @@ TEST(EnrichedState, SegmentsCarryAConsistentHistory) {
         ASSERT_EQ(s.light(), light);
         const EventHistory h = s.history();
         ASSERT_EQ(h.length(), s.interactions() + 1);
-        ASSERT_EQ(h.toString().front(), 'L');
+        if (h.length() <= EventHistory::kCapacity) {
+            ASSERT_EQ(h.toString().front(), 'L');
+        }
         ASSERT_EQ(s.stored(), std::min(3, s.interactions() + 1));
         // position(0) is the segment start; the earlier stored vertices are the path before it.
         ASSERT_EQ(s.position(0).x, s.start().x);

@@ -84,15 +84,25 @@ void CpuPhotonTracer::tracePhoton(uint32_t pass, uint32_t photon, float photonSh
     const PhotonEmission emission = lights_.sample(u);
     const Scene& scene = accel_.scene();
 
-    PathVertex vertex;
-    vertex.position = emission.origin;
-    vertex.object = emission.object;
-    vertex.flux = emission.flux * photonShare;
-    vertex.photon = photon;
-    vertex.light = static_cast<uint16_t>(emission.light);
-    vertex.history.push(Event::Emission);
-    block.vertices.push_back(vertex);
-    addFlux(energy.emitted, vertex.flux);
+    // The photon's state between interactions; each vertex is written straight into the block
+    // (building it on the stack and copying it stalls on store forwarding).
+    Rgb flux = emission.flux * photonShare;
+    EventHistory history;
+    history.push(Event::Emission);
+    const auto light = static_cast<uint16_t>(emission.light);
+    const auto append = [&](Vec3 position, ObjectId object, int depth, PathEnd end) {
+        PathVertex& v = block.vertices.emplace_back();
+        v.position = position;
+        v.object = object;
+        v.flux = flux;
+        v.photon = photon;
+        v.history = history;
+        v.light = light;
+        v.depth = static_cast<uint8_t>(depth);
+        v.end = end;
+    };
+    append(emission.origin, emission.object, 0, kPathContinues);
+    addFlux(energy.emitted, flux);
 
     // Each loop turn records the vertex where the current ray ends, with the flux arriving there.
     Ray ray{emission.origin, emission.direction};
@@ -100,15 +110,11 @@ void CpuPhotonTracer::tracePhoton(uint32_t pass, uint32_t photon, float photonSh
         ray.origin = offsetRayOrigin(emission.origin, emission.surfaceNormal, emission.direction);
     }
     for (int depth = 1;; ++depth) {
-        vertex.depth = static_cast<uint8_t>(depth);
         Hit hit;
         if (!accel_.intersect(ray, hit)) {
             const float far = exitDistance(escapeBounds_, ray.origin, ray.direction, 1e-3f);
-            vertex.position = ray.origin + ray.direction * far;
-            vertex.object = kNoId;
-            vertex.end = kPathEscaped;
-            block.vertices.push_back(vertex);
-            addFlux(energy.escaped, vertex.flux);
+            append(ray.origin + ray.direction * far, kNoId, depth, kPathEscaped);
+            addFlux(energy.escaped, flux);
             return;
         }
         const SurfaceInteraction si = accel_.surface(ray, hit);
@@ -117,37 +123,31 @@ void CpuPhotonTracer::tracePhoton(uint32_t pass, uint32_t photon, float photonSh
         BsdfSample bs;
         const float u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
         const bool scattered = sampleLobe(lobe, params, si, -ray.direction, u1, u2, u3, bs);
-
-        vertex.position = si.position;
-        vertex.object = si.object;
-        vertex.history.push(lobeEvent(lobe, bs));
+        history.push(lobeEvent(lobe, bs));
         if (!scattered || !(maxComponent(bs.weight) > 0)) {
-            vertex.end = kPathAbsorbed;
-            block.vertices.push_back(vertex);
-            addFlux(energy.absorbed, vertex.flux);
+            append(si.position, si.object, depth, kPathAbsorbed);
+            addFlux(energy.absorbed, flux);
             return;
         }
         if (depth >= settings_.maxDepth) {
-            vertex.end = kPathTruncated;
-            block.vertices.push_back(vertex);
-            addFlux(energy.truncated, vertex.flux);
+            append(si.position, si.object, depth, kPathTruncated);
+            addFlux(energy.truncated, flux);
             return;
         }
-        const Rgb scatteredFlux = vertex.flux * bs.weight;
-        addFlux(energy.absorbed, vertex.flux - scatteredFlux);
+        const Rgb scatteredFlux = flux * bs.weight;
+        addFlux(energy.absorbed, flux - scatteredFlux);
         float survive = 1.0f;
         if (depth >= settings_.rouletteStartDepth) {
-            survive = std::min(1.0f, maxComponent(scatteredFlux) / maxComponent(vertex.flux));
+            survive = std::min(1.0f, maxComponent(scatteredFlux) / maxComponent(flux));
         }
         if (rng.uniform() >= survive) {
-            vertex.end = kPathAbsorbed;
-            block.vertices.push_back(vertex);
+            append(si.position, si.object, depth, kPathAbsorbed);
             addFlux(energy.roulette, scatteredFlux);
             return;
         }
-        block.vertices.push_back(vertex);
-        vertex.flux = scatteredFlux / survive;
-        addFlux(energy.roulette, scatteredFlux - vertex.flux);
+        append(si.position, si.object, depth, kPathContinues);
+        flux = scatteredFlux / survive;
+        addFlux(energy.roulette, scatteredFlux - flux);
         ray = Ray{offsetRayOrigin(si.position, si.geometricNormal, bs.wi), bs.wi};
     }
 }
