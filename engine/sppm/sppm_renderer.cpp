@@ -45,6 +45,30 @@ void SppmRenderer::setCamera(const Camera& camera) {
 
 float SppmRenderer::currentRadius() const { return static_cast<float>(std::sqrt(radius2_)); }
 
+Rgb SppmRenderer::gather(const VisiblePoint& vp, float radius) const {
+    const Vec3 x = vp.surface.position;
+    const Vec3 n = vp.surface.geometricNormal;
+    const float maxOffset = 0.25f * radius; // leave out photons on other surfaces nearby
+    const bool woFront = dot(vp.wo, n) > 0;
+    if (vp.lobe == Lobe::Diffuse) {
+        // f is constant: sum the flux arriving on the viewed side, then apply f once.
+        Rgb flux{};
+        grid_.forEachNear(x, [&](const PhotonDeposit& d) {
+            if (std::abs(dot(d.position - x, n)) <= maxOffset && (dot(d.wi, n) > 0) == woFront) {
+                flux += d.flux;
+            }
+        });
+        return flux * vp.params.baseColor * kInvPi;
+    }
+    Rgb sum{};
+    grid_.forEachNear(x, [&](const PhotonDeposit& d) {
+        if (std::abs(dot(d.position - x, n)) <= maxOffset) {
+            sum += evaluateLobe(vp.lobe, vp.params, vp.surface, vp.wo, d.wi) * d.flux;
+        }
+    });
+    return sum;
+}
+
 void SppmRenderer::consume(const SegmentBatch& batch, ThreadPool& pool) {
     const CameraRays rays(camera_, settings_.width, settings_.height);
     const VisiblePointSettings vps{settings_.width, settings_.height, settings_.maxCameraDepth,
@@ -61,16 +85,7 @@ void SppmRenderer::consume(const SegmentBatch& batch, ThreadPool& pool) {
             const VisiblePoint& vp = points_[pixel];
             Rgb estimate = vp.emitted;
             if (maxComponent(vp.throughput) > 0) {
-                Rgb gathered{};
-                const Vec3 n = vp.surface.geometricNormal;
-                const float maxOffset = 0.25f * radius; // photons on other surfaces nearby
-                grid_.forEachNear(vp.surface.position, [&](const PhotonDeposit& d) {
-                    if (std::abs(dot(d.position - vp.surface.position, n)) > maxOffset) {
-                        return;
-                    }
-                    gathered += evaluateLobe(vp.lobe, vp.params, vp.surface, vp.wo, d.wi) * d.flux;
-                });
-                estimate += vp.throughput * gathered * norm;
+                estimate += vp.throughput * gather(vp, radius) * norm;
             }
             double* s = &sum_[3 * pixel];
             s[0] += estimate.x, s[1] += estimate.y, s[2] += estimate.z;

@@ -41,6 +41,9 @@ public:
     void setCamera(const Camera& camera);
 
 private:
+    // Sum over the photons within `radius` of f(wo, wi) x flux (W/sr) at one visible point.
+    Rgb gather(const VisiblePoint& vp, float radius) const;
+
     const Accel& accel_;
     Camera camera_;
     SppmSettings settings_;
