@@ -2,12 +2,12 @@
 #include "demo_scene_command.h"
 #include "render_command.h"
 
+#include <exception>
 #include <spdlog/spdlog.h>
 
-#include <exception>
-
 int main(int argc, char** argv) {
-    CLI::App app{"Lightscope: see how light travels through a 3D scene (photon mapping of glTF scenes)"};
+    CLI::App app{
+        "Lightscope: see how light travels through a 3D scene (photon mapping of glTF scenes)"};
     app.require_subcommand(1);
     int exitCode = 0;
     ls::cli::addRenderCommand(app, exitCode);

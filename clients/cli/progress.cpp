@@ -17,7 +17,8 @@ std::string formatDuration(double seconds) {
     } else if (seconds < 3600) {
         std::snprintf(text, sizeof text, "%d min %02d s", int(seconds) / 60, int(seconds) % 60);
     } else {
-        std::snprintf(text, sizeof text, "%d h %02d min", int(seconds) / 3600, (int(seconds) / 60) % 60);
+        std::snprintf(text, sizeof text, "%d h %02d min", int(seconds) / 3600,
+                      (int(seconds) / 60) % 60);
     }
     return text;
 }
@@ -30,7 +31,8 @@ void Progress::update(double fraction, const std::string& detail) {
         return;
     }
     lastPrint_ = now;
-    const std::string eta = fraction > 0 ? formatDuration(elapsed * (1.0 - fraction) / fraction) : "?";
+    const std::string eta =
+        fraction > 0 ? formatDuration(elapsed * (1.0 - fraction) / fraction) : "?";
     if (terminal_) {
         constexpr int kWidth = 30;
         const int filled = static_cast<int>(fraction * kWidth + 0.5);

@@ -7,13 +7,12 @@
 #include "scene_source.h"
 #include "sppm/render_job.h"
 
-#include <spdlog/spdlog.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <spdlog/spdlog.h>
 
 namespace ls::cli {
 
@@ -50,7 +49,8 @@ float parseExposure(const std::string& text) {
         used = 0;
     }
     if (used != text.size() || !std::isfinite(ev)) {
-        throw std::runtime_error("--exposure: expected a number of EV or 'auto', got '" + text + "'");
+        throw std::runtime_error("--exposure: expected a number of EV or 'auto', got '" + text +
+                                 "'");
     }
     return ev;
 }
@@ -73,9 +73,10 @@ int runRender(const RenderOptions& o, bool iterationsGiven) {
     settings.trace.seed = o.seed;
     settings.trace.maxDepth = o.maxDepth;
     settings.photonsPerIteration = o.photons;
-    spdlog::info("{}: {} objects, {} triangles, {} lights; {}x{} px, {} photons/iteration, {} threads",
-                 scene.source, scene.objects.size(), scene.triangleCount(), scene.lights.size(),
-                 o.width, o.height, o.photons, pool.size());
+    spdlog::info(
+        "{}: {} objects, {} triangles, {} lights; {}x{} px, {} photons/iteration, {} threads",
+        scene.source, scene.objects.size(), scene.triangleCount(), scene.lights.size(), o.width,
+        o.height, o.photons, pool.size());
     RenderJob job(scene, settings, pool);
 
     const int maxIterations =
@@ -128,18 +129,23 @@ int runRender(const RenderOptions& o, bool iterationsGiven) {
 
 void addRenderCommand(CLI::App& app, int& exitCode) {
     auto options = std::make_shared<RenderOptions>();
-    CLI::App* cmd = app.add_subcommand("render", "Render a scene with progressive photon mapping (SPPM)");
+    CLI::App* cmd =
+        app.add_subcommand("render", "Render a scene with progressive photon mapping (SPPM)");
     cmd->add_option("scene", options->scene, kSceneHelp)->capture_default_str();
     cmd->add_option("-o,--output", options->outputs,
                     "Output image, repeatable: .exr (linear radiance, W/(m^2 sr)) or .png/.jpg "
                     "(tone-mapped sRGB)")
         ->capture_default_str();
-    cmd->add_option("-W,--width", options->width, "Image width (pixels)")->capture_default_str()->check(CLI::Range(1, 16384));
-    cmd->add_option("-H,--height", options->height, "Image height (pixels)")->capture_default_str()->check(CLI::Range(1, 16384));
-    auto* iterations = cmd->add_option("-n,--iterations", options->iterations,
-                                       "Iterations (photon passes) to run")
-                           ->capture_default_str()
-                           ->check(CLI::Range(1, 100000000));
+    cmd->add_option("-W,--width", options->width, "Image width (pixels)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 16384));
+    cmd->add_option("-H,--height", options->height, "Image height (pixels)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 16384));
+    auto* iterations =
+        cmd->add_option("-n,--iterations", options->iterations, "Iterations (photon passes) to run")
+            ->capture_default_str()
+            ->check(CLI::Range(1, 100000000));
     cmd->add_option("-t,--time", options->timeBudget,
                     "Time budget (seconds); with it the render stops when the time is up "
                     "(or at --iterations if that is also given); 0 = no budget")
@@ -148,19 +154,23 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("-p,--photons", options->photons, "Photons emitted per iteration")
         ->capture_default_str()
         ->check(CLI::Range(uint64_t(1), uint64_t(1) << 32));
-    cmd->add_option("-s,--seed", options->seed, "Random seed; same seed and settings give the same image")
+    cmd->add_option("-s,--seed", options->seed,
+                    "Random seed; same seed and settings give the same image")
         ->capture_default_str();
-    cmd->add_option("-j,--threads", options->threads, "Worker threads, each pinned to a core (0 = one per core)")
+    cmd->add_option("-j,--threads", options->threads,
+                    "Worker threads, each pinned to a core (0 = one per core)")
         ->capture_default_str();
     cmd->add_option("-e,--exposure", options->exposure,
                     "PNG/JPEG exposure in EV (stops): 0 maps 1 cd/m^2 to white; 'auto' maps the "
                     "99th-percentile luminance to 90 % white. Ignored for EXR")
         ->capture_default_str();
-    cmd->add_option("--max-depth", options->maxDepth, "Maximum interactions per photon path and specular bounces per camera path")
+    cmd->add_option("--max-depth", options->maxDepth,
+                    "Maximum interactions per photon path and specular bounces per camera path")
         ->capture_default_str()
         ->check(CLI::Range(1, 250));
     cmd->add_option("--radius", options->radius,
-                    "Initial gather radius r1 (metres); 0 = automatic from the surface area and photon count")
+                    "Initial gather radius r1 (metres); 0 = automatic from the surface area and "
+                    "photon count")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--alpha", options->alpha, "SPPM radius reduction alpha in (0, 1)")

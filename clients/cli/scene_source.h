@@ -11,7 +11,8 @@ namespace ls::cli {
 Scene loadScene(const std::string& spec);
 
 inline constexpr const char* kSceneHelp =
-    "Scene to load: a .gltf or .glb file, or 'demo' (Cornell box with mirror and glass sphere under "
+    "Scene to load: a .gltf or .glb file, or 'demo' (Cornell box with mirror and glass sphere "
+    "under "
     "an emissive ceiling light) or 'demo:point' (the same box lit by a point light)";
 
 } // namespace ls::cli

@@ -3,9 +3,8 @@
 
 #include "core/packed_normal.h"
 
-#include <embree3/rtcore.h>
-
 #include <cstring>
+#include <embree3/rtcore.h>
 #include <stdexcept>
 #include <string>
 
@@ -61,7 +60,9 @@ Accel::~Accel() {
     rtcReleaseDevice(impl_->device);
 }
 
-void* Accel::embreeScene() const { return impl_->scene; }
+void* Accel::embreeScene() const {
+    return impl_->scene;
+}
 
 bool Accel::intersect(const Ray& ray, Hit& hit) const {
     RTCIntersectContext context;
@@ -103,14 +104,16 @@ void Accel::buildShadingRecords() {
     for (size_t s = 0; s < scene_.shapes.size(); ++s) {
         const Shape& shape = scene_.shapes[s];
         const Material& m = scene_.materials[shape.material];
-        needsUv_[s] = !shape.uvs.empty() && (m.baseColorTexture >= 0 || m.metallicRoughnessTexture >= 0 ||
-                                             m.emissiveTexture >= 0);
+        needsUv_[s] =
+            !shape.uvs.empty() &&
+            (m.baseColorTexture >= 0 || m.metallicRoughnessTexture >= 0 || m.emissiveTexture >= 0);
         firstTriangle_[s] = next;
         for (size_t t = 0; t < shape.triangleCount(); ++t) {
             const uint32_t* tri = &shape.indices[3 * t];
             TriangleShading& record = shading_[next++];
             const Vec3 p0 = shape.positions[tri[0]];
-            const Vec3 ng = normalize(cross(shape.positions[tri[1]] - p0, shape.positions[tri[2]] - p0));
+            const Vec3 ng =
+                normalize(cross(shape.positions[tri[1]] - p0, shape.positions[tri[2]] - p0));
             record.flat = true;
             for (int k = 0; k < 3; ++k) {
                 const Vec3 n = shape.normals[tri[k]];

@@ -21,7 +21,8 @@ inline Vec3 sampleUniformSphere(float u1, float u2) {
     return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
-// Uniform direction in the cone of half-angle acos(cosMax) around +Z; pdf = 1 / (2 pi (1 - cosMax)).
+// Uniform direction in the cone of half-angle acos(cosMax) around +Z; pdf = 1 / (2 pi (1 -
+// cosMax)).
 inline Vec3 sampleUniformCone(float u1, float u2, float cosMax) {
     const float z = 1.0f - u1 * (1.0f - cosMax);
     const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));

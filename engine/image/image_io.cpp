@@ -4,7 +4,6 @@
 #include "core/units.h"
 
 #include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <stdexcept>
 
@@ -20,7 +19,8 @@ float srgbEncode(float linear) {
 std::string lowerExtension(const std::string& path) {
     const auto dot = path.find_last_of('.');
     std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     return ext;
 }
 
@@ -46,7 +46,8 @@ void writeImage(const std::string& path, const Image& image, const ToneMap& tone
                 const ImageMetadata& metadata) {
     const std::string ext = lowerExtension(path);
     const bool linear = ext == "exr" || ext == "hdr";
-    OIIO::ImageSpec spec(image.width, image.height, 3, linear ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+    OIIO::ImageSpec spec(image.width, image.height, 3,
+                         linear ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
     for (const auto& [key, value] : metadata) {
         spec.attribute(key, value);
     }
@@ -64,7 +65,8 @@ void writeImage(const std::string& path, const Image& image, const ToneMap& tone
     }
     auto out = OIIO::ImageOutput::create(path);
     if (!out) {
-        throw std::runtime_error(path + ": cannot write this image format (" + OIIO::geterror() + ")");
+        throw std::runtime_error(path + ": cannot write this image format (" + OIIO::geterror() +
+                                 ")");
     }
     if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) ||
         !out->close()) {
@@ -85,7 +87,8 @@ Image readImage(const std::string& path) {
     }
     for (size_t i = 0; i < size_t(spec.width) * size_t(spec.height); ++i) {
         for (int c = 0; c < 3; ++c) {
-            image.data[3 * i + size_t(c)] = all[i * size_t(spec.nchannels) + size_t(std::min(c, spec.nchannels - 1))];
+            image.data[3 * i + size_t(c)] =
+                all[i * size_t(spec.nchannels) + size_t(std::min(c, spec.nchannels - 1))];
         }
     }
     return image;

@@ -119,8 +119,8 @@ Material convertMaterial(const tinygltf::Material& material, size_t index, Textu
     const double ior = extensionNumber(material, "KHR_materials_ior", "ior", 1.5, diag, where);
     out.ior = factor(ior, 1, kUnbounded, "ior", diag, where);
     // KHR_materials_volume: without it (or with thickness 0) a transmissive surface is thin-walled.
-    const double thickness = extensionNumber(material, "KHR_materials_volume", "thicknessFactor",
-                                             0.0, diag, where);
+    const double thickness =
+        extensionNumber(material, "KHR_materials_volume", "thicknessFactor", 0.0, diag, where);
     out.thinWalled = !(thickness > 0);
     out.doubleSided = material.doubleSided;
     if (material.normalTexture.index >= 0) {

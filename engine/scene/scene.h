@@ -42,17 +42,17 @@ struct Texture {
 // Factors are multiplied by their texture (if any) at the shading point.
 struct Material {
     std::string name;
-    Rgb baseColor{1, 1, 1};      // linear
-    int baseColorTexture = -1;   // index into Scene::textures, sRGB
-    float metallic = 1.0f;       // [0, 1]
-    float roughness = 1.0f;      // [0, 1], perceptual (alpha = roughness^2)
+    Rgb baseColor{1, 1, 1};            // linear
+    int baseColorTexture = -1;         // index into Scene::textures, sRGB
+    float metallic = 1.0f;             // [0, 1]
+    float roughness = 1.0f;            // [0, 1], perceptual (alpha = roughness^2)
     int metallicRoughnessTexture = -1; // G = roughness, B = metallic
-    Rgb emission{0, 0, 0};       // emissiveFactor x KHR_materials_emissive_strength, nits
-    int emissiveTexture = -1;    // sRGB
-    float transmission = 0.0f;   // KHR_materials_transmission, [0, 1]
-    float ior = 1.5f;            // KHR_materials_ior
-    bool thinWalled = true;      // no KHR_materials_volume (or thickness 0): transmission does
-                                 // not bend light; a solid volume refracts
+    Rgb emission{0, 0, 0};             // emissiveFactor x KHR_materials_emissive_strength, nits
+    int emissiveTexture = -1;          // sRGB
+    float transmission = 0.0f;         // KHR_materials_transmission, [0, 1]
+    float ior = 1.5f;                  // KHR_materials_ior
+    bool thinWalled = true; // no KHR_materials_volume (or thickness 0): transmission does
+                            // not bend light; a solid volume refracts
     bool doubleSided = false;
 
     bool isEmissive() const { return maxComponent(emission) > 0; }
@@ -62,9 +62,9 @@ struct Material {
 struct Shape {
     ObjectId object = kNoId;
     MaterialId material = 0;
-    std::vector<Vec3> positions; // world space
-    std::vector<Vec3> normals;   // world space, unit length, one per position
-    std::vector<Vec2> uvs;       // TEXCOORD_0, empty when the primitive has none
+    std::vector<Vec3> positions;   // world space
+    std::vector<Vec3> normals;     // world space, unit length, one per position
+    std::vector<Vec2> uvs;         // TEXCOORD_0, empty when the primitive has none
     std::vector<uint32_t> indices; // three per triangle, into positions
 
     size_t triangleCount() const { return indices.size() / 3; }
@@ -72,7 +72,7 @@ struct Shape {
 
 // A node that holds a mesh.
 struct Object {
-    std::string name;  // glTF node name (or mesh name, or "object N" when both are empty)
+    std::string name; // glTF node name (or mesh name, or "object N" when both are empty)
     int gltfNode = -1;
     std::vector<uint32_t> shapes; // indices into Scene::shapes
     LightId light = kNoId;        // set when the object emits (it is then also a light)
@@ -85,11 +85,11 @@ enum class LightType : uint8_t { Point, Spot, Directional, Emissive };
 struct Light {
     std::string name;
     LightType type = LightType::Point;
-    Rgb intensity{0, 0, 0};  // colour x intensity, glTF units (not for Emissive)
-    Vec3 position{};         // world space (Point, Spot)
+    Rgb intensity{0, 0, 0};   // colour x intensity, glTF units (not for Emissive)
+    Vec3 position{};          // world space (Point, Spot)
     Vec3 direction{0, 0, -1}; // world space unit vector the light travels along (Spot, Directional)
-    float innerConeAngle = 0.0f;           // radians (Spot)
-    float outerConeAngle = 0.78539816f;    // radians (Spot), glTF default pi/4
+    float innerConeAngle = 0.0f;        // radians (Spot)
+    float outerConeAngle = 0.78539816f; // radians (Spot), glTF default pi/4
     float range = 0.0f;      // glTF range, 0 = unlimited (kept for clients; physics ignores it)
     ObjectId object = kNoId; // Emissive: the emitting object
     int gltfNode = -1;
@@ -99,20 +99,20 @@ struct Light {
 struct Camera {
     std::string name;
     Vec3 position{0, 0, 0};
-    Vec3 forward{0, 0, -1}; // unit
-    Vec3 up{0, 1, 0};       // unit, orthogonal to forward
+    Vec3 forward{0, 0, -1};  // unit
+    Vec3 up{0, 1, 0};        // unit, orthogonal to forward
     float yfov = 0.6981317f; // radians
     float aspectRatio = 0;   // width / height; 0 = take it from the image
     float znear = 0.01f;     // metres
 };
 
 struct Scene {
-    std::string source;                // file the scene came from (for messages)
-    std::vector<Object> objects;       // index = ObjectId
+    std::string source;          // file the scene came from (for messages)
+    std::vector<Object> objects; // index = ObjectId
     std::vector<Shape> shapes;
-    std::vector<Material> materials;   // index = MaterialId; never empty (a default is added)
+    std::vector<Material> materials; // index = MaterialId; never empty (a default is added)
     std::vector<Texture> textures;
-    std::vector<Light> lights;         // index = LightId
+    std::vector<Light> lights; // index = LightId
     std::vector<Camera> cameras;
     std::vector<std::string> warnings; // things skipped or approximated while loading
     Bounds3 bounds;                    // world bounds of all shapes

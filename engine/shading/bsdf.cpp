@@ -9,7 +9,9 @@ namespace ls {
 
 namespace {
 
-float ggxAlpha(float roughness) { return std::max(roughness * roughness, 1e-4f); }
+float ggxAlpha(float roughness) {
+    return std::max(roughness * roughness, 1e-4f);
+}
 
 float ggxLambda(Vec3 w, float alpha) {
     const float cos2 = w.z * w.z;
@@ -20,7 +22,9 @@ float ggxLambda(Vec3 w, float alpha) {
     return 0.5f * (-1.0f + std::sqrt(1.0f + alpha * alpha * tan2));
 }
 
-float ggxG1(Vec3 w, float alpha) { return 1.0f / (1.0f + ggxLambda(w, alpha)); }
+float ggxG1(Vec3 w, float alpha) {
+    return 1.0f / (1.0f + ggxLambda(w, alpha));
+}
 
 float ggxD(Vec3 h, float alpha) {
     const float a2 = alpha * alpha;

@@ -16,7 +16,9 @@ enum class Lobe : uint8_t { Diffuse, Glossy, Mirror, Dielectric };
 // Metals rougher than this are glossy (GGX); smoother ones are treated as perfect mirrors.
 inline constexpr float kMirrorRoughness = 0.08f;
 
-constexpr bool isDelta(Lobe lobe) { return lobe == Lobe::Mirror || lobe == Lobe::Dielectric; }
+constexpr bool isDelta(Lobe lobe) {
+    return lobe == Lobe::Mirror || lobe == Lobe::Dielectric;
+}
 
 // Picks a lobe with probability transmission (dielectric), (1 - transmission) x metallic (metal)
 // or the rest (diffuse). The lobe's weight equals its selection probability, so the choice needs

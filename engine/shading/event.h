@@ -6,7 +6,14 @@
 
 namespace ls {
 
-enum class Event : uint8_t { None = 0, Emission = 1, Diffuse = 2, Glossy = 3, Specular = 4, Transmission = 5 };
+enum class Event : uint8_t {
+    None = 0,
+    Emission = 1,
+    Diffuse = 2,
+    Glossy = 3,
+    Specular = 4,
+    Transmission = 5
+};
 
 constexpr char eventLetter(Event e) {
     constexpr char letters[] = {'-', 'L', 'D', 'G', 'S', 'T'};

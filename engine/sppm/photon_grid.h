@@ -11,8 +11,8 @@ namespace ls {
 
 struct PhotonDeposit {
     Vec3 position;
-    Vec3 wi;   // unit, pointing back to where the photon came from
-    Rgb flux;  // W
+    Vec3 wi;  // unit, pointing back to where the photon came from
+    Rgb flux; // W
 };
 
 class PhotonGrid {
@@ -58,7 +58,8 @@ public:
 private:
     int cellCoord(float x) const { return static_cast<int>(std::floor(x * invCell_)); }
     size_t hash(int x, int y, int z) const {
-        const auto h = (uint32_t(x) * 73856093u) ^ (uint32_t(y) * 19349663u) ^ (uint32_t(z) * 83492791u);
+        const auto h =
+            (uint32_t(x) * 73856093u) ^ (uint32_t(y) * 19349663u) ^ (uint32_t(z) * 83492791u);
         return h & mask_;
     }
 

@@ -20,7 +20,8 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 
 RenderJob::RenderJob(const Scene& scene, RenderSettings settings, ThreadPool& pool)
     : settings_(settings), pool_(pool), accel_(scene), tracer_(accel_, pool, settings.trace),
-      renderer_(accel_, defaultCamera(scene), withPhotonCount(settings.sppm, settings.photonsPerIteration)) {}
+      renderer_(accel_, defaultCamera(scene),
+                withPhotonCount(settings.sppm, settings.photonsPerIteration)) {}
 
 IterationStats RenderJob::iterate() {
     IterationStats stats;

@@ -18,7 +18,8 @@ float automaticRadius(const Scene& scene, uint64_t photonsPerPass, float targetP
     const float diagonal = std::max(1e-3f, scene.bounds.diagonal());
     // Photons land on the surfaces about twice each (interreflection), so the density is roughly
     // 2 N / area; solve pi r^2 density = target.
-    const double density = 2.0 * double(std::max<uint64_t>(1, photonsPerPass)) / std::max(area, 1e-6);
+    const double density =
+        2.0 * double(std::max<uint64_t>(1, photonsPerPass)) / std::max(area, 1e-6);
     const auto r = static_cast<float>(std::sqrt(targetPhotons / (kPi * density)));
     return std::clamp(r, 1e-4f * diagonal, 0.05f * diagonal);
 }
@@ -33,8 +34,9 @@ SppmRenderer::SppmRenderer(const Accel& accel, const Camera& camera, SppmSetting
 void SppmRenderer::reset() {
     sum_.assign(size_t(settings_.width) * size_t(settings_.height) * 3, 0.0);
     iterations_ = 0;
-    const float r1 = settings_.initialRadius > 0 ? settings_.initialRadius
-                                                 : automaticRadius(accel_.scene(), settings_.photonsPerPass);
+    const float r1 = settings_.initialRadius > 0
+                         ? settings_.initialRadius
+                         : automaticRadius(accel_.scene(), settings_.photonsPerPass);
     radius2_ = double(r1) * double(r1);
 }
 
@@ -43,7 +45,9 @@ void SppmRenderer::setCamera(const Camera& camera) {
     reset();
 }
 
-float SppmRenderer::currentRadius() const { return static_cast<float>(std::sqrt(radius2_)); }
+float SppmRenderer::currentRadius() const {
+    return static_cast<float>(std::sqrt(radius2_));
+}
 
 Rgb SppmRenderer::gather(const VisiblePoint& vp, float radius) const {
     const Vec3 x = vp.surface.position;

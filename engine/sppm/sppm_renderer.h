@@ -12,13 +12,13 @@
 namespace ls {
 
 struct SppmSettings {
-    int width = 512;            // pixels
-    int height = 512;           // pixels
-    float alpha = 2.0f / 3.0f;  // radius reduction, (0, 1)
-    float initialRadius = 0;    // r_1 in metres; 0 = automatic (see automaticRadius)
+    int width = 512;                  // pixels
+    int height = 512;                 // pixels
+    float alpha = 2.0f / 3.0f;        // radius reduction, (0, 1)
+    float initialRadius = 0;          // r_1 in metres; 0 = automatic (see automaticRadius)
     uint64_t photonsPerPass = 100000; // only used for the automatic radius
-    int maxCameraDepth = 16;    // specular bounces followed from the camera
-    uint64_t seed = 1;          // camera sample seed
+    int maxCameraDepth = 16;          // specular bounces followed from the camera
+    uint64_t seed = 1;                // camera sample seed
 };
 
 // r_1 such that a pass of `photonsPerPass` photons spread over the scene's surface area puts about
@@ -50,7 +50,7 @@ private:
     std::vector<VisiblePoint> points_;
     std::vector<double> sum_; // sum of per-iteration radiance estimates, RGB per pixel
     PhotonGrid grid_;
-    double radius2_ = 0;      // r_i^2 of the next iteration
+    double radius2_ = 0; // r_i^2 of the next iteration
     int iterations_ = 0;
 };
 

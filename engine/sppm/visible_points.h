@@ -15,10 +15,10 @@ class ThreadPool;
 struct VisiblePoint {
     SurfaceInteraction surface;
     ShadingParams params;
-    Vec3 wo;           // towards the camera along the path
-    Rgb throughput{};  // product of the specular weights on the way; zero = no visible point
+    Vec3 wo;          // towards the camera along the path
+    Rgb throughput{}; // product of the specular weights on the way; zero = no visible point
     Lobe lobe = Lobe::Diffuse;
-    Rgb emitted{};     // radiance seen directly along the path (W/(m^2 sr))
+    Rgb emitted{}; // radiance seen directly along the path (W/(m^2 sr))
 };
 
 struct VisiblePointSettings {

@@ -9,7 +9,9 @@ namespace ls {
 
 namespace {
 
-float spotCos(float angle) { return std::cos(std::clamp(angle, 0.0f, kPi / 2)); }
+float spotCos(float angle) {
+    return std::cos(std::clamp(angle, 0.0f, kPi / 2));
+}
 
 // glTF KHR_lights_punctual spot falloff for the cosine of the angle to the axis.
 float spotAttenuation(const Light& light, float cosTheta) {
@@ -91,7 +93,8 @@ LightSampler::LightSampler(const Scene& scene) : scene_(scene) {
                 e.normal = normalize(cross(e.e1, e.e2));
                 e.doubleSided = m.doubleSided;
                 if (m.emissiveTexture < 0) {
-                    e.uniformPower = m.emission / kLumensPerWatt * (kPi * sides * triangleArea(shape, t));
+                    e.uniformPower =
+                        m.emission / kLumensPerWatt * (kPi * sides * triangleArea(shape, t));
                 }
                 emitters_.push_back(e);
                 weights.push_back(average(power));
@@ -111,8 +114,8 @@ PhotonEmission LightSampler::sample(const float u[6]) const {
     const size_t index = distribution_.sample(u[0]);
     const Emitter& e = emitters_[index];
     const float pick = static_cast<float>(distribution_.probability(index));
-    PhotonEmission emission = e.shape == kNoId ? samplePunctual(scene_.lights[e.light], u)
-                                               : sampleTriangle(e, u);
+    PhotonEmission emission =
+        e.shape == kNoId ? samplePunctual(scene_.lights[e.light], u) : sampleTriangle(e, u);
     emission.flux = emission.flux / pick;
     emission.light = e.light;
     return emission;
@@ -169,7 +172,8 @@ PhotonEmission LightSampler::sampleTriangle(const Emitter& e, const float u[6]) 
         si.position = out.origin;
         si.geometricNormal = si.shadingNormal = e.normal;
         if (!shape.uvs.empty()) {
-            si.uv = shape.uvs[t[0]] * (1.0f - b.x - b.y) + shape.uvs[t[1]] * b.x + shape.uvs[t[2]] * b.y;
+            si.uv = shape.uvs[t[0]] * (1.0f - b.x - b.y) + shape.uvs[t[1]] * b.x +
+                    shape.uvs[t[2]] * b.y;
         }
         si.material = shape.material;
         const float sides = e.doubleSided ? 2.0f : 1.0f;

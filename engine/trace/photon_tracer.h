@@ -10,9 +10,9 @@
 namespace ls {
 
 struct TraceSettings {
-    uint64_t seed = 1;            // base seed; photon i of pass p uses its own stream
-    int maxDepth = 16;            // interactions per photon path, >= 1
-    int rouletteStartDepth = 3;   // Russian roulette from this interaction on (1 = always)
+    uint64_t seed = 1;               // base seed; photon i of pass p uses its own stream
+    int maxDepth = 16;               // interactions per photon path, >= 1
+    int rouletteStartDepth = 3;      // Russian roulette from this interaction on (1 = always)
     uint32_t photonsPerBlock = 1024; // work-item size; does not change the results
 };
 

@@ -28,7 +28,9 @@ public:
     // Events up to the segment's start, e.g. "LS" for light reflected once by a mirror.
     EventHistory history() const { return (end_ - 1)->history; }
     // What happened where the segment ends (Event::None when the photon escaped).
-    Event endEvent() const { return end_->end == kPathEscaped ? Event::None : end_->history.back(); }
+    Event endEvent() const {
+        return end_->end == kPathEscaped ? Event::None : end_->history.back();
+    }
     ObjectId endObject() const { return end_->object; }
     PathEnd pathEnd() const { return end_->end; }
     const PathVertex& endVertex() const { return *end_; }

@@ -11,8 +11,9 @@ namespace ls {
 namespace {
 
 TEST(PackedNormal, RoundTripsToUnitLengthWithinATinyAngle) {
-    for (const Vec3 n : {Vec3{0, 0, 1}, Vec3{0, 0, -1}, normalize(Vec3{1, -2, 3}), normalize(Vec3{-1, -1, -1}),
-                         Vec3{1, 0, 0}, normalize(Vec3{0.3f, 0.9f, -0.2f})}) {
+    for (const Vec3 n :
+         {Vec3{0, 0, 1}, Vec3{0, 0, -1}, normalize(Vec3{1, -2, 3}), normalize(Vec3{-1, -1, -1}),
+          Vec3{1, 0, 0}, normalize(Vec3{0.3f, 0.9f, -0.2f})}) {
         const Vec3 d = unpackNormal(packNormal(n));
         EXPECT_NEAR(length(d), 1.0f, 1e-4f);
         EXPECT_GT(dot(d, n), 0.99999f);

@@ -15,12 +15,11 @@
 #include "support/trace_fixture.h"
 
 #include <CLI/CLI.hpp>
-#include <embree3/rtcore.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <embree3/rtcore.h>
 #include <string>
 #include <vector>
 
@@ -73,8 +72,10 @@ double rawRayRate(const Accel& accel, ThreadPool& pool, const std::vector<Ray>& 
         rtcInitIntersectContext(&context);
         for (size_t i = c * kChunk; i < std::min(rays.size(), (c + 1) * kChunk); ++i) {
             RTCRayHit rh{};
-            rh.ray.org_x = rays[i].origin.x, rh.ray.org_y = rays[i].origin.y, rh.ray.org_z = rays[i].origin.z;
-            rh.ray.dir_x = rays[i].direction.x, rh.ray.dir_y = rays[i].direction.y, rh.ray.dir_z = rays[i].direction.z;
+            rh.ray.org_x = rays[i].origin.x, rh.ray.org_y = rays[i].origin.y,
+            rh.ray.org_z = rays[i].origin.z;
+            rh.ray.dir_x = rays[i].direction.x, rh.ray.dir_y = rays[i].direction.y,
+            rh.ray.dir_z = rays[i].direction.z;
             rh.ray.tnear = 1e-4f, rh.ray.tfar = INFINITY, rh.ray.mask = 0xFFFFFFFFu;
             rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
             rtcIntersect1(scene, &context, &rh);
@@ -116,9 +117,9 @@ std::string benchScene(const std::string& name, const Scene& scene, unsigned thr
                   "\"segments_per_s\": %.0f, \"segments_per_photon\": %.3f, "
                   "\"ratio_segments_to_raw\": %.3f, \"goal_ratio\": 0.7, \"meets_goal\": %s}",
                   name.c_str(), traced.scene.triangleCount(), traced.pool.size(), repeats,
-                  static_cast<unsigned long long>(photons), median(raw), median(rawPhotonRays), median(photonRate),
-                  median(segmentRate), median(segmentRate) / median(photonRate), ratio,
-                  ratio >= 0.7 ? "true" : "false");
+                  static_cast<unsigned long long>(photons), median(raw), median(rawPhotonRays),
+                  median(photonRate), median(segmentRate), median(segmentRate) / median(photonRate),
+                  ratio, ratio >= 0.7 ? "true" : "false");
     return json;
 }
 
@@ -126,22 +127,28 @@ std::string benchScene(const std::string& name, const Scene& scene, unsigned thr
 } // namespace ls
 
 int main(int argc, char** argv) {
-    CLI::App app{"Photon tracer benchmark: prints JSON with medians (rays/s, photons/s, segments/s)"};
+    CLI::App app{
+        "Photon tracer benchmark: prints JSON with medians (rays/s, photons/s, segments/s)"};
     unsigned threads = 2;
     int repeats = 5;
     uint64_t photons = 500000;
     size_t rays = 2000000;
     size_t triangles = 1000000;
-    app.add_option("-j,--threads", threads, "Threads (each pinned to a core)")->capture_default_str();
-    app.add_option("-r,--repeats", repeats, "Runs per measurement; medians are reported")->capture_default_str();
+    app.add_option("-j,--threads", threads, "Threads (each pinned to a core)")
+        ->capture_default_str();
+    app.add_option("-r,--repeats", repeats, "Runs per measurement; medians are reported")
+        ->capture_default_str();
     app.add_option("-p,--photons", photons, "Photons per traced pass")->capture_default_str();
     app.add_option("--rays", rays, "Random rays per raw-rate run")->capture_default_str();
-    app.add_option("--triangles", triangles, "Triangles of the generated large scene")->capture_default_str();
+    app.add_option("--triangles", triangles, "Triangles of the generated large scene")
+        ->capture_default_str();
     CLI11_PARSE(app, argc, argv);
 
     using namespace ls;
-    const Scene demo = test::loadBuilt(makeCornellBox(CornellLight::Area), "demo (cornell, area light)");
-    const Scene large = test::loadBuilt(test::largeTriangleScene(triangles), "generated large scene");
+    const Scene demo =
+        test::loadBuilt(makeCornellBox(CornellLight::Area), "demo (cornell, area light)");
+    const Scene large =
+        test::loadBuilt(test::largeTriangleScene(triangles), "generated large scene");
     std::printf("{\"benchmark\": \"trace\", \"results\": [\n  %s,\n  %s\n]}\n",
                 benchScene("demo", demo, threads, repeats, photons, rays).c_str(),
                 benchScene("large", large, threads, repeats, photons, rays).c_str());

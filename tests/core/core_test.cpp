@@ -4,9 +4,8 @@
 #include "core/sampling.h"
 #include "core/thread_pool.h"
 
-#include <gtest/gtest.h>
-
 #include <atomic>
+#include <gtest/gtest.h>
 
 namespace ls {
 namespace {

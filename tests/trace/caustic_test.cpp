@@ -35,12 +35,14 @@ TEST(Caustic, GlassSphereFocusesLightOnTheFloorThroughTransmission) {
             fluxLTTD += f;
         }
     });
-    const double unshadowed = Geometry::kIntensityCd / kLumensPerWatt / (Geometry::kLight.y * Geometry::kLight.y);
+    const double unshadowed =
+        Geometry::kIntensityCd / kLumensPerWatt / (Geometry::kLight.y * Geometry::kLight.y);
     const double caustic = flux / kPasses / (kPi * kDisc * kDisc);
     EXPECT_GT(photons, 10000u);
     // Ray optics (test_scenes.h) put half the refracted flux, about 0.09 I/683 W, within 5 cm:
     // about 100 times the unshadowed value. A wrong refraction (e.g. an inverted ior) spreads it.
-    EXPECT_GT(caustic, 30.0 * unshadowed) << "caustic " << caustic << " W/m^2, unshadowed " << unshadowed;
+    EXPECT_GT(caustic, 30.0 * unshadowed)
+        << "caustic " << caustic << " W/m^2, unshadowed " << unshadowed;
     EXPECT_GT(fluxEndingTD / flux, 0.99);
     EXPECT_GT(fluxLTTD / flux, 0.8) << "most of the caustic is two refractions then the floor";
 }

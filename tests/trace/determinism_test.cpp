@@ -5,9 +5,8 @@
 #include "sppm/render_job.h"
 #include "support/trace_fixture.h"
 
-#include <gtest/gtest.h>
-
 #include <cstring>
+#include <gtest/gtest.h>
 
 namespace ls {
 namespace {

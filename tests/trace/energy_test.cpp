@@ -13,7 +13,8 @@ namespace {
 TEST(Energy, AbsorbedPlusEscapedEqualsEmittedInTheCornellBox) {
     TraceSettings settings;
     settings.maxDepth = 64;
-    test::TracedScene traced(test::loadBuilt(makeCornellBox(CornellLight::Area), "cornell"), 2, settings);
+    test::TracedScene traced(test::loadBuilt(makeCornellBox(CornellLight::Area), "cornell"), 2,
+                             settings);
     const EnergyTally e = traced.traceSegments(4, 500'000, [](const Segment&) {});
     const double power = kCornellFlux / kLumensPerWatt; // W per channel, 4 passes of one power each
     for (int c = 0; c < 3; ++c) {

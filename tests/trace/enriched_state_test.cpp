@@ -31,7 +31,8 @@ TEST(EventHistory, KeepsTheNewestFourteenEventsAndCountsAll) {
 }
 
 TEST(EnrichedState, SegmentsCarryAConsistentHistory) {
-    test::TracedScene traced(test::loadBuilt(makeCornellBox(CornellLight::Area, 32, 16), "cornell"), 2);
+    test::TracedScene traced(test::loadBuilt(makeCornellBox(CornellLight::Area, 32, 16), "cornell"),
+                             2);
     const ObjectId mirror = test::objectNamed(traced.scene, "mirror_box");
     const LightId light = 0;
     size_t segments = 0, mirrorPaths = 0;
@@ -49,7 +50,8 @@ TEST(EnrichedState, SegmentsCarryAConsistentHistory) {
         if (s.interactions() >= 1) {
             ASSERT_NE(s.object(0), kNoId);
             if (s.object(0) == mirror) {
-                ASSERT_EQ(h.back(), Event::Specular) << "the mirror is a perfect specular reflector";
+                ASSERT_EQ(h.back(), Event::Specular)
+                    << "the mirror is a perfect specular reflector";
                 ++mirrorPaths;
             }
         } else {

@@ -39,7 +39,10 @@ EmissionStats emit(const LightSampler& sampler, int n) {
 }
 
 TEST(LightSampler, PointLightIsIsotropicWithPowerFourPiI) {
-    const Scene scene = test::loadBuilt(floorWith([](GltfBuilder& b) { b.addPointLight("lamp", {0, 1, 0}, 5.0f); }), "p");
+    const Scene scene = test::loadBuilt(floorWith([](GltfBuilder& b) {
+                                            b.addPointLight("lamp", {0, 1, 0}, 5.0f);
+                                        }),
+                                        "p");
     const LightSampler sampler(scene);
     const float power = 4 * kPi * 5.0f / kLumensPerWatt;
     EXPECT_NEAR(sampler.totalPower().x, power, 1e-6f);
@@ -54,9 +57,11 @@ TEST(LightSampler, PointLightIsIsotropicWithPowerFourPiI) {
 
 TEST(LightSampler, SpotLightStaysInItsConeAndEmitsItsPower) {
     const float inner = 0.3f, outer = 0.6f;
-    const Scene scene = test::loadBuilt(floorWith([&](GltfBuilder& b) {
-        b.addSpotLight("spot", {0, 1, 0}, {0, -1, 0}, 8.0f, inner, outer);
-    }), "s");
+    const Scene scene =
+        test::loadBuilt(floorWith([&](GltfBuilder& b) {
+                            b.addSpotLight("spot", {0, 1, 0}, {0, -1, 0}, 8.0f, inner, outer);
+                        }),
+                        "s");
     const LightSampler sampler(scene);
     const EmissionStats s = emit(sampler, 400000);
     for (const auto& p : s.photons) {
@@ -72,7 +77,8 @@ TEST(LightSampler, SpotLightStaysInItsConeAndEmitsItsPower) {
 
 TEST(LightSampler, DirectionalLightCoversTheSceneWithParallelRays) {
     const Vec3 dir = normalize(Vec3{0.3f, -1, 0.2f});
-    const Scene scene = test::loadBuilt(floorWith([&](GltfBuilder& b) { b.addDirectionalLight("sun", dir, 100.0f); }), "d");
+    const Scene scene = test::loadBuilt(
+        floorWith([&](GltfBuilder& b) { b.addDirectionalLight("sun", dir, 100.0f); }), "d");
     const LightSampler sampler(scene);
     const EmissionStats s = emit(sampler, 20000);
     const Vec3 c = scene.bounds.centre();
@@ -84,7 +90,8 @@ TEST(LightSampler, DirectionalLightCoversTheSceneWithParallelRays) {
     }
     // Irradiance on a plane facing the light = E / 683: power over the disc area.
     const double discRadius = 1.01 * radius; // the sampler's documented margin
-    EXPECT_NEAR(sampler.totalPower().x / (kPi * discRadius * discRadius), 100.0 / kLumensPerWatt, 1e-3);
+    EXPECT_NEAR(sampler.totalPower().x / (kPi * discRadius * discRadius), 100.0 / kLumensPerWatt,
+                1e-3);
 }
 
 TEST(LightSampler, EmissiveQuadEmitsFromItsFrontWithCosineDistribution) {

@@ -17,14 +17,16 @@ TEST(PointLightIrradiance, DirectPhotonsBelowTheLightGiveIOverHSquared) {
     constexpr double kRadius = 0.2;     // m, R/h = 0.1
     constexpr int kPasses = 16;
     constexpr uint64_t kPhotons = 1'000'000;
-    test::TracedScene traced(test::loadBuilt(test::pointLightOverFloor(kIntensity, kHeight, 50, {0.5f, 0.5f, 0.5f}),
-                                             "point light over floor"),
-                             2);
+    test::TracedScene traced(
+        test::loadBuilt(test::pointLightOverFloor(kIntensity, kHeight, 50, {0.5f, 0.5f, 0.5f}),
+                        "point light over floor"),
+        2);
     double flux = 0, flux2 = 0;
     uint64_t hits = 0;
     traced.traceSegments(kPasses, kPhotons, [&](const Segment& s) {
         const Vec3 p = s.end();
-        if (s.interactions() == 0 && s.pathEnd() != kPathEscaped && p.x * p.x + p.z * p.z < kRadius * kRadius) {
+        if (s.interactions() == 0 && s.pathEnd() != kPathEscaped &&
+            p.x * p.x + p.z * p.z < kRadius * kRadius) {
             const double f = average(s.flux());
             flux += f, flux2 += f * f;
             ++hits;

@@ -31,7 +31,8 @@ Event lobeEvent(Lobe lobe, const BsdfSample& sample) {
     if (sample.event != Event::None) {
         return sample.event;
     }
-    constexpr Event events[] = {Event::Diffuse, Event::Glossy, Event::Specular, Event::Transmission};
+    constexpr Event events[] = {Event::Diffuse, Event::Glossy, Event::Specular,
+                                Event::Transmission};
     return events[static_cast<int>(lobe)];
 }
 
@@ -62,8 +63,8 @@ void CpuPhotonTracer::trace(uint32_t pass, uint64_t photonCount, SegmentBatch& b
     pool_.parallelFor(blockCount, [&](size_t b, unsigned) {
         PhotonBlock& block = batch.blocks[b];
         block.firstPhoton = static_cast<uint32_t>(b * perBlock);
-        block.photonCount =
-            static_cast<uint32_t>(std::min<uint64_t>(perBlock, batch.photonCount - block.firstPhoton));
+        block.photonCount = static_cast<uint32_t>(
+            std::min<uint64_t>(perBlock, batch.photonCount - block.firstPhoton));
         block.vertices.clear();
         for (uint32_t i = 0; i < block.photonCount; ++i) {
             tracePhoton(pass, block.firstPhoton + i, share, block, tallies[b]);
