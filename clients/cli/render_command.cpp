@@ -151,9 +151,10 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
                     "(or at --iterations if that is also given); 0 = no budget")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
-    cmd->add_option("-p,--photons", options->photons, "Photons emitted per iteration")
+    cmd->add_option("-p,--photons", options->photons,
+                    "Photons emitted per iteration (a pass holds about 200 bytes per photon)")
         ->capture_default_str()
-        ->check(CLI::Range(uint64_t(1), uint64_t(1) << 32));
+        ->check(CLI::Range(uint64_t(1), uint64_t(50'000'000)));
     cmd->add_option("-s,--seed", options->seed,
                     "Random seed; same seed and settings give the same image")
         ->capture_default_str();

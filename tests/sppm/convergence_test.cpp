@@ -18,26 +18,16 @@ double rmsError(const Image& a, const Image& b) {
     return std::sqrt(s / double(a.data.size()));
 }
 
-RenderSettings smallSettings(uint64_t seed) {
-    RenderSettings settings;
-    settings.sppm.width = 32;
-    settings.sppm.height = 32;
-    settings.sppm.seed = seed;
-    settings.trace.seed = seed;
-    settings.photonsPerIteration = 25000;
-    return settings;
-}
-
 TEST(SppmConvergence, ErrorAgainstALongRunFallsWithIterations) {
     const Scene scene = test::loadBuilt(makeCornellBox(CornellLight::Area, 32, 16), "cornell");
     ThreadPool pool(2);
-    RenderJob reference(scene, smallSettings(1), pool);
+    RenderJob reference(scene, test::smallRenderSettings(32, 25000, 1), pool);
     for (int i = 0; i < 512; ++i) {
         reference.iterate();
     }
     const Image ref = reference.image();
 
-    RenderJob run(scene, smallSettings(2), pool);
+    RenderJob run(scene, test::smallRenderSettings(32, 25000, 2), pool);
     std::vector<double> errors;
     for (int i = 1; i <= 64; ++i) {
         run.iterate();

@@ -16,10 +16,7 @@ TEST(WhiteFurnace, RadianceIsEmissionOverOneMinusAlbedo) {
     constexpr float kEmission = 2.0f; // nits
     const Scene scene = test::loadBuilt(test::furnaceBox(kAlbedo, kEmission), "furnace");
     ThreadPool pool(2);
-    RenderSettings settings;
-    settings.sppm.width = 32;
-    settings.sppm.height = 32;
-    settings.photonsPerIteration = 200000;
+    RenderSettings settings = test::smallRenderSettings(32, 200000);
     settings.trace.maxDepth = 64;
     RenderJob job(scene, settings, pool);
     for (int i = 0; i < 16; ++i) {

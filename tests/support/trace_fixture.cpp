@@ -22,6 +22,16 @@ ObjectId objectNamed(const Scene& scene, const std::string& name) {
     return kNoId;
 }
 
+RenderSettings smallRenderSettings(int size, uint64_t photons, uint64_t seed) {
+    RenderSettings settings;
+    settings.sppm.width = size;
+    settings.sppm.height = size;
+    settings.sppm.seed = seed;
+    settings.trace.seed = seed;
+    settings.photonsPerIteration = photons;
+    return settings;
+}
+
 TracedScene::TracedScene(Scene s, unsigned threads, TraceSettings settings)
     : scene(std::move(s)), accel(scene), pool(threads), tracer(accel, pool, settings) {}
 

@@ -6,6 +6,7 @@
 #include "core/thread_pool.h"
 #include "scene/gltf_builder.h"
 #include "scene/scene.h"
+#include "sppm/render_job.h"
 #include "trace/embree/cpu_photon_tracer.h"
 
 #include <functional>
@@ -18,6 +19,10 @@ Scene loadBuilt(const GltfBuilder& builder, const std::string& name);
 
 // The object id of the object named `name`; fails the test when there is none.
 ObjectId objectNamed(const Scene& scene, const std::string& name);
+
+// Settings for small test renders: size x size pixels, `photons` per iteration, one seed for the
+// camera and the photons.
+RenderSettings smallRenderSettings(int size, uint64_t photons, uint64_t seed = 1);
 
 struct TracedScene {
     Scene scene;

@@ -13,12 +13,7 @@ namespace {
 
 Image renderDemo(const Scene& scene, unsigned threads, uint64_t seed) {
     ThreadPool pool(threads);
-    RenderSettings settings;
-    settings.sppm.width = 48;
-    settings.sppm.height = 48;
-    settings.sppm.seed = seed;
-    settings.trace.seed = seed;
-    settings.photonsPerIteration = 20000;
+    const RenderSettings settings = test::smallRenderSettings(48, 20000, seed);
     RenderJob job(scene, settings, pool);
     for (int i = 0; i < 4; ++i) {
         job.iterate();

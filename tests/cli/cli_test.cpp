@@ -1,0 +1,104 @@
+// The `lightscope` command as a user runs it: a real process, real files. Renders write images
+// whose metadata and pixels make sense; bad input gives one clear error and a failing status.
+#include "image/image_io.h"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace ls {
+namespace {
+
+struct CommandResult {
+    int status = -1;
+    std::string output; // stdout and stderr
+};
+
+CommandResult lightscope(const std::string& arguments) {
+    CommandResult run;
+    const std::string command = std::string(LIGHTSCOPE_CLI) + " " + arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) {
+        return run;
+    }
+    std::array<char, 4096> buffer;
+    while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) {
+        run.output.append(buffer.data(), n);
+    }
+    const int raw = pclose(pipe);
+    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    return run;
+}
+
+std::filesystem::path tempDir() {
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("lightscope-cli-test-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+TEST(Cli, RendersTheDemoToExrAndPngAndReportsThroughput) {
+    const auto dir = tempDir();
+    const std::string exr = (dir / "demo.exr").string(), png = (dir / "demo.png").string();
+    const CommandResult run =
+        lightscope("render demo -W 32 -H 32 -n 3 -p 20000 -j 2 -o " + exr + " -o " + png);
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_NE(run.output.find("photons/s"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("segments/s"), std::string::npos) << run.output;
+    const Image image = readImage(exr);
+    ASSERT_EQ(image.width, 32);
+    double sum = 0;
+    for (float v : image.data) {
+        ASSERT_TRUE(std::isfinite(v));
+        ASSERT_GE(v, 0.0f);
+        sum += v;
+    }
+    EXPECT_GT(sum, 0.0) << "the demo is lit";
+    EXPECT_EQ(readImage(png).width, 32);
+}
+
+TEST(Cli, HelpNamesUnitsAndDefaults) {
+    const CommandResult run = lightscope("render --help");
+    ASSERT_EQ(run.status, 0);
+    for (const char* text : {"pixels", "seconds", "metres", "EV", "W/(m^2 sr)", "512", "200000"}) {
+        EXPECT_NE(run.output.find(text), std::string::npos) << "missing '" << text << "'";
+    }
+}
+
+TEST(Cli, BadSceneFileGivesOneClearErrorAndFails) {
+    const auto bad = tempDir() / "broken.gltf";
+    std::ofstream(bad) << "{ \"asset\": {\"version\": \"2.0\"}, \"meshes\": [ ";
+    const CommandResult run =
+        lightscope("render " + bad.string() + " -o " + (tempDir() / "x.png").string());
+    EXPECT_EQ(run.status, 1);
+    EXPECT_NE(run.output.find("broken.gltf"), std::string::npos) << run.output;
+    const CommandResult missing = lightscope("render /nonexistent/scene.glb");
+    EXPECT_EQ(missing.status, 1);
+    EXPECT_NE(missing.output.find("/nonexistent/scene.glb"), std::string::npos) << missing.output;
+}
+
+TEST(Cli, BadOptionValuesAreRefused) {
+    EXPECT_NE(lightscope("render demo --width 0").status, 0);
+    const CommandResult exposure = lightscope(
+        "render demo -W 8 -H 8 -n 1 -p 100 --exposure bright -o " + (tempDir() / "e.png").string());
+    EXPECT_EQ(exposure.status, 1);
+    EXPECT_NE(exposure.output.find("--exposure"), std::string::npos) << exposure.output;
+}
+
+TEST(Cli, DemoSceneWritesAGltfThatRendersToo) {
+    const auto glb = tempDir() / "cornell.glb";
+    ASSERT_EQ(lightscope("demo-scene --light point -o " + glb.string()).status, 0);
+    const CommandResult run =
+        lightscope("render " + glb.string() + " -W 16 -H 16 -n 1 -p 5000 -o " +
+                   (tempDir() / "p.exr").string());
+    EXPECT_EQ(run.status, 0) << run.output;
+}
+
+} // namespace
+} // namespace ls
