@@ -42,7 +42,14 @@ CpuPhotonTracer::CpuPhotonTracer(const Accel& accel, ThreadPool& pool, TraceSett
     : accel_(accel), pool_(pool), settings_(settings), lights_(accel.scene()) {
     settings_.maxDepth = std::clamp(settings_.maxDepth, 1, 250);
     settings_.photonsPerBlock = std::max(1u, settings_.photonsPerBlock);
+    // Escaping photons end where they leave the box around the geometry and the punctual lights,
+    // so their last segment still crosses every probe placed in the scene.
     escapeBounds_ = accel.scene().bounds;
+    for (const Light& light : accel.scene().lights) {
+        if (light.type == LightType::Point || light.type == LightType::Spot) {
+            escapeBounds_.add(light.position);
+        }
+    }
     if (escapeBounds_.empty()) {
         escapeBounds_.add(Vec3{});
     }

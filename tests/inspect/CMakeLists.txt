@@ -1,0 +1,2 @@
+# Inspection tool tests: light probes.
+lightscope_test(probe_test probe_test.cpp)
