@@ -9,7 +9,9 @@ namespace ls {
 namespace {
 
 // Solid angle of the face region [0, x] x [0, y] at distance 1 (Girard's theorem form).
-double cornerArea(double x, double y) { return std::atan2(x * y, std::sqrt(x * x + y * y + 1)); }
+double cornerArea(double x, double y) {
+    return std::atan2(x * y, std::sqrt(x * x + y * y + 1));
+}
 
 } // namespace
 

@@ -47,7 +47,8 @@ bool segmentHitsDisc(Vec3 a, Vec3 b, const DiscProbe& d) {
         return false; // does not cross the plane
     }
     const bool arrivesAtFront = sa > 0; // travels from the normal's side through the plane
-    if ((d.side == DiscSide::Front && !arrivesAtFront) || (d.side == DiscSide::Back && arrivesAtFront)) {
+    if ((d.side == DiscSide::Front && !arrivesAtFront) ||
+        (d.side == DiscSide::Back && arrivesAtFront)) {
         return false;
     }
     const Vec3 p = a + (b - a) * (sa / (sa - sb)) - d.centre;
@@ -129,7 +130,8 @@ Rgb Probe::texelFlux(uint32_t texel) const {
 float Probe::projectedArea(uint32_t texel) const {
     if (const auto* disc = std::get_if<DiscProbe>(&shape_)) {
         // Clamp grazing texels so their radiance stays finite.
-        return crossSection() * std::max(0.01f, std::abs(dot(layout_.direction(texel), disc->normal)));
+        return crossSection() *
+               std::max(0.01f, std::abs(dot(layout_.direction(texel), disc->normal)));
     }
     return crossSection();
 }
@@ -186,6 +188,8 @@ Rgb Probe::totalFlux() const {
     return Rgb{float(sum[0]), float(sum[1]), float(sum[2])} / float(passes_);
 }
 
-Rgb Probe::irradiance() const { return totalFlux() / crossSection(); }
+Rgb Probe::irradiance() const {
+    return totalFlux() / crossSection();
+}
 
 } // namespace ls

@@ -43,9 +43,9 @@ struct KeptPhoton {
     int stored = 0;       // how many of the arrays below are valid (last interactions, <= 3)
     ObjectId objects[3] = {kNoId, kNoId, kNoId}; // [0] = the segment's start
     Vec3 positions[3];
-    Rgb fluxes[3];     // flux that arrived at each of those interactions (W)
-    Rgb flux;          // flux carried into the probe (W, this photon's pass)
-    Vec3 direction;    // unit, from the segment start to the probe centre
+    Rgb fluxes[3];  // flux that arrived at each of those interactions (W)
+    Rgb flux;       // flux carried into the probe (W, this photon's pass)
+    Vec3 direction; // unit, from the segment start to the probe centre
     uint32_t pass = 0;
     uint32_t photon = 0;
 };

@@ -45,8 +45,9 @@ SphericalPlot makeSphericalPlot(const Probe& probe, const SphericalPlotSettings&
     for (size_t t = 0; t < sphere.triangleCount(); ++t) {
         const uint32_t* tri = &sphere.indices[3 * t];
         for (int k = 0; k < 3; ++k) {
-            footprintTexels(probe.layout(), sphere.positions[tri[k]], sphere.positions[tri[(k + 1) % 3]],
-                            sphere.positions[tri[(k + 2) % 3]], footprints[tri[k]]);
+            footprintTexels(probe.layout(), sphere.positions[tri[k]],
+                            sphere.positions[tri[(k + 1) % 3]], sphere.positions[tri[(k + 2) % 3]],
+                            footprints[tri[k]]);
         }
     }
     SphericalPlot plot;

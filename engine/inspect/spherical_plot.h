@@ -17,10 +17,10 @@ struct SphericalPlotSettings {
 };
 
 struct SphericalPlot {
-    std::vector<Vec3> positions; // world space: centre + direction x luminance x scale
-    std::vector<Vec3> directions; // unit: the direction light arrives from at each vertex
-    std::vector<Rgb> radiance;   // footprint-averaged radiance arriving from that direction
-    std::vector<Rgb> colours;    // radiance chroma (radiance / its largest component)
+    std::vector<Vec3> positions;   // world space: centre + direction x luminance x scale
+    std::vector<Vec3> directions;  // unit: the direction light arrives from at each vertex
+    std::vector<Rgb> radiance;     // footprint-averaged radiance arriving from that direction
+    std::vector<Rgb> colours;      // radiance chroma (radiance / its largest component)
     std::vector<uint32_t> indices; // three per triangle, counter-clockwise seen from outside
 };
 

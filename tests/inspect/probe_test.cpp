@@ -4,10 +4,10 @@
 #include "core/units.h"
 #include "inspect/probe.h"
 #include "inspect/spherical_plot.h"
+#include "scene/demo_scenes.h"
 #include "support/trace_fixture.h"
 
 #include <gtest/gtest.h>
-
 #include <set>
 
 namespace ls {
@@ -38,7 +38,8 @@ GltfBuilder lampOverFloor(float albedo, const std::vector<std::pair<Vec3, float>
 
 TEST(Probe, PointLightFluxThroughASphereIsIPiRSquaredOverDSquared) {
     constexpr float kIntensity = 10, kDistance = 2, kRadius = 0.2f;
-    test::TracedScene traced(test::loadBuilt(lampOverFloor(0, {{{0, 3, 0}, kIntensity}}), "lamp"), 2);
+    test::TracedScene traced(test::loadBuilt(lampOverFloor(0, {{{0, 3, 0}, kIntensity}}), "lamp"),
+                             2);
     Probe probe(SphereProbe{{0, 3 - kDistance, 0}, kRadius}, Selection(), 32);
     SegmentBatch batch;
     for (uint32_t pass = 0; pass < 16; ++pass) {
@@ -69,7 +70,8 @@ TEST(Probe, PointLightFluxThroughASphereIsIPiRSquaredOverDSquared) {
 
 TEST(Probe, DiscOnADiffuseFloorSeesTheAlbedoBetweenBackAndFront) {
     constexpr float kAlbedo = 0.6f;
-    test::TracedScene traced(test::loadBuilt(lampOverFloor(kAlbedo, {{{0, 2, 0}, 10.0f}}), "lamp"), 2);
+    test::TracedScene traced(test::loadBuilt(lampOverFloor(kAlbedo, {{{0, 2, 0}, 10.0f}}), "lamp"),
+                             2);
     const Vec3 centre{0, 0.001f, 0};
     Probe front(DiscProbe{centre, {0, 1, 0}, 0.3f, DiscSide::Front}, Selection(), 16);
     Probe back(DiscProbe{centre, {0, 1, 0}, 0.3f, DiscSide::Back}, Selection(), 16);
@@ -91,7 +93,8 @@ TEST(Probe, EvictionKeepsPhotonsInProportionToTheLightsFlux) {
     // their light in the ratio 3:1, so each texel's last photon is from the brighter lamp with
     // probability 3/4.
     test::TracedScene traced(
-        test::loadBuilt(lampOverFloor(0.8f, {{{0, 2, 0}, 3.0f}, {{0, 2, 0}, 1.0f}}), "two lamps"), 2);
+        test::loadBuilt(lampOverFloor(0.8f, {{{0, 2, 0}, 3.0f}, {{0, 2, 0}, 1.0f}}), "two lamps"),
+        2);
     // Facing down, the front gathers only light that comes up from the floor.
     Probe probe(DiscProbe{{0, 0.5f, 0}, {0, -1, 0}, 0.3f, DiscSide::Front}, Selection(), 32);
     SegmentBatch batch;
@@ -140,6 +143,47 @@ TEST(SphericalPlot, LongestVertexPointsAtTheLightAndDisplacementIsLinearInTheSca
     }
     EXPECT_THROW(makeSphericalPlot(probe, {8, 1.0f}), std::invalid_argument);
     EXPECT_THROW(makeSphericalPlot(probe, {3, 0.0f}), std::invalid_argument);
+}
+
+// The demo's glass sphere focuses the ceiling light on the floor near (0.53, 0, 0.40)
+// (demo_scenes.h): a probe there gathers mostly caustic light, and with the `caustic` selection
+// only photons whose last interaction is S or T. With `direct`, no kept photon has interacted.
+TEST(ProbeSelection, CausticAndDirectInTheDemoBox) {
+    test::TracedScene traced(test::loadBuilt(makeCornellBox(CornellLight::Area), "cornell"), 2);
+    const SphereProbe spot{{0.53f, 0.03f, 0.40f}, 0.03f};
+    Probe all(spot, Selection(), 16);
+    Probe caustic(spot, Selection::preset("caustic"), 16);
+    Probe direct(SphereProbe{{0, 1, 0}, 0.2f}, Selection::preset("direct"), 16);
+    Probe lpe(SphereProbe{{0, 1, 0}, 0.2f}, Selection::expression("L D", traced.scene), 16);
+    Probe diffuseOnce(SphereProbe{{0, 1, 0}, 0.2f}, Selection::preset("diffuse"), 16);
+    SegmentBatch batch;
+    for (uint32_t pass = 0; pass < 8; ++pass) {
+        traced.tracer.trace(pass, 250'000, batch);
+        for (Probe* p : {&all, &caustic, &direct, &lpe, &diffuseOnce}) {
+            p->consume(batch, traced.pool);
+        }
+    }
+    EXPECT_GT(caustic.totalFlux().y / all.totalFlux().y, 0.5)
+        << "most of the light there is caustic";
+    int keptCaustic = 0;
+    for (uint32_t t = 0; t < caustic.layout().texelCount(); ++t) {
+        if (caustic.kept(t).valid) {
+            ++keptCaustic;
+            const Event last = caustic.kept(t).history.back();
+            ASSERT_TRUE(last == Event::Specular || last == Event::Transmission);
+        }
+        if (direct.kept(t).valid) {
+            ASSERT_EQ(direct.kept(t).history.toString(), "L");
+        }
+        if (lpe.kept(t).valid) {
+            ASSERT_EQ(lpe.kept(t).history.toString(), "LD");
+        }
+    }
+    EXPECT_GT(keptCaustic, 0);
+    // `L D` is the one-bounce part of `diffuse`: never more, and a good part of it.
+    EXPECT_LE(lpe.totalFlux().y, diffuseOnce.totalFlux().y * (1 + 1e-6f));
+    EXPECT_GT(lpe.totalFlux().y, 0.3f * diffuseOnce.totalFlux().y);
+    EXPECT_GT(direct.totalFlux().y, 0.0f);
 }
 
 TEST(Probe, RejectsBadShapes) {
