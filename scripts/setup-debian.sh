@@ -11,7 +11,7 @@ packages=(
   libopenimageio-dev openimageio-tools
   libspdlog-dev libcli11-dev
   ocl-icd-opencl-dev opencl-headers pocl-opencl-icd
-  libgtest-dev
+  libgtest-dev nlohmann-json3-dev python3
 )
 
 missing=()
