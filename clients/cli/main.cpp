@@ -1,5 +1,6 @@
 // `lightscope`: the command-line front end. Each subcommand lives in its own file.
 #include "demo_scene_command.h"
+#include "probe_command.h"
 #include "render_command.h"
 
 #include <exception>
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
     int exitCode = 0;
     ls::cli::addRenderCommand(app, exitCode);
     ls::cli::addDemoSceneCommand(app, exitCode);
+    ls::cli::addProbeCommand(app, exitCode);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

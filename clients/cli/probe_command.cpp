@@ -1,0 +1,186 @@
+// `lightscope probe`; see probe_command.h.
+#include "probe_command.h"
+
+#include "accel/accel.h"
+#include "core/thread_pool.h"
+#include "core/units.h"
+#include "image/image_io.h"
+#include "inspect/probe_export.h"
+#include "progress.h"
+#include "scene_source.h"
+#include "trace/embree/cpu_photon_tracer.h"
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <spdlog/spdlog.h>
+#include <sstream>
+
+namespace ls::cli {
+
+namespace {
+
+struct ProbeOptions {
+    std::string scene = "demo";
+    std::string sphere, disc;
+    std::string select = "all";
+    std::string lpe;
+    uint64_t photons = 300000;
+    int resolution = 128;
+    float epsilon = 0.1f;
+    std::string by = "interaction";
+    uint64_t seed = 1;
+    unsigned threads = 0;
+    std::string output = "probe";
+};
+
+std::vector<float> numbers(const std::string& text, const std::string& option, size_t count,
+                           std::string* trailing) {
+    std::vector<float> values;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        if (values.size() == count && trailing) {
+            *trailing = item;
+            break;
+        }
+        try {
+            size_t used = 0;
+            values.push_back(std::stof(item, &used));
+            if (used != item.size() || !std::isfinite(values.back())) {
+                throw std::invalid_argument(item);
+            }
+        } catch (const std::exception&) {
+            throw std::runtime_error(option + ": '" + item + "' is not a finite number");
+        }
+    }
+    if (values.size() != count) {
+        throw std::runtime_error(option + ": expected " + std::to_string(count) + " numbers, got " +
+                                 std::to_string(values.size()));
+    }
+    return values;
+}
+
+ProbeShape parseShape(const ProbeOptions& o) {
+    if (!o.sphere.empty()) {
+        const auto v = numbers(o.sphere, "--sphere", 4, nullptr);
+        return SphereProbe{{v[0], v[1], v[2]}, v[3]};
+    }
+    std::string side = "front";
+    const auto v = numbers(o.disc, "--disc", 7, &side);
+    const DiscSide sides[] = {DiscSide::Front, DiscSide::Back, DiscSide::Both};
+    const char* names[] = {"front", "back", "both"};
+    for (int i = 0; i < 3; ++i) {
+        if (side == names[i]) {
+            return DiscProbe{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6], sides[i]};
+        }
+    }
+    throw std::runtime_error("--disc: side must be front, back or both, got '" + side + "'");
+}
+
+void writeText(const std::string& path, const std::string& text) {
+    std::ofstream out(path);
+    out << text << '\n';
+    if (!out) {
+        throw std::runtime_error(path + ": cannot write the file");
+    }
+}
+
+int runProbe(const ProbeOptions& o) {
+    const Scene scene = loadScene(o.scene);
+    const Selection selection =
+        o.lpe.empty() ? Selection::preset(o.select) : Selection::expression(o.lpe, scene);
+    Probe probe(parseShape(o), selection, o.resolution);
+    ThreadPool pool(o.threads);
+    const Accel accel(scene);
+    TraceSettings trace;
+    trace.seed = o.seed;
+    CpuPhotonTracer tracer(accel, pool, trace);
+
+    constexpr uint64_t kPerPass = 1'000'000; // bounds the memory of one pass
+    const uint64_t passes = (o.photons + kPerPass - 1) / kPerPass;
+    Progress progress("probe");
+    SegmentBatch batch;
+    for (uint64_t p = 0; p < passes; ++p) {
+        tracer.trace(uint32_t(p), std::min(kPerPass, o.photons - p * kPerPass), batch);
+        probe.consume(batch, pool);
+        progress.update(double(p + 1) / double(passes), "pass " + std::to_string(p + 1));
+    }
+    progress.finish();
+
+    const LightPathSettings pathSettings{
+        o.by == "object" ? ClusterBy::Object : ClusterBy::Interaction, o.epsilon};
+    const std::vector<LightPath> paths = clusterLightPaths(probe, pathSettings);
+    std::vector<Rgb> radiance(probe.layout().texelCount());
+    for (uint32_t t = 0; t < radiance.size(); ++t) {
+        radiance[t] = probe.radiance(t);
+    }
+    const ImageMetadata metadata = {{"lightscope:probe", "cube map cross: +Y / -X +Z +X -Z / -Y"},
+                                    {"lightscope:selection", selection.description()},
+                                    {"lightscope:photons", std::to_string(probe.photonsEmitted())}};
+    writeImage(o.output + "-cubemap.exr", cubeMapCross(probe.layout(), radiance), {}, metadata);
+    writeText(o.output + "-paths.json", lightPathsJson(probe, paths, scene));
+
+    const Rgb flux = probe.totalFlux(), irradiance = probe.irradiance();
+    std::printf("probe %s, selection %s, %llu photons\n", o.sphere.empty() ? "disc" : "sphere",
+                selection.description().c_str(),
+                static_cast<unsigned long long>(probe.photonsEmitted()));
+    std::printf(
+        "total flux %.4g W (%.4g lm); irradiance over the cross-section %.4g W/m^2 (%.4g lx)\n",
+        double(average(flux)), double(luminance(flux) * kLumensPerWatt),
+        double(average(irradiance)), double(luminance(irradiance) * kLumensPerWatt));
+    for (size_t i = 0; i < paths.size() && i < 5; ++i) {
+        std::printf("  %s\n", describeLightPath(paths[i], scene).c_str());
+    }
+    std::printf("wrote %s-cubemap.exr (radiance, W/(m^2 sr)) and %s-paths.json\n", o.output.c_str(),
+                o.output.c_str());
+    return 0;
+}
+
+} // namespace
+
+void addProbeCommand(CLI::App& app, int& exitCode) {
+    auto o = std::make_shared<ProbeOptions>();
+    CLI::App* cmd =
+        app.add_subcommand("probe", "Place a light probe and report where its light comes from");
+    cmd->add_option("scene", o->scene, kSceneHelp)->capture_default_str();
+    auto* sphere = cmd->add_option("--sphere", o->sphere, "Sphere probe: x,y,z,r (metres)");
+    auto* disc = cmd->add_option("--disc", o->disc,
+                                 "Disc probe: x,y,z,nx,ny,nz,r[,front|back|both] (metres; side "
+                                 "front = light arriving on the normal's side; default front)");
+    sphere->excludes(disc);
+    cmd->add_option("--select", o->select,
+                    "Preset: all, direct, indirect, diffuse, specular, caustic")
+        ->capture_default_str();
+    cmd->add_option(
+        "--lpe", o->lpe,
+        "Light-path expression instead of a preset, e.g. 'L S+ D' (see engine/select/LPE.md)");
+    cmd->add_option("-p,--photons", o->photons, "Photons to emit")
+        ->capture_default_str()
+        ->check(CLI::Range(uint64_t(1), uint64_t(1) << 36));
+    cmd->add_option("--resolution", o->resolution, "Cube map texels per face edge (8 to 512)")
+        ->capture_default_str()
+        ->check(CLI::Range(8, 512));
+    cmd->add_option("--epsilon", o->epsilon,
+                    "Light paths below this share of the flux are dropped, [0, 1)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0f, 0.999f));
+    cmd->add_option("--by", o->by, "Cluster light paths by last 'interaction' type or by 'object'")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"interaction", "object"}));
+    cmd->add_option("-s,--seed", o->seed, "Random seed")->capture_default_str();
+    cmd->add_option("-j,--threads", o->threads, "Worker threads (0 = one per core)")
+        ->capture_default_str();
+    cmd->add_option("-o,--output", o->output,
+                    "Output prefix: PREFIX-cubemap.exr and PREFIX-paths.json")
+        ->capture_default_str();
+    cmd->callback([o, &exitCode] {
+        if (o->sphere.empty() && o->disc.empty()) {
+            throw std::runtime_error(
+                "probe: give --sphere x,y,z,r or --disc x,y,z,nx,ny,nz,r[,side]");
+        }
+        exitCode = runProbe(*o);
+    });
+}
+
+} // namespace ls::cli
