@@ -6,6 +6,7 @@
 #include "core/units.h"
 #include "image/image_io.h"
 #include "inspect/probe_export.h"
+#include "inspect/probe_gltf.h"
 #include "progress.h"
 #include "scene_source.h"
 #include "trace/embree/cpu_photon_tracer.h"
@@ -32,7 +33,20 @@ struct ProbeOptions {
     uint64_t seed = 1;
     unsigned threads = 0;
     std::string output = "probe";
+    float plotScale = 0;
+    int plotSubdivisions = 4;
 };
+
+// Metres per W/(m^2 sr) that make the plot's longest spike ten probe radii long.
+float automaticPlotScale(const Probe& probe, int subdivisions) {
+    const SphericalPlot unit = makeSphericalPlot(probe, {subdivisions, 1.0f});
+    float peak = 0;
+    for (const Rgb& r : unit.radiance) {
+        peak = std::max(peak, luminance(r));
+    }
+    const float radius = std::sqrt(probe.crossSection() / kPi);
+    return peak > 0 ? 10.0f * radius / peak : 1.0f;
+}
 
 std::vector<float> numbers(const std::string& text, const std::string& option, size_t count,
                            std::string* trailing) {
@@ -120,6 +134,12 @@ int runProbe(const ProbeOptions& o) {
                                     {"lightscope:photons", std::to_string(probe.photonsEmitted())}};
     writeImage(o.output + "-cubemap.exr", cubeMapCross(probe.layout(), radiance), {}, metadata);
     writeText(o.output + "-paths.json", lightPathsJson(probe, paths, scene));
+    const float scale =
+        o.plotScale > 0 ? o.plotScale : automaticPlotScale(probe, o.plotSubdivisions);
+    sphericalPlotGltf(makeSphericalPlot(probe, {o.plotSubdivisions, scale}))
+        .writeFile(o.output + "-plot.glb");
+    const float arrowRadius = 0.05f * std::max(1e-3f, scene.bounds.diagonal());
+    lightPathArrowsGltf(paths, arrowRadius).writeFile(o.output + "-paths.glb");
 
     const Rgb flux = probe.totalFlux(), irradiance = probe.irradiance();
     std::printf("probe %s, selection %s, %llu photons\n", o.sphere.empty() ? "disc" : "sphere",
@@ -132,8 +152,10 @@ int runProbe(const ProbeOptions& o) {
     for (size_t i = 0; i < paths.size() && i < 5; ++i) {
         std::printf("  %s\n", describeLightPath(paths[i], scene).c_str());
     }
-    std::printf("wrote %s-cubemap.exr (radiance, W/(m^2 sr)) and %s-paths.json\n", o.output.c_str(),
-                o.output.c_str());
+    std::printf("wrote %s-cubemap.exr (radiance, W/(m^2 sr)), %s-paths.json, %s-paths.glb (arrows) "
+                "and %s-plot.glb (spherical plot, %.3g m per W/(m^2 sr))\n",
+                o.output.c_str(), o.output.c_str(), o.output.c_str(), o.output.c_str(),
+                double(scale));
     return 0;
 }
 
@@ -171,8 +193,18 @@ void addProbeCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("-s,--seed", o->seed, "Random seed")->capture_default_str();
     cmd->add_option("-j,--threads", o->threads, "Worker threads (0 = one per core)")
         ->capture_default_str();
+    cmd->add_option(
+           "--plot-scale", o->plotScale,
+           "Spherical plot displacement (m per W/(m^2 sr)); 0 = longest spike ten probe radii")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--plot-subdivisions", o->plotSubdivisions,
+                    "Spherical plot geodesic level: 20 x 4^N triangles")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 7));
     cmd->add_option("-o,--output", o->output,
-                    "Output prefix: PREFIX-cubemap.exr and PREFIX-paths.json")
+                    "Output prefix: PREFIX-cubemap.exr, PREFIX-paths.json, PREFIX-paths.glb, "
+                    "PREFIX-plot.glb")
         ->capture_default_str();
     cmd->callback([o, &exitCode] {
         if (o->sphere.empty() && o->disc.empty()) {

@@ -1,9 +1,8 @@
 // Cube-map cross images and light-path JSON; see probe_export.h.
 #include "inspect/probe_export.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 namespace ls {
 
@@ -12,7 +11,9 @@ namespace {
 // (column, row) of each face in the cross, in face order +X, -X, +Y, -Y, +Z, -Z.
 constexpr int kCrossCell[6][2] = {{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}};
 
-nlohmann::json vec(Vec3 v) { return {v.x, v.y, v.z}; }
+nlohmann::json vec(Vec3 v) {
+    return {v.x, v.y, v.z};
+}
 
 std::string objectName(const Scene& scene, ObjectId id) {
     return id < scene.objects.size() ? scene.objects[id].name : std::string();
@@ -42,7 +43,7 @@ std::string describeLightPath(const LightPath& path, const Scene& scene) {
     std::snprintf(share, sizeof share, "%.0f %%", 100.0 * path.share);
     std::string text = share;
     for (const LightPathPoint& p : path.points) {
-        text += text == share ? " " : " -> ";
+        text += text == share ? " " : " \u2192 ";
         if (p.event == Event::None) {
             text += "probe";
         } else if (p.event == Event::Emission) {
@@ -60,12 +61,15 @@ std::string lightPathsJson(const Probe& probe, const std::vector<LightPath>& pat
     nlohmann::json probeJson;
     if (const auto* disc = std::get_if<DiscProbe>(&probe.shape())) {
         const char* sides[] = {"front", "back", "both"};
-        probeJson = {{"kind", "disc"},         {"centre_m", vec(disc->centre)},
-                     {"normal", vec(disc->normal)}, {"radius_m", disc->radius},
+        probeJson = {{"kind", "disc"},
+                     {"centre_m", vec(disc->centre)},
+                     {"normal", vec(disc->normal)},
+                     {"radius_m", disc->radius},
                      {"side", sides[int(disc->side)]}};
     } else {
         const auto& sphere = std::get<SphereProbe>(probe.shape());
-        probeJson = {{"kind", "sphere"}, {"centre_m", vec(sphere.centre)}, {"radius_m", sphere.radius}};
+        probeJson = {
+            {"kind", "sphere"}, {"centre_m", vec(sphere.centre)}, {"radius_m", sphere.radius}};
     }
     probeJson["passes"] = probe.passes();
     probeJson["photons_emitted"] = probe.photonsEmitted();
@@ -76,22 +80,24 @@ std::string lightPathsJson(const Probe& probe, const std::vector<LightPath>& pat
     for (const LightPath& path : paths) {
         nlohmann::json points = nlohmann::json::array();
         for (const LightPathPoint& p : path.points) {
-            points.push_back({{"position_m", vec(p.position)},
-                              {"event", std::string(1, eventLetter(p.event))},
-                              {"object", p.object == kNoId ? nlohmann::json() : nlohmann::json(p.object)},
-                              {"object_name", objectName(scene, p.object)}});
+            points.push_back(
+                {{"position_m", vec(p.position)},
+                 {"event", std::string(1, eventLetter(p.event))},
+                 {"object", p.object == kNoId ? nlohmann::json() : nlohmann::json(p.object)},
+                 {"object_name", objectName(scene, p.object)}});
         }
         nlohmann::json chroma = nlohmann::json::array();
         for (const Rgb& c : path.segmentChroma) {
             chroma.push_back(vec(c));
         }
-        out["paths"].push_back({{"share", path.share},
-                                {"flux_W", vec(path.flux)},
-                                {"light", path.light == kNoId ? nlohmann::json() : nlohmann::json(path.light)},
-                                {"light_name", lightName(scene, path.light)},
-                                {"summary", describeLightPath(path, scene)},
-                                {"points", points},
-                                {"segment_chroma", chroma}});
+        out["paths"].push_back(
+            {{"share", path.share},
+             {"flux_W", vec(path.flux)},
+             {"light", path.light == kNoId ? nlohmann::json() : nlohmann::json(path.light)},
+             {"light_name", lightName(scene, path.light)},
+             {"summary", describeLightPath(path, scene)},
+             {"points", points},
+             {"segment_chroma", chroma}});
     }
     return out.dump(2);
 }

@@ -20,8 +20,8 @@ Image cubeMapCross(const CubeMapLayout& layout, const std::vector<Rgb>& texels);
 std::string lightPathsJson(const Probe& probe, const std::vector<LightPath>& paths,
                            const Scene& scene);
 
-// "light -> object (event) -> ... -> probe" with the share in per cent, e.g.
-// "78 % lamp -> mirror (S) -> probe".
+// "light → object (event) → ... → probe" with the share in per cent, e.g.
+// "78 % lamp → mirror (S) → probe".
 std::string describeLightPath(const LightPath& path, const Scene& scene);
 
 } // namespace ls

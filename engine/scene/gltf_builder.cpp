@@ -170,13 +170,15 @@ MeshData& MeshData::append(const MeshData& other) {
     if (positions.empty()) {
         return *this = other;
     }
-    if (normals.empty() != other.normals.empty() || uvs.empty() != other.uvs.empty()) {
-        throw std::invalid_argument("MeshData::append: meshes differ in normals or uvs");
+    if (normals.empty() != other.normals.empty() || uvs.empty() != other.uvs.empty() ||
+        colours.empty() != other.colours.empty()) {
+        throw std::invalid_argument("MeshData::append: meshes differ in normals, uvs or colours");
     }
     const auto base = static_cast<uint32_t>(positions.size());
     positions.insert(positions.end(), other.positions.begin(), other.positions.end());
     normals.insert(normals.end(), other.normals.begin(), other.normals.end());
     uvs.insert(uvs.end(), other.uvs.begin(), other.uvs.end());
+    colours.insert(colours.end(), other.colours.begin(), other.colours.end());
     for (const uint32_t index : other.indices) {
         indices.push_back(base + index);
     }
@@ -418,7 +420,8 @@ int GltfBuilder::addMesh(const std::string& name, const MeshData& data, int mate
     const size_t count = data.positions.size();
     if (count == 0 || data.indices.empty() || data.indices.size() % 3 != 0 ||
         (!data.normals.empty() && data.normals.size() != count) ||
-        (!data.uvs.empty() && data.uvs.size() != count)) {
+        (!data.uvs.empty() && data.uvs.size() != count) ||
+        (!data.colours.empty() && data.colours.size() != count)) {
         throw std::invalid_argument("GltfBuilder::addMesh: inconsistent mesh data for " + name);
     }
     for (const uint32_t index : data.indices) {
@@ -446,6 +449,10 @@ int GltfBuilder::addMesh(const std::string& name, const MeshData& data, int mate
     if (!data.uvs.empty()) {
         primitive.attributes["TEXCOORD_0"] =
             addVertexAccessor(*model_, data.uvs, TINYGLTF_TYPE_VEC2);
+    }
+    if (!data.colours.empty()) {
+        primitive.attributes["COLOR_0"] =
+            addVertexAccessor(*model_, data.colours, TINYGLTF_TYPE_VEC3);
     }
     primitive.indices =
         addAccessor(*model_, data.indices.data(), data.indices.size() * sizeof(uint32_t),

@@ -46,10 +46,11 @@ struct MeshData {
     std::vector<Vec3> positions;
     std::vector<Vec3> normals;
     std::vector<Vec2> uvs;
+    std::vector<Rgb> colours;      // COLOR_0 (linear RGB), optional
     std::vector<uint32_t> indices; // three per triangle
 
     size_t triangleCount() const { return indices.size() / 3; }
-    // Appends `other`, offsetting its indices. Both must agree on having normals and uvs.
+    // Appends `other`, offsetting its indices. Both must agree on having normals, uvs and colours.
     MeshData& append(const MeshData& other);
 };
 

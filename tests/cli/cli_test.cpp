@@ -1,6 +1,7 @@
 // The `lightscope` command as a user runs it: a real process, real files. Renders write images
 // whose metadata and pixels make sense; bad input gives one clear error and a failing status.
 #include "image/image_io.h"
+#include "scene/gltf_loader.h"
 
 #include <array>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <iterator>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -89,6 +91,45 @@ TEST(Cli, BadOptionValuesAreRefused) {
         "render demo -W 8 -H 8 -n 1 -p 100 --exposure bright -o " + (tempDir() / "e.png").string());
     EXPECT_EQ(exposure.status, 1);
     EXPECT_NE(exposure.output.find("--exposure"), std::string::npos) << exposure.output;
+}
+
+TEST(Cli, ProbeInTheCausticNamesTheGlassSphereAndWritesItsFiles) {
+    const auto prefix = (tempDir() / "caustic").string();
+    const CommandResult run = lightscope(
+        "probe demo --sphere 0.53,0.03,0.40,0.05 --photons 1000000 --resolution 32 -o " + prefix);
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_NE(run.output.find("lx"), std::string::npos) << "irradiance in lux";
+    EXPECT_NE(run.output.find("area_light → glass_sphere (T) → glass_sphere (T) → probe"),
+              std::string::npos)
+        << run.output;
+    const Image cross = readImage(prefix + "-cubemap.exr");
+    EXPECT_EQ(cross.width, 4 * 32);
+    EXPECT_EQ(cross.height, 3 * 32);
+    std::ifstream json(prefix + "-paths.json");
+    const std::string text((std::istreambuf_iterator<char>(json)),
+                           std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("\"light_name\": \"area_light\""), std::string::npos)
+        << text.substr(0, 400);
+    // The plot (default geodesic level 4) and the arrows are glTF the engine's own loader reads.
+    const Scene plot = loadGltfFile(prefix + "-plot.glb");
+    EXPECT_EQ(plot.triangleCount(), 20u * 256u);
+    const Scene arrows = loadGltfFile(prefix + "-paths.glb");
+    EXPECT_GE(arrows.objects.size(), 3u) << "at least the caustic path's three segments";
+}
+
+TEST(Cli, ProbeRefusesBadShapesAndExpressions) {
+    const CommandResult noShape = lightscope("probe demo");
+    EXPECT_EQ(noShape.status, 1);
+    EXPECT_NE(noShape.output.find("--sphere"), std::string::npos) << noShape.output;
+    const CommandResult badNumber = lightscope("probe demo --sphere 0,1,nan,0.1");
+    EXPECT_EQ(badNumber.status, 1);
+    EXPECT_NE(badNumber.output.find("not a finite number"), std::string::npos) << badNumber.output;
+    const CommandResult badRadius = lightscope("probe demo --sphere 0,1,0,-2");
+    EXPECT_EQ(badRadius.status, 1);
+    EXPECT_NE(badRadius.output.find("radius"), std::string::npos) << badRadius.output;
+    const CommandResult badLpe = lightscope("probe demo --sphere 0,1,0,0.1 --lpe 'L (S D'");
+    EXPECT_EQ(badLpe.status, 1);
+    EXPECT_NE(badLpe.output.find("position"), std::string::npos) << badLpe.output;
 }
 
 TEST(Cli, DemoSceneWritesAGltfThatRendersToo) {
