@@ -1,3 +1,4 @@
-# Inspection tool tests: light probes, spherical plots, light paths.
+# Inspection tool tests: light probes, spherical plots, light paths, volumes.
 lightscope_test(probe_test probe_test.cpp)
 lightscope_test(light_paths_test light_paths_test.cpp)
+lightscope_test(volume_test volume_test.cpp)

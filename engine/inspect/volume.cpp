@@ -1,0 +1,142 @@
+// Voxel grid deposition by 3D DDA; see volume.h.
+#include "inspect/volume.h"
+
+#include "core/units.h"
+
+#include <stdexcept>
+
+namespace ls {
+
+Volume::Volume(VolumeBox box, VolumeSettings settings, Selection selection)
+    : box_(box), settings_(settings), selection_(std::move(selection)), n_(settings.resolution) {
+    if (n_ < kMinResolution || n_ > kMaxResolution) {
+        throw std::invalid_argument("volume resolution " + std::to_string(n_) + " is outside [" +
+                                    std::to_string(kMinResolution) + ", " +
+                                    std::to_string(kMaxResolution) + "]");
+    }
+    if (!(settings.density > 0) || !std::isfinite(settings.density)) {
+        throw std::invalid_argument("volume density must be a positive number (1/m)");
+    }
+    if (!isFinite(box.centre) || !isFinite(box.halfExtent) || !(box.halfExtent.x > 0) ||
+        !(box.halfExtent.y > 0) || !(box.halfExtent.z > 0)) {
+        throw std::invalid_argument("volume box needs a finite centre and positive half extents");
+    }
+    for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) {
+            const float expected = a == b ? 1.0f : 0.0f;
+            if (!(std::abs(dot(box.axes[a], box.axes[b]) - expected) < 1e-4f)) {
+                throw std::invalid_argument("volume box axes must be orthonormal");
+            }
+        }
+    }
+    voxelSize_ = box.halfExtent * (2.0f / float(n_));
+    reset();
+}
+
+void Volume::reset() {
+    value_.assign(size_t(n_) * size_t(n_) * size_t(n_) * 3, 0.0f);
+    count_.assign(size_t(n_) * size_t(n_) * size_t(n_), 0);
+    passes_ = 0;
+}
+
+void Volume::consume(const SegmentBatch& batch, ThreadPool&) {
+    batch.forEachSegment([&](const Segment& s) {
+        if (selection_.accepts(s)) {
+            deposit(s.start(), s.end(), s.flux());
+        }
+    });
+    ++passes_;
+}
+
+void Volume::deposit(Vec3 start, Vec3 end, Rgb flux) {
+    // Grid coordinates: voxel (i, j, k) covers [i, i+1) x [j, j+1) x [k, k+1).
+    const auto toGrid = [&](Vec3 p) {
+        const Vec3 d = p - box_.centre;
+        Vec3 g;
+        for (int a = 0; a < 3; ++a) {
+            g[a] = (dot(d, box_.axes[a]) + box_.halfExtent[a]) / voxelSize_[a];
+        }
+        return g;
+    };
+    const Vec3 a = toGrid(start), b = toGrid(end);
+    const Vec3 dir = b - a;
+    const float worldLength = length(end - start);
+    // Clip the parameter range [0, 1] to the grid's slabs.
+    float t0 = 0, t1 = 1;
+    for (int axis = 0; axis < 3; ++axis) {
+        if (dir[axis] == 0) {
+            if (a[axis] < 0 || a[axis] >= float(n_)) {
+                return;
+            }
+            continue;
+        }
+        float lo = (0 - a[axis]) / dir[axis], hi = (float(n_) - a[axis]) / dir[axis];
+        if (lo > hi) {
+            std::swap(lo, hi);
+        }
+        t0 = std::max(t0, lo), t1 = std::min(t1, hi);
+    }
+    if (!(t0 < t1)) {
+        return;
+    }
+    // Amanatides-Woo: step to the nearest voxel boundary along the segment each time.
+    const Vec3 entry = a + dir * t0;
+    int cell[3], step[3];
+    float tNext[3], tDelta[3];
+    for (int axis = 0; axis < 3; ++axis) {
+        cell[axis] = std::clamp(int(std::floor(entry[axis])), 0, n_ - 1);
+        if (dir[axis] > 0) {
+            step[axis] = 1;
+            tDelta[axis] = 1.0f / dir[axis];
+            tNext[axis] = t0 + (float(cell[axis] + 1) - entry[axis]) / dir[axis];
+        } else if (dir[axis] < 0) {
+            step[axis] = -1;
+            tDelta[axis] = -1.0f / dir[axis];
+            tNext[axis] = t0 + (float(cell[axis]) - entry[axis]) / dir[axis];
+        } else {
+            step[axis] = 0;
+            tDelta[axis] = INFINITY;
+            tNext[axis] = INFINITY;
+        }
+    }
+    const Rgb perLength = flux * (settings_.density * worldLength);
+    float t = t0;
+    while (t < t1) {
+        const int axis =
+            tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
+        const float tExit = std::min(tNext[axis], t1);
+        const size_t v = index(cell[0], cell[1], cell[2]);
+        const Rgb add = perLength * (tExit - t);
+        value_[3 * v] += add.x, value_[3 * v + 1] += add.y, value_[3 * v + 2] += add.z;
+        ++count_[v];
+        t = tExit;
+        cell[axis] += step[axis];
+        tNext[axis] += tDelta[axis];
+        if (cell[axis] < 0 || cell[axis] >= n_) {
+            break;
+        }
+    }
+}
+
+Rgb Volume::deposited(size_t voxel) const {
+    return {value_[3 * voxel], value_[3 * voxel + 1], value_[3 * voxel + 2]};
+}
+
+Rgb Volume::radiance(size_t voxel) const {
+    if (passes_ == 0) {
+        return {};
+    }
+    const float volume = voxelSize_.x * voxelSize_.y * voxelSize_.z;
+    return deposited(voxel) / (float(passes_) * 4.0f * kPi * volume);
+}
+
+Vec3 Volume::voxelCentre(int x, int y, int z) const {
+    const int c[3] = {x, y, z};
+    Vec3 p = box_.centre;
+    for (int a = 0; a < 3; ++a) {
+        p += box_.axes[a] * ((float(c[a]) + 0.5f) * voxelSize_[a] - box_.halfExtent[a]);
+    }
+    return p;
+}
+
+} // namespace ls

@@ -1,0 +1,65 @@
+// Volumetric inspection (paper §4.4): a box of any orientation holding an N^3 voxel grid, as a
+// SegmentConsumer. Every selected photon segment that crosses the box is walked through the
+// voxels with a 3D DDA (Amanatides & Woo 1987) and deposits flux x density x the length it spends
+// in each voxel: light scattered isotropically by a thin medium of the user's density, without
+// attenuation. Accumulates over passes; per-voxel photon counts let clients blend by confidence.
+#pragma once
+
+#include "select/selection.h"
+
+#include <vector>
+
+namespace ls {
+
+struct VolumeBox {
+    Vec3 centre;
+    Vec3 halfExtent{1, 1, 1};                         // m, > 0 along each box axis
+    Vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}; // orthonormal box axes in world space
+};
+
+struct VolumeSettings {
+    int resolution = 64;  // voxels per edge, [kMinResolution, kMaxResolution]
+    float density = 1.0f; // scattering coefficient (1/m), > 0
+};
+
+class Volume final : public SegmentConsumer {
+public:
+    static constexpr int kMinResolution = 32;
+    static constexpr int kMaxResolution = 256;
+
+    // Throws std::invalid_argument for a degenerate box, non-orthonormal axes, a resolution out
+    // of range or a non-positive density.
+    Volume(VolumeBox box, VolumeSettings settings, Selection selection);
+
+    void consume(const SegmentBatch& batch, ThreadPool& pool) override;
+    void reset();
+
+    // Walks one segment through the grid (what consume does for each selected segment).
+    void deposit(Vec3 start, Vec3 end, Rgb flux);
+
+    int resolution() const { return n_; }
+    int passes() const { return passes_; }
+    size_t index(int x, int y, int z) const {
+        return (size_t(z) * size_t(n_) + size_t(y)) * size_t(n_) + size_t(x);
+    }
+    // Summed deposit of a voxel over all passes: flux x density x length (W).
+    Rgb deposited(size_t voxel) const;
+    uint32_t count(size_t voxel) const { return count_[voxel]; }
+    // Isotropically scattered radiance of a voxel, averaged over passes:
+    // deposit / (passes x 4 pi x voxel volume), W/(m^2 sr) per metre of path through it.
+    Rgb radiance(size_t voxel) const;
+    // World-space centre of a voxel.
+    Vec3 voxelCentre(int x, int y, int z) const;
+
+private:
+    VolumeBox box_;
+    VolumeSettings settings_;
+    Selection selection_;
+    int n_;
+    Vec3 voxelSize_;           // m, along each box axis
+    std::vector<float> value_; // 3 per voxel
+    std::vector<uint32_t> count_;
+    int passes_ = 0;
+};
+
+} // namespace ls
