@@ -33,6 +33,7 @@ SppmRenderer::SppmRenderer(const Accel& accel, const Camera& camera, SppmSetting
 
 void SppmRenderer::reset() {
     sum_.assign(size_t(settings_.width) * size_t(settings_.height) * 3, 0.0);
+    irradianceSum_.assign(sum_.size(), 0.0);
     iterations_ = 0;
     const float r1 = settings_.initialRadius > 0
                          ? settings_.initialRadius
@@ -49,28 +50,26 @@ float SppmRenderer::currentRadius() const {
     return static_cast<float>(std::sqrt(radius2_));
 }
 
-Rgb SppmRenderer::gather(const VisiblePoint& vp, float radius) const {
+SppmRenderer::Gathered SppmRenderer::gather(const VisiblePoint& vp, float radius) const {
     const Vec3 x = vp.surface.position;
     const Vec3 n = vp.surface.geometricNormal;
     const float maxOffset = 0.25f * radius; // leave out photons on other surfaces nearby
     const bool woFront = dot(vp.wo, n) > 0;
-    if (vp.lobe == Lobe::Diffuse) {
-        // f is constant: sum the flux arriving on the viewed side, then apply f once.
-        Rgb flux{};
-        grid_.forEachNear(x, [&](const PhotonDeposit& d) {
-            if (std::abs(dot(d.position - x, n)) <= maxOffset && (dot(d.wi, n) > 0) == woFront) {
-                flux += d.flux;
-            }
-        });
-        return flux * vp.params.baseColor * kInvPi;
-    }
-    Rgb sum{};
+    const bool diffuse = vp.lobe == Lobe::Diffuse;
+    Gathered g;
     grid_.forEachNear(x, [&](const PhotonDeposit& d) {
-        if (std::abs(dot(d.position - x, n)) <= maxOffset) {
-            sum += evaluateLobe(vp.lobe, vp.params, vp.surface, vp.wo, d.wi) * d.flux;
+        if (std::abs(dot(d.position - x, n)) > maxOffset || (dot(d.wi, n) > 0) != woFront) {
+            return;
+        }
+        g.incident += d.flux;
+        if (!diffuse) {
+            g.reflected += evaluateLobe(vp.lobe, vp.params, vp.surface, vp.wo, d.wi) * d.flux;
         }
     });
-    return sum;
+    if (diffuse) {
+        g.reflected = g.incident * vp.params.baseColor * kInvPi; // f is constant: apply it once
+    }
+    return g;
 }
 
 void SppmRenderer::consume(const SegmentBatch& batch, ThreadPool& pool) {
@@ -87,12 +86,16 @@ void SppmRenderer::consume(const SegmentBatch& batch, ThreadPool& pool) {
         for (int x = 0; x < width; ++x) {
             const size_t pixel = row * size_t(width) + size_t(x);
             const VisiblePoint& vp = points_[pixel];
-            Rgb estimate = vp.emitted;
+            Rgb estimate = vp.emitted, irradiance{};
             if (maxComponent(vp.throughput) > 0) {
-                estimate += vp.throughput * gather(vp, radius) * norm;
+                const Gathered g = gather(vp, radius);
+                estimate += vp.throughput * g.reflected * norm;
+                irradiance = g.incident * norm;
             }
             double* s = &sum_[3 * pixel];
             s[0] += estimate.x, s[1] += estimate.y, s[2] += estimate.z;
+            double* e = &irradianceSum_[3 * pixel];
+            e[0] += irradiance.x, e[1] += irradiance.y, e[2] += irradiance.z;
         }
     });
     ++iterations_;
@@ -100,13 +103,17 @@ void SppmRenderer::consume(const SegmentBatch& batch, ThreadPool& pool) {
     radius2_ *= (k + settings_.alpha) / (k + 1.0);
 }
 
-Image SppmRenderer::image() const {
+Image SppmRenderer::averaged(const std::vector<double>& sum) const {
     Image img(settings_.width, settings_.height);
     const double scale = iterations_ > 0 ? 1.0 / iterations_ : 0.0;
-    for (size_t i = 0; i < sum_.size(); ++i) {
-        img.data[i] = static_cast<float>(sum_[i] * scale);
+    for (size_t i = 0; i < sum.size(); ++i) {
+        img.data[i] = static_cast<float>(sum[i] * scale);
     }
     return img;
 }
+
+Image SppmRenderer::image() const { return averaged(sum_); }
+
+Image SppmRenderer::irradiance() const { return averaged(irradianceSum_); }
 
 } // namespace ls

@@ -36,19 +36,30 @@ public:
     float currentRadius() const; // radius of the next iteration (m)
     // Running average radiance, W/(m^2 sr), linear RGB.
     Image image() const;
+    // Running average irradiance at each pixel's visible point (the first diffuse or glossy
+    // surface along the camera path), W/m^2, from the photons gathered there; x kLumensPerWatt
+    // x luminance gives the illuminance in lux a light meter would read there. Zero where the
+    // camera path found no such surface.
+    Image irradiance() const;
     // Clears the image (a camera change); the radius schedule restarts too.
     void reset();
     void setCamera(const Camera& camera);
 
 private:
-    // Sum over the photons within `radius` of f(wo, wi) x flux (W/sr) at one visible point.
-    Rgb gather(const VisiblePoint& vp, float radius) const;
+    // Sums over the photons within `radius` of a visible point, on the side it is seen from:
+    // f(wo, wi) x flux (W/sr) and the flux itself (W).
+    struct Gathered {
+        Rgb reflected, incident;
+    };
+    Gathered gather(const VisiblePoint& vp, float radius) const;
+    Image averaged(const std::vector<double>& sum) const;
 
     const Accel& accel_;
     Camera camera_;
     SppmSettings settings_;
     std::vector<VisiblePoint> points_;
     std::vector<double> sum_; // sum of per-iteration radiance estimates, RGB per pixel
+    std::vector<double> irradianceSum_; // the same for the irradiance at the visible points
     PhotonGrid grid_;
     double radius2_ = 0; // r_i^2 of the next iteration
     int iterations_ = 0;

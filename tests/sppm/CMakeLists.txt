@@ -1,4 +1,5 @@
-# SPPM tests: the white furnace closed form and convergence of the demo scene.
+# SPPM tests: white furnace and point-light illuminance closed forms, convergence, the photon grid.
 lightscope_test(furnace_test furnace_test.cpp)
 lightscope_test(convergence_test convergence_test.cpp)
 lightscope_test(photon_grid_test photon_grid_test.cpp)
+lightscope_test(illuminance_test illuminance_test.cpp)
