@@ -1,6 +1,7 @@
 // Voxel grid deposition by 3D DDA; see volume.h.
 #include "inspect/volume.h"
 
+#include "core/grid_walk.h"
 #include "core/units.h"
 
 #include <stdexcept>
@@ -58,64 +59,14 @@ void Volume::deposit(Vec3 start, Vec3 end, Rgb flux) {
         }
         return g;
     };
-    const Vec3 a = toGrid(start), b = toGrid(end);
-    const Vec3 dir = b - a;
-    const float worldLength = length(end - start);
-    // Clip the parameter range [0, 1] to the grid's slabs.
-    float t0 = 0, t1 = 1;
-    for (int axis = 0; axis < 3; ++axis) {
-        if (dir[axis] == 0) {
-            if (a[axis] < 0 || a[axis] >= float(n_)) {
-                return;
-            }
-            continue;
-        }
-        float lo = (0 - a[axis]) / dir[axis], hi = (float(n_) - a[axis]) / dir[axis];
-        if (lo > hi) {
-            std::swap(lo, hi);
-        }
-        t0 = std::max(t0, lo), t1 = std::min(t1, hi);
-    }
-    if (!(t0 < t1)) {
-        return;
-    }
-    // Amanatides-Woo: step to the nearest voxel boundary along the segment each time.
-    const Vec3 entry = a + dir * t0;
-    int cell[3], step[3];
-    float tNext[3], tDelta[3];
-    for (int axis = 0; axis < 3; ++axis) {
-        cell[axis] = std::clamp(int(std::floor(entry[axis])), 0, n_ - 1);
-        if (dir[axis] > 0) {
-            step[axis] = 1;
-            tDelta[axis] = 1.0f / dir[axis];
-            tNext[axis] = t0 + (float(cell[axis] + 1) - entry[axis]) / dir[axis];
-        } else if (dir[axis] < 0) {
-            step[axis] = -1;
-            tDelta[axis] = -1.0f / dir[axis];
-            tNext[axis] = t0 + (float(cell[axis]) - entry[axis]) / dir[axis];
-        } else {
-            step[axis] = 0;
-            tDelta[axis] = INFINITY;
-            tNext[axis] = INFINITY;
-        }
-    }
-    const Rgb perLength = flux * (settings_.density * worldLength);
-    float t = t0;
-    while (t < t1) {
-        const int axis =
-            tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
-        const float tExit = std::min(tNext[axis], t1);
-        const size_t v = index(cell[0], cell[1], cell[2]);
-        const Rgb add = perLength * (tExit - t);
+    const Rgb perUnitT = flux * (settings_.density * length(end - start));
+    const int n[3] = {n_, n_, n_};
+    walkGrid(toGrid(start), toGrid(end), n, [&](int x, int y, int z, float tEnter, float tExit) {
+        const size_t v = index(x, y, z);
+        const Rgb add = perUnitT * (tExit - tEnter);
         value_[3 * v] += add.x, value_[3 * v + 1] += add.y, value_[3 * v + 2] += add.z;
         ++count_[v];
-        t = tExit;
-        cell[axis] += step[axis];
-        tNext[axis] += tDelta[axis];
-        if (cell[axis] < 0 || cell[axis] >= n_) {
-            break;
-        }
-    }
+    });
 }
 
 Rgb Volume::deposited(size_t voxel) const {

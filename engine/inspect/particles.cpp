@@ -1,0 +1,156 @@
+// Particle flow; see particles.h.
+#include "inspect/particles.h"
+
+#include "core/grid_walk.h"
+#include "core/rng.h"
+#include "core/sampling.h"
+
+#include <stdexcept>
+
+namespace ls {
+
+ParticleField::ParticleField(const Accel& accel, ParticleEmitter emitter, Selection selection)
+    : accel_(accel), emitter_(emitter), selection_(std::move(selection)) {
+    if (!(emitter.radius > 0) || !(emitter.particleRadius > 0) || !(emitter.speed > 0) ||
+        emitter.lifetime < 1 || emitter.trailLength < 1 || emitter.maxParticles < 1 ||
+        !(emitter.spawnPerStep >= 0) || !isFinite(emitter.centre)) {
+        throw std::invalid_argument("particle emitter needs positive radii, speed, lifetime, "
+                                    "trail length and particle count and a finite centre");
+    }
+    bounds_ = accel.scene().bounds;
+    bounds_.add(emitter.centre);
+    cellSize_ = std::max(2 * emitter.particleRadius, maxComponent(bounds_.extent()) / 128.0f);
+    for (int a = 0; a < 3; ++a) {
+        cells_[a] = std::clamp(int(std::ceil(bounds_.extent()[a] / cellSize_)), 1, 128);
+    }
+    spawn();
+}
+
+void ParticleField::buildCellIndex() {
+    const size_t cellCount = size_t(cells_[0]) * size_t(cells_[1]) * size_t(cells_[2]);
+    cellStart_.assign(cellCount + 1, 0);
+    std::vector<std::pair<uint32_t, uint32_t>> entries; // (cell, particle)
+    const float r = emitter_.particleRadius;
+    for (uint32_t p = 0; p < particles_.size(); ++p) {
+        const Vec3 lo = (particles_[p].position - Vec3{r, r, r} - bounds_.lo) / cellSize_;
+        const Vec3 hi = (particles_[p].position + Vec3{r, r, r} - bounds_.lo) / cellSize_;
+        int l[3], h[3];
+        for (int a = 0; a < 3; ++a) {
+            l[a] = std::clamp(int(std::floor(lo[a])), 0, cells_[a] - 1);
+            h[a] = std::clamp(int(std::floor(hi[a])), 0, cells_[a] - 1);
+        }
+        for (int z = l[2]; z <= h[2]; ++z) {
+            for (int y = l[1]; y <= h[1]; ++y) {
+                for (int x = l[0]; x <= h[0]; ++x) {
+                    entries.emplace_back(uint32_t((z * cells_[1] + y) * cells_[0] + x), p);
+                }
+            }
+        }
+    }
+    for (const auto& [cell, p] : entries) {
+        ++cellStart_[cell + 1];
+    }
+    for (size_t c = 0; c < cellCount; ++c) {
+        cellStart_[c + 1] += cellStart_[c];
+    }
+    cellParticles_.resize(entries.size());
+    std::vector<uint32_t> cursor(cellStart_.begin(), cellStart_.end() - 1);
+    for (const auto& [cell, p] : entries) {
+        cellParticles_[cursor[cell]++] = p;
+    }
+}
+
+void ParticleField::consume(const SegmentBatch& batch, ThreadPool&) {
+    gathered_.assign(particles_.size(), Vec3{});
+    buildCellIndex();
+    const float r2 = emitter_.particleRadius * emitter_.particleRadius;
+    std::vector<uint32_t> seen(particles_.size(), 0); // last segment that reached each particle
+    uint32_t segment = 0;
+    batch.forEachSegment([&](const Segment& s) {
+        ++segment;
+        if (!selection_.accepts(s)) {
+            return;
+        }
+        const Vec3 a = s.start(), b = s.end(), ab = b - a;
+        const float len2 = dot(ab, ab);
+        if (!(len2 > 0)) {
+            return;
+        }
+        const Vec3 weightedDirection = ab * (luminance(s.flux()) / std::sqrt(len2));
+        walkGrid((a - bounds_.lo) / cellSize_, (b - bounds_.lo) / cellSize_, cells_,
+                 [&](int x, int y, int z, float, float) {
+                     const size_t cell = size_t((z * cells_[1] + y) * cells_[0] + x);
+                     for (uint32_t i = cellStart_[cell]; i < cellStart_[cell + 1]; ++i) {
+                         const uint32_t p = cellParticles_[i];
+                         if (seen[p] == segment) {
+                             continue;
+                         }
+                         const Vec3 c = particles_[p].position;
+                         const float t = std::clamp(dot(c - a, ab) / len2, 0.0f, 1.0f);
+                         const Vec3 d = a + ab * t - c;
+                         if (dot(d, d) <= r2) {
+                             seen[p] = segment;
+                             gathered_[p] += weightedDirection;
+                         }
+                     }
+                 });
+    });
+}
+
+void ParticleField::step() {
+    ++steps_;
+    std::vector<Particle> alive;
+    alive.reserve(particles_.size());
+    for (size_t i = 0; i < particles_.size(); ++i) {
+        Particle p = std::move(particles_[i]);
+        const Vec3 g = i < gathered_.size() ? gathered_[i] : Vec3{};
+        const float m = length(g);
+        p.velocity = m > 0 ? g * ((emitter_.attract ? -1.0f : 1.0f) * emitter_.speed / m) : Vec3{};
+        Vec3 next = p.position + p.velocity;
+        if (m > 0) {
+            Hit hit;
+            const Ray ray{p.position, p.velocity, 0.0f, 1.0f};
+            if (accel_.intersect(ray, hit)) {
+                if (!emitter_.followReflections) {
+                    continue; // ends on the surface
+                }
+                const SurfaceInteraction si = accel_.surface(ray, hit);
+                const Vec3 v = p.velocity;
+                p.velocity = v - si.geometricNormal * (2 * dot(v, si.geometricNormal));
+                next = offsetRayOrigin(si.position, si.geometricNormal, p.velocity);
+            }
+        }
+        p.position = next;
+        ++p.age;
+        const bool inside = next.x >= bounds_.lo.x && next.y >= bounds_.lo.y &&
+                            next.z >= bounds_.lo.z && next.x <= bounds_.hi.x &&
+                            next.y <= bounds_.hi.y && next.z <= bounds_.hi.z;
+        if (p.age >= emitter_.lifetime || !inside) {
+            continue;
+        }
+        p.trail.push_back(next);
+        if (int(p.trail.size()) > emitter_.trailLength) {
+            p.trail.erase(p.trail.begin());
+        }
+        alive.push_back(std::move(p));
+    }
+    particles_ = std::move(alive);
+    spawn();
+}
+
+void ParticleField::spawn() {
+    spawnCarry_ += emitter_.spawnPerStep;
+    Rng rng(emitter_.seed, mixStream(0x9A471C1E, steps_));
+    while (spawnCarry_ >= 1 && int(particles_.size()) < emitter_.maxParticles) {
+        spawnCarry_ -= 1;
+        Particle p;
+        p.id = nextId_++;
+        const Vec3 d = sampleUniformSphere(rng.uniform(), rng.uniform());
+        p.position = emitter_.centre + d * (emitter_.radius * std::cbrt(rng.uniform()));
+        p.trail.push_back(p.position);
+        particles_.push_back(std::move(p));
+    }
+    spawnCarry_ = std::min(spawnCarry_, 1.0f);
+}
+
+} // namespace ls
