@@ -9,8 +9,9 @@ add_subdirectory(trace)
 add_subdirectory(select)
 add_subdirectory(inspect)
 add_subdirectory(image)
+add_subdirectory(falsecolour)
 add_subdirectory(sppm)
 
 add_library(lightscope_engine INTERFACE)
 target_link_libraries(lightscope_engine INTERFACE
-  lightscope_core lightscope_scene lightscope_accel lightscope_shading lightscope_trace lightscope_select lightscope_inspect lightscope_image lightscope_sppm)
+  lightscope_core lightscope_scene lightscope_accel lightscope_shading lightscope_trace lightscope_select lightscope_inspect lightscope_image lightscope_sppm lightscope_falsecolour)

@@ -2,6 +2,7 @@
 #include "inspect/volume.h"
 
 #include "core/grid_walk.h"
+#include "core/thread_pool.h"
 #include "core/units.h"
 
 #include <stdexcept>
@@ -40,16 +41,42 @@ void Volume::reset() {
     passes_ = 0;
 }
 
-void Volume::consume(const SegmentBatch& batch, ThreadPool&) {
-    batch.forEachSegment([&](const Segment& s) {
-        if (selection_.accepts(s)) {
-            deposit(s.start(), s.end(), s.flux());
+void Volume::consume(const SegmentBatch& batch, ThreadPool& pool) {
+    // Work item k walks blocks k, k + T, ... into its own grid; the grids are then added in item
+    // order, so the result depends on the thread count only, not on scheduling.
+    const size_t items = std::min<size_t>(pool.size(), std::max<size_t>(1, batch.blocks.size()));
+    partials_.resize(items);
+    pool.parallelFor(items, [&](size_t k, unsigned) {
+        Accumulator& acc = partials_[k];
+        acc.value.assign(value_.size(), 0.0f);
+        acc.count.assign(count_.size(), 0);
+        for (size_t b = k; b < batch.blocks.size(); b += items) {
+            batch.blocks[b].forEachSegment([&](const Segment& s) {
+                if (selection_.accepts(s)) {
+                    depositInto(acc, s.start(), s.end(), s.flux());
+                }
+            });
         }
     });
+    for (const Accumulator& acc : partials_) {
+        for (size_t i = 0; i < value_.size(); ++i) {
+            value_[i] += acc.value[i];
+        }
+        for (size_t i = 0; i < count_.size(); ++i) {
+            count_[i] += acc.count[i];
+        }
+    }
     ++passes_;
 }
 
 void Volume::deposit(Vec3 start, Vec3 end, Rgb flux) {
+    Accumulator acc{std::move(value_), std::move(count_)};
+    depositInto(acc, start, end, flux);
+    value_ = std::move(acc.value);
+    count_ = std::move(acc.count);
+}
+
+void Volume::depositInto(Accumulator& acc, Vec3 start, Vec3 end, Rgb flux) const {
     // Grid coordinates: voxel (i, j, k) covers [i, i+1) x [j, j+1) x [k, k+1).
     const auto toGrid = [&](Vec3 p) {
         const Vec3 d = p - box_.centre;
@@ -64,8 +91,8 @@ void Volume::deposit(Vec3 start, Vec3 end, Rgb flux) {
     walkGrid(toGrid(start), toGrid(end), n, [&](int x, int y, int z, float tEnter, float tExit) {
         const size_t v = index(x, y, z);
         const Rgb add = perUnitT * (tExit - tEnter);
-        value_[3 * v] += add.x, value_[3 * v + 1] += add.y, value_[3 * v + 2] += add.z;
-        ++count_[v];
+        acc.value[3 * v] += add.x, acc.value[3 * v + 1] += add.y, acc.value[3 * v + 2] += add.z;
+        ++acc.count[v];
     });
 }
 

@@ -52,6 +52,12 @@ public:
     Vec3 voxelCentre(int x, int y, int z) const;
 
 private:
+    struct Accumulator {
+        std::vector<float> value; // 3 per voxel
+        std::vector<uint32_t> count;
+    };
+    void depositInto(Accumulator& acc, Vec3 start, Vec3 end, Rgb flux) const;
+
     VolumeBox box_;
     VolumeSettings settings_;
     Selection selection_;
@@ -60,6 +66,7 @@ private:
     std::vector<float> value_; // 3 per voxel
     std::vector<uint32_t> count_;
     int passes_ = 0;
+    std::vector<Accumulator> partials_; // one per work item of consume(), reused
 };
 
 } // namespace ls

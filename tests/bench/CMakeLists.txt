@@ -1,3 +1,5 @@
 # Benchmark programs (print JSON; run by hand or by scripts/bench.sh, never as timed tests).
 add_executable(trace_bench trace_bench.cpp)
 target_link_libraries(trace_bench PRIVATE lightscope_test_support CLI11::CLI11 embree)
+add_executable(frame_bench frame_bench.cpp)
+target_link_libraries(frame_bench PRIVATE lightscope_test_support CLI11::CLI11)
