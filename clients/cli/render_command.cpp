@@ -2,6 +2,7 @@
 #include "render_command.h"
 
 #include "core/thread_pool.h"
+#include "false_colour_output.h"
 #include "image/image_io.h"
 #include "progress.h"
 #include "scene_source.h"
@@ -32,6 +33,9 @@ struct RenderOptions {
     int maxDepth = 16;
     float radius = 0;
     float alpha = 2.0f / 3.0f;
+    std::string select = "all";
+    std::string lpe;
+    FalseColourOptions falseColour; // scalar empty: a beauty render
 };
 
 std::string millions(double perSecond) {
@@ -73,6 +77,8 @@ int runRender(const RenderOptions& o, bool iterationsGiven) {
     settings.trace.seed = o.seed;
     settings.trace.maxDepth = o.maxDepth;
     settings.photonsPerIteration = o.photons;
+    settings.sppm.selection =
+        o.lpe.empty() ? Selection::preset(o.select) : Selection::expression(o.lpe, scene);
     spdlog::info(
         "{}: {} objects, {} triangles, {} lights; {}x{} px, {} photons/iteration, {} threads",
         scene.source, scene.objects.size(), scene.triangleCount(), scene.lights.size(), o.width,
@@ -113,7 +119,11 @@ int runRender(const RenderOptions& o, bool iterationsGiven) {
         {"lightscope:seed", std::to_string(o.seed)},
     };
     for (const std::string& output : o.outputs) {
-        writeImage(output, image, toneMap, metadata);
+        if (!o.falseColour.scalar.empty()) {
+            std::printf("%s\n", writeFalseColour(job.renderer(), o.falseColour, output).c_str());
+        } else {
+            writeImage(output, image, toneMap, metadata);
+        }
         std::printf("wrote %s (%dx%d px, %d iterations, %.1f M photons, exposure %+.2f EV)\n",
                     output.c_str(), o.width, o.height, job.renderer().iterations(),
                     double(photons) * 1e-6, toneMap.exposure);
@@ -127,10 +137,38 @@ int runRender(const RenderOptions& o, bool iterationsGiven) {
 
 } // namespace
 
-void addRenderCommand(CLI::App& app, int& exitCode) {
+void addRenderLikeCommand(CLI::App& app, const char* name, const char* description,
+                          bool falseColour, int& exitCode) {
     auto options = std::make_shared<RenderOptions>();
-    CLI::App* cmd =
-        app.add_subcommand("render", "Render a scene with progressive photon mapping (SPPM)");
+    CLI::App* cmd = app.add_subcommand(name, description);
+    if (falseColour) {
+        options->falseColour.scalar = "illuminance";
+        options->outputs = {"lightscope-falsecolor.png"};
+        cmd->add_option("--scalar", options->falseColour.scalar,
+                        "What the colours show: 'illuminance' at the visible surface (lx, from the "
+                        "photons there, like a light meter), 'luminance' of the pixel (cd/m^2) or "
+                        "'mean' of its RGB (cd/m^2)")
+            ->capture_default_str()
+            ->check(CLI::IsMember({"illuminance", "luminance", "mean"}));
+        cmd->add_option("--map", options->falseColour.map,
+                        "Colour map: rainbow, heated-body, locs, hue, viridis, turbo")
+            ->capture_default_str();
+        cmd->add_option("--range", options->falseColour.range,
+                        "'auto' (1st to 99th percentile) or MIN,MAX in the scalar's unit")
+            ->capture_default_str();
+        cmd->add_flag("--log", options->falseColour.logarithmic, "Logarithmic scale");
+        cmd->add_option("--bands", options->falseColour.bands,
+                        "Contour bands with dark edges (isolux lines); 0 = smooth")
+            ->capture_default_str()
+            ->check(CLI::Range(0, 64));
+    }
+    cmd->add_option("--select", options->select,
+                    "Photons shown: all, direct, indirect, diffuse, specular, caustic (other than "
+                    "all, emission the camera sees directly is left out)")
+        ->capture_default_str();
+    cmd->add_option(
+        "--lpe", options->lpe,
+        "Light-path expression instead of --select, e.g. 'L S+ D' (engine/select/LPE.md)");
     cmd->add_option("scene", options->scene, kSceneHelp)->capture_default_str();
     cmd->add_option("-o,--output", options->outputs,
                     "Output image, repeatable: .exr (linear radiance, W/(m^2 sr)) or .png/.jpg "
@@ -180,6 +218,15 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     cmd->callback([options, iterations, &exitCode] {
         exitCode = runRender(*options, iterations->count() > 0);
     });
+}
+
+void addRenderCommand(CLI::App& app, int& exitCode) {
+    addRenderLikeCommand(app, "render", "Render a scene with progressive photon mapping (SPPM)",
+                         false, exitCode);
+    addRenderLikeCommand(app, "falsecolor",
+                         "Render a false-colour image (illuminance in lx or luminance in cd/m^2) "
+                         "with its legend",
+                         true, exitCode);
 }
 
 } // namespace ls::cli

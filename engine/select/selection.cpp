@@ -76,7 +76,9 @@ Selection::Selection(std::shared_ptr<const Matcher> matcher, std::string descrip
 Selection Selection::preset(SelectionPreset preset) {
     for (const PresetName& entry : kPresetNames) {
         if (entry.preset == preset) {
-            return Selection(std::make_shared<PresetMatcher>(preset), entry.name);
+            Selection selection(std::make_shared<PresetMatcher>(preset), entry.name);
+            selection.all_ = preset == SelectionPreset::All;
+            return selection;
         }
     }
     throw SelectionError("unknown selection preset", 0);

@@ -50,6 +50,9 @@ public:
     bool accepts(const Segment& segment) const;
 
     const std::string& description() const { return description_; }
+    // True for the `all` preset: consumers may then skip the test (and add what photons do not
+    // carry, such as the emission the camera sees directly).
+    bool selectsAll() const { return all_; }
 
     class Matcher; // implementation of one kind of selection
 private:
@@ -57,6 +60,7 @@ private:
 
     std::shared_ptr<const Matcher> matcher_;
     std::string description_;
+    bool all_ = false;
 };
 
 } // namespace ls

@@ -5,13 +5,13 @@
 
 namespace ls {
 
-void PhotonGrid::build(const SegmentBatch& batch, float radius) {
+void PhotonGrid::build(const SegmentBatch& batch, float radius, const Selection& selection) {
     radius_ = radius;
     invCell_ = 1.0f / (2.0f * radius);
     std::vector<PhotonDeposit>& unsorted = scratchDeposits_;
     unsorted.clear();
     batch.forEachSegment([&](const Segment& s) {
-        if (s.pathEnd() == kPathEscaped) {
+        if (s.pathEnd() == kPathEscaped || !selection.accepts(s)) {
             return;
         }
         const Vec3 travel = s.end() - s.start();

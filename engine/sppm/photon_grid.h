@@ -3,7 +3,7 @@
 // photons in a fixed order and images are reproducible bit for bit.
 #pragma once
 
-#include "trace/segment_batch.h"
+#include "select/selection.h"
 
 #include <vector>
 
@@ -17,8 +17,8 @@ struct PhotonDeposit {
 
 class PhotonGrid {
 public:
-    // Collects every segment that ends on a surface; `radius` is the gather radius (m).
-    void build(const SegmentBatch& batch, float radius);
+    // Collects every selected segment that ends on a surface; `radius` is the gather radius (m).
+    void build(const SegmentBatch& batch, float radius, const Selection& selection);
 
     // Calls f(deposit) for every deposit within `radius` of p.
     template <class F> void forEachNear(Vec3 p, F&& f) const {

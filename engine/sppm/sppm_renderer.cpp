@@ -79,14 +79,15 @@ void SppmRenderer::consume(const SegmentBatch& batch, ThreadPool& pool) {
     traceVisiblePoints(accel_, rays, vps, batch.pass, pool, points_);
 
     const float radius = currentRadius();
-    grid_.build(batch, radius);
+    grid_.build(batch, radius, settings_.selection);
+    const bool withEmission = settings_.selection.selectsAll();
     const float norm = 1.0f / (kPi * radius * radius);
     const int width = settings_.width;
     pool.parallelFor(size_t(settings_.height), [&](size_t row, unsigned) {
         for (int x = 0; x < width; ++x) {
             const size_t pixel = row * size_t(width) + size_t(x);
             const VisiblePoint& vp = points_[pixel];
-            Rgb estimate = vp.emitted, irradiance{};
+            Rgb estimate = withEmission ? vp.emitted : Rgb{}, irradiance{};
             if (maxComponent(vp.throughput) > 0) {
                 const Gathered g = gather(vp, radius);
                 estimate += vp.throughput * g.reflected * norm;

@@ -19,6 +19,8 @@ struct SppmSettings {
     uint64_t photonsPerPass = 100000; // only used for the automatic radius
     int maxCameraDepth = 16;          // specular bounces followed from the camera
     uint64_t seed = 1;                // camera sample seed
+    Selection selection; // photons the image shows; other than `all`, the emission the camera
+                         // sees directly is left out (it is no photon)
 };
 
 // r_1 such that a pass of `photonsPerPass` photons spread over the scene's surface area puts about

@@ -132,6 +132,27 @@ TEST(Cli, ProbeRefusesBadShapesAndExpressions) {
     EXPECT_NE(badLpe.output.find("position"), std::string::npos) << badLpe.output;
 }
 
+TEST(Cli, FalseColourWritesTheImageAndALegendInLux) {
+    const auto out = (tempDir() / "fc.png").string();
+    const CommandResult run =
+        lightscope("falsecolor demo -W 32 -H 32 -n 2 -p 20000 --bands 4 --map "
+                   "heated-body -o " +
+                   out);
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_NE(run.output.find("illuminance lx"), std::string::npos) << run.output;
+    EXPECT_EQ(readImage(out).width, 32);
+    EXPECT_EQ(readImage((tempDir() / "fc-legend.png").string()).width, 512);
+    std::ifstream json(tempDir() / "fc-legend.json");
+    const std::string text((std::istreambuf_iterator<char>(json)),
+                           std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("\"unit\": \"lx\""), std::string::npos) << text;
+    EXPECT_NE(text.find("heated-body"), std::string::npos) << text;
+    const CommandResult bad = lightscope("falsecolor demo -W 8 -H 8 -n 1 --map jet -o " + out);
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_NE(bad.output.find("viridis"), std::string::npos)
+        << "lists the valid maps: " << bad.output;
+}
+
 TEST(Cli, DemoSceneWritesAGltfThatRendersToo) {
     const auto glb = tempDir() / "cornell.glb";
     ASSERT_EQ(lightscope("demo-scene --light point -o " + glb.string()).status, 0);

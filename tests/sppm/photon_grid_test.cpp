@@ -33,7 +33,7 @@ TEST(PhotonGrid, MatchesBruteForceSearch) {
     const SegmentBatch batch = randomBatch(20000, rng);
     const float radius = 0.15f;
     PhotonGrid grid;
-    grid.build(batch, radius);
+    grid.build(batch, radius, Selection());
     EXPECT_EQ(grid.size(), 18000u) << "escaped photons are not deposits";
     for (int q = 0; q < 200; ++q) {
         const Vec3 p{rng.uniform() * 4 - 2, rng.uniform() * 4 - 2, rng.uniform() * 4 - 2};
