@@ -7,6 +7,7 @@
 #include "inspect/volume.h"
 #include "scene/demo_scenes.h"
 #include "sppm/render_job.h"
+#include "support/statistics.h"
 #include "support/test_scenes.h"
 #include "support/trace_fixture.h"
 
@@ -18,10 +19,7 @@
 namespace ls {
 namespace {
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0.0 : v[v.size() / 2];
-}
+using test::median;
 
 template <class F> double millis(F&& f) {
     const auto start = std::chrono::steady_clock::now();

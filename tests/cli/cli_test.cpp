@@ -38,6 +38,11 @@ CommandResult lightscope(const std::string& arguments) {
     return run;
 }
 
+std::string readText(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 std::filesystem::path tempDir() {
     const auto dir = std::filesystem::temp_directory_path() /
                      ("lightscope-cli-test-" + std::to_string(::getpid()));
@@ -105,9 +110,7 @@ TEST(Cli, ProbeInTheCausticNamesTheGlassSphereAndWritesItsFiles) {
     const Image cross = readImage(prefix + "-cubemap.exr");
     EXPECT_EQ(cross.width, 4 * 32);
     EXPECT_EQ(cross.height, 3 * 32);
-    std::ifstream json(prefix + "-paths.json");
-    const std::string text((std::istreambuf_iterator<char>(json)),
-                           std::istreambuf_iterator<char>());
+    const std::string text = readText(prefix + "-paths.json");
     EXPECT_NE(text.find("\"light_name\": \"area_light\""), std::string::npos)
         << text.substr(0, 400);
     // The plot (default geodesic level 4) and the arrows are glTF the engine's own loader reads.
@@ -142,9 +145,7 @@ TEST(Cli, FalseColourWritesTheImageAndALegendInLux) {
     EXPECT_NE(run.output.find("illuminance lx"), std::string::npos) << run.output;
     EXPECT_EQ(readImage(out).width, 32);
     EXPECT_EQ(readImage((tempDir() / "fc-legend.png").string()).width, 512);
-    std::ifstream json(tempDir() / "fc-legend.json");
-    const std::string text((std::istreambuf_iterator<char>(json)),
-                           std::istreambuf_iterator<char>());
+    const std::string text = readText(tempDir() / "fc-legend.json");
     EXPECT_NE(text.find("\"unit\": \"lx\""), std::string::npos) << text;
     EXPECT_NE(text.find("heated-body"), std::string::npos) << text;
     const CommandResult bad = lightscope("falsecolor demo -W 8 -H 8 -n 1 --map jet -o " + out);
