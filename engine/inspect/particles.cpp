@@ -4,6 +4,7 @@
 #include "core/grid_walk.h"
 #include "core/rng.h"
 #include "core/sampling.h"
+#include "core/thread_pool.h"
 
 #include <stdexcept>
 
@@ -60,41 +61,59 @@ void ParticleField::buildCellIndex() {
     }
 }
 
-void ParticleField::consume(const SegmentBatch& batch, ThreadPool&) {
-    gathered_.assign(particles_.size(), Vec3{});
+void ParticleField::consume(const SegmentBatch& batch, ThreadPool& pool) {
     buildCellIndex();
-    const float r2 = emitter_.particleRadius * emitter_.particleRadius;
-    std::vector<uint32_t> seen(particles_.size(), 0); // last segment that reached each particle
-    uint32_t segment = 0;
-    batch.forEachSegment([&](const Segment& s) {
-        ++segment;
-        if (!selection_.accepts(s)) {
-            return;
+    // Work item k gathers blocks k, k + T, ... into its own sums, added in item order: the
+    // result depends on the thread count only, not on scheduling.
+    const size_t items = std::min<size_t>(pool.size(), std::max<size_t>(1, batch.blocks.size()));
+    std::vector<std::vector<Vec3>> partial(items);
+    pool.parallelFor(items, [&](size_t k, unsigned) {
+        partial[k].assign(particles_.size(), Vec3{});
+        std::vector<uint32_t> seen(particles_.size(), 0); // last segment that reached each one
+        uint32_t segment = 0;
+        for (size_t b = k; b < batch.blocks.size(); b += items) {
+            batch.blocks[b].forEachSegment([&](const Segment& s) {
+                ++segment;
+                if (selection_.accepts(s)) {
+                    gatherSegment(s, segment, seen, partial[k]);
+                }
+            });
         }
-        const Vec3 a = s.start(), b = s.end(), ab = b - a;
-        const float len2 = dot(ab, ab);
-        if (!(len2 > 0)) {
-            return;
-        }
-        const Vec3 weightedDirection = ab * (luminance(s.flux()) / std::sqrt(len2));
-        walkGrid((a - bounds_.lo) / cellSize_, (b - bounds_.lo) / cellSize_, cells_,
-                 [&](int x, int y, int z, float, float) {
-                     const size_t cell = size_t((z * cells_[1] + y) * cells_[0] + x);
-                     for (uint32_t i = cellStart_[cell]; i < cellStart_[cell + 1]; ++i) {
-                         const uint32_t p = cellParticles_[i];
-                         if (seen[p] == segment) {
-                             continue;
-                         }
-                         const Vec3 c = particles_[p].position;
-                         const float t = std::clamp(dot(c - a, ab) / len2, 0.0f, 1.0f);
-                         const Vec3 d = a + ab * t - c;
-                         if (dot(d, d) <= r2) {
-                             seen[p] = segment;
-                             gathered_[p] += weightedDirection;
-                         }
-                     }
-                 });
     });
+    gathered_.assign(particles_.size(), Vec3{});
+    for (const auto& sums : partial) {
+        for (size_t p = 0; p < sums.size(); ++p) {
+            gathered_[p] += sums[p];
+        }
+    }
+}
+
+void ParticleField::gatherSegment(const Segment& s, uint32_t segment, std::vector<uint32_t>& seen,
+                                  std::vector<Vec3>& sums) const {
+    const Vec3 a = s.start(), b = s.end(), ab = b - a;
+    const float len2 = dot(ab, ab);
+    if (!(len2 > 0)) {
+        return;
+    }
+    const float r2 = emitter_.particleRadius * emitter_.particleRadius;
+    const Vec3 weightedDirection = ab * (luminance(s.flux()) / std::sqrt(len2));
+    walkGrid((a - bounds_.lo) / cellSize_, (b - bounds_.lo) / cellSize_, cells_,
+             [&](int x, int y, int z, float, float) {
+                 const size_t cell = size_t((z * cells_[1] + y) * cells_[0] + x);
+                 for (uint32_t i = cellStart_[cell]; i < cellStart_[cell + 1]; ++i) {
+                     const uint32_t p = cellParticles_[i];
+                     if (seen[p] == segment) {
+                         continue;
+                     }
+                     const Vec3 c = particles_[p].position;
+                     const float t = std::clamp(dot(c - a, ab) / len2, 0.0f, 1.0f);
+                     const Vec3 d = a + ab * t - c;
+                     if (dot(d, d) <= r2) {
+                         seen[p] = segment;
+                         sums[p] += weightedDirection;
+                     }
+                 }
+             });
 }
 
 void ParticleField::step() {

@@ -56,6 +56,9 @@ public:
 private:
     void spawn();
     void buildCellIndex();
+    // Adds the segment's flux-weighted direction to every particle it passes through.
+    void gatherSegment(const Segment& s, uint32_t segment, std::vector<uint32_t>& seen,
+                       std::vector<Vec3>& sums) const;
 
     const Accel& accel_;
     ParticleEmitter emitter_;
