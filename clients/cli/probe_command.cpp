@@ -9,6 +9,7 @@
 #include "inspect/probe_gltf.h"
 #include "progress.h"
 #include "scene_source.h"
+#include "selection_options.h"
 #include "trace/embree/cpu_photon_tracer.h"
 
 #include <cstdio>
@@ -24,8 +25,7 @@ namespace {
 struct ProbeOptions {
     std::string scene = "demo";
     std::string sphere, disc;
-    std::string select = "all";
-    std::string lpe;
+    SelectionOptions selection;
     uint64_t photons = 300000;
     int resolution = 128;
     float epsilon = 0.1f;
@@ -102,8 +102,7 @@ void writeText(const std::string& path, const std::string& text) {
 
 int runProbe(const ProbeOptions& o) {
     const Scene scene = loadScene(o.scene);
-    const Selection selection =
-        o.lpe.empty() ? Selection::preset(o.select) : Selection::expression(o.lpe, scene);
+    const Selection selection = makeSelection(o.selection, scene);
     Probe probe(parseShape(o), selection, o.resolution);
     ThreadPool pool(o.threads);
     const Accel accel(scene);
@@ -171,12 +170,7 @@ void addProbeCommand(CLI::App& app, int& exitCode) {
                                  "Disc probe: x,y,z,nx,ny,nz,r[,front|back|both] (metres; side "
                                  "front = light arriving on the normal's side; default front)");
     sphere->excludes(disc);
-    cmd->add_option("--select", o->select,
-                    "Preset: all, direct, indirect, diffuse, specular, caustic")
-        ->capture_default_str();
-    cmd->add_option(
-        "--lpe", o->lpe,
-        "Light-path expression instead of a preset, e.g. 'L S+ D' (see engine/select/LPE.md)");
+    addSelectionOptions(*cmd, o->selection, "");
     cmd->add_option("-p,--photons", o->photons, "Photons to emit")
         ->capture_default_str()
         ->check(CLI::Range(uint64_t(1), uint64_t(1) << 36));

@@ -6,6 +6,7 @@
 #include "image/image_io.h"
 #include "progress.h"
 #include "scene_source.h"
+#include "selection_options.h"
 #include "sppm/render_job.h"
 
 #include <chrono>
@@ -33,8 +34,7 @@ struct RenderOptions {
     int maxDepth = 16;
     float radius = 0;
     float alpha = 2.0f / 3.0f;
-    std::string select = "all";
-    std::string lpe;
+    SelectionOptions selection;
     FalseColourOptions falseColour; // scalar empty: a beauty render
 };
 
@@ -77,8 +77,7 @@ int runRender(const RenderOptions& o, bool iterationsGiven) {
     settings.trace.seed = o.seed;
     settings.trace.maxDepth = o.maxDepth;
     settings.photonsPerIteration = o.photons;
-    settings.sppm.selection =
-        o.lpe.empty() ? Selection::preset(o.select) : Selection::expression(o.lpe, scene);
+    settings.sppm.selection = makeSelection(o.selection, scene);
     spdlog::info(
         "{}: {} objects, {} triangles, {} lights; {}x{} px, {} photons/iteration, {} threads",
         scene.source, scene.objects.size(), scene.triangleCount(), scene.lights.size(), o.width,
@@ -135,8 +134,6 @@ int runRender(const RenderOptions& o, bool iterationsGiven) {
     return 0;
 }
 
-} // namespace
-
 void addRenderLikeCommand(CLI::App& app, const char* name, const char* description,
                           bool falseColour, int& exitCode) {
     auto options = std::make_shared<RenderOptions>();
@@ -162,13 +159,9 @@ void addRenderLikeCommand(CLI::App& app, const char* name, const char* descripti
             ->capture_default_str()
             ->check(CLI::Range(0, 64));
     }
-    cmd->add_option("--select", options->select,
-                    "Photons shown: all, direct, indirect, diffuse, specular, caustic (other than "
-                    "all, emission the camera sees directly is left out)")
-        ->capture_default_str();
-    cmd->add_option(
-        "--lpe", options->lpe,
-        "Light-path expression instead of --select, e.g. 'L S+ D' (engine/select/LPE.md)");
+    addSelectionOptions(*cmd, options->selection,
+                        " of the photons shown (other than all, emission the camera sees "
+                        "directly is left out)");
     cmd->add_option("scene", options->scene, kSceneHelp)->capture_default_str();
     cmd->add_option("-o,--output", options->outputs,
                     "Output image, repeatable: .exr (linear radiance, W/(m^2 sr)) or .png/.jpg "
@@ -219,6 +212,8 @@ void addRenderLikeCommand(CLI::App& app, const char* name, const char* descripti
         exitCode = runRender(*options, iterations->count() > 0);
     });
 }
+
+} // namespace
 
 void addRenderCommand(CLI::App& app, int& exitCode) {
     addRenderLikeCommand(app, "render", "Render a scene with progressive photon mapping (SPPM)",
