@@ -33,7 +33,9 @@ endif()
 
 include(cmake/Dependencies.cmake)
 
+add_subdirectory(proto)
 add_subdirectory(engine)
+add_subdirectory(server)
 add_subdirectory(clients)
 if(LIGHTSCOPE_TESTS)
   enable_testing()

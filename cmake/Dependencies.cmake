@@ -5,6 +5,13 @@ find_package(TinyGLTF REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenImageIO REQUIRED)
+# OpenVDB (volume export) ships its find module, not a config file; it needs Boost.Iostreams too.
+list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(gRPC CONFIG REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # Debian's OpenImageIO config lists /usr/include/opencv4 among its include directories even when
 # OpenCV is not installed, which breaks the generate step; drop include directories that do not exist.

@@ -11,7 +11,8 @@ add_subdirectory(inspect)
 add_subdirectory(image)
 add_subdirectory(falsecolour)
 add_subdirectory(sppm)
+add_subdirectory(session)
 
 add_library(lightscope_engine INTERFACE)
 target_link_libraries(lightscope_engine INTERFACE
-  lightscope_core lightscope_scene lightscope_accel lightscope_shading lightscope_trace lightscope_select lightscope_inspect lightscope_image lightscope_sppm lightscope_falsecolour)
+  lightscope_core lightscope_scene lightscope_accel lightscope_shading lightscope_trace lightscope_select lightscope_inspect lightscope_image lightscope_sppm lightscope_falsecolour lightscope_session)

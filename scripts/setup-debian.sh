@@ -9,10 +9,17 @@ packages=(
   libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
   libtinygltf-dev
   libopenimageio-dev openimageio-tools
+  libopenvdb-dev libboost-iostreams-dev
   libspdlog-dev libcli11-dev
   ocl-icd-opencl-dev opencl-headers pocl-opencl-icd
-  libgtest-dev nlohmann-json3-dev python3
+  libgtest-dev nlohmann-json3-dev python3 python3-grpcio python3-protobuf
 )
+
+# Node.js with npm (the Node client test): this machine kind ships NodeSource's Node 20, which
+# bundles npm and conflicts with Debian's npm package, so Debian's are installed only without it.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

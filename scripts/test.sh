@@ -24,6 +24,9 @@ if [ "${LIGHTSCOPE_QUICK:-0}" != "1" ]; then
     -R 'Determinism|ThreadPool|EnrichedState|EventHistory|PhotonGrid|Rng|Sampling|DiscreteDistribution'
 fi
 
+echo "== npm packages of the Node client test"
+"$root/scripts/npm-install.sh"
+
 echo "== build and run the test suite (build-test)"
 "$root/scripts/build.sh" "$root/build-test"
 ctest --test-dir "$root/build-test" --output-on-failure --parallel 2 --timeout 900

@@ -1,7 +1,6 @@
 // False-colour files of a render; see false_colour_output.h.
 #include "false_colour_output.h"
 
-#include "core/units.h"
 #include "falsecolour/false_colour.h"
 #include "image/image_io.h"
 
@@ -45,17 +44,11 @@ std::string stem(const std::string& path) {
 
 std::string writeFalseColour(const SppmRenderer& renderer, const FalseColourOptions& o,
                              const std::string& output) {
-    const bool illuminance = o.scalar == "illuminance";
-    const Image source = illuminance ? renderer.irradiance() : renderer.image();
-    const char* unit = illuminance ? "lx" : "cd/m^2";
-    std::vector<float> values(size_t(source.width) * size_t(source.height));
-    for (int y = 0; y < source.height; ++y) {
-        for (int x = 0; x < source.width; ++x) {
-            const Rgb c = source.at(x, y);
-            values[size_t(y) * size_t(source.width) + size_t(x)] =
-                (o.scalar == "mean" ? average(c) : luminance(c)) * kLumensPerWatt;
-        }
-    }
+    const FalseColourQuantity quantity = parseFalseColourQuantity(o.scalar);
+    const Image source =
+        quantity == FalseColourQuantity::Illuminance ? renderer.irradiance() : renderer.image();
+    const char* unit = unitOf(quantity);
+    const std::vector<float> values = falseColourValues(source, quantity);
     const ColourMapId map = parseColourMap(o.map);
     const FalseColourImage fc =
         applyFalseColour(values, source.width, source.height, map, parseRange(o, values), unit);

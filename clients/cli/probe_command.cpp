@@ -7,16 +7,16 @@
 #include "image/image_io.h"
 #include "inspect/probe_export.h"
 #include "inspect/probe_gltf.h"
+#include "number_list.h"
 #include "progress.h"
 #include "scene_source.h"
 #include "selection_options.h"
+#include "text_file.h"
 #include "trace/embree/cpu_photon_tracer.h"
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <spdlog/spdlog.h>
-#include <sstream>
 
 namespace ls::cli {
 
@@ -37,51 +37,13 @@ struct ProbeOptions {
     int plotSubdivisions = 4;
 };
 
-// Metres per W/(m^2 sr) that make the plot's longest spike ten probe radii long.
-float automaticPlotScale(const Probe& probe, int subdivisions) {
-    const SphericalPlot unit = makeSphericalPlot(probe, {subdivisions, 1.0f});
-    float peak = 0;
-    for (const Rgb& r : unit.radiance) {
-        peak = std::max(peak, luminance(r));
-    }
-    const float radius = std::sqrt(probe.crossSection() / kPi);
-    return peak > 0 ? 10.0f * radius / peak : 1.0f;
-}
-
-std::vector<float> numbers(const std::string& text, const std::string& option, size_t count,
-                           std::string* trailing) {
-    std::vector<float> values;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        if (values.size() == count && trailing) {
-            *trailing = item;
-            break;
-        }
-        try {
-            size_t used = 0;
-            values.push_back(std::stof(item, &used));
-            if (used != item.size() || !std::isfinite(values.back())) {
-                throw std::invalid_argument(item);
-            }
-        } catch (const std::exception&) {
-            throw std::runtime_error(option + ": '" + item + "' is not a finite number");
-        }
-    }
-    if (values.size() != count) {
-        throw std::runtime_error(option + ": expected " + std::to_string(count) + " numbers, got " +
-                                 std::to_string(values.size()));
-    }
-    return values;
-}
-
 ProbeShape parseShape(const ProbeOptions& o) {
     if (!o.sphere.empty()) {
-        const auto v = numbers(o.sphere, "--sphere", 4, nullptr);
+        const auto v = numberList(o.sphere, "--sphere", 4);
         return SphereProbe{{v[0], v[1], v[2]}, v[3]};
     }
     std::string side = "front";
-    const auto v = numbers(o.disc, "--disc", 7, &side);
+    const auto v = numberList(o.disc, "--disc", 7, &side);
     const DiscSide sides[] = {DiscSide::Front, DiscSide::Back, DiscSide::Both};
     const char* names[] = {"front", "back", "both"};
     for (int i = 0; i < 3; ++i) {
@@ -90,14 +52,6 @@ ProbeShape parseShape(const ProbeOptions& o) {
         }
     }
     throw std::runtime_error("--disc: side must be front, back or both, got '" + side + "'");
-}
-
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream out(path);
-    out << text << '\n';
-    if (!out) {
-        throw std::runtime_error(path + ": cannot write the file");
-    }
 }
 
 int runProbe(const ProbeOptions& o) {
@@ -132,7 +86,7 @@ int runProbe(const ProbeOptions& o) {
                                     {"lightscope:selection", selection.description()},
                                     {"lightscope:photons", std::to_string(probe.photonsEmitted())}};
     writeImage(o.output + "-cubemap.exr", cubeMapCross(probe.layout(), radiance), {}, metadata);
-    writeText(o.output + "-paths.json", lightPathsJson(probe, paths, scene));
+    writeTextFile(o.output + "-paths.json", lightPathsJson(probe, paths, scene));
     const float scale =
         o.plotScale > 0 ? o.plotScale : automaticPlotScale(probe, o.plotSubdivisions);
     sphericalPlotGltf(makeSphericalPlot(probe, {o.plotSubdivisions, scale}))

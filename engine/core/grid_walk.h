@@ -1,58 +1,118 @@
 // Walking a line segment through a uniform grid of cells (Amanatides & Woo 1987): calls
 // visit(x, y, z, tEnter, tExit) for every cell [x, x+1) x [y, y+1) x [z, z+1) of an
 // n[0] x n[1] x n[2] grid that the segment a + (b - a) t, t in [0, 1], crosses, in order.
-// a and b are in grid coordinates; the parameter range is clipped to the grid.
+// a and b are in grid coordinates; the parameter range is clipped to the grid. walkCells does the
+// same within a window of the grid's cells; startWalk sets up a walk for walkers of their own.
 #pragma once
 
 #include "core/vec.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace ls {
 
-template <class Visit> void walkGrid(Vec3 a, Vec3 b, const int n[3], Visit&& visit) {
-    const Vec3 dir = b - a;
-    float t0 = 0, t1 = 1;
+// The parameter range [t0, t1] of a + dir t, t in [0, 1], within the cells [lo, hi) (per axis),
+// given invDir = 1 / dir per axis; false when the segment misses them.
+inline bool clipToCells(Vec3 a, Vec3 dir, Vec3 invDir, const int lo[3], const int hi[3], float& t0,
+                        float& t1) {
+    t0 = 0, t1 = 1;
     for (int axis = 0; axis < 3; ++axis) {
         if (dir[axis] == 0) {
-            if (!(a[axis] >= 0 && a[axis] < float(n[axis]))) {
-                return;
+            if (!(a[axis] >= float(lo[axis]) && a[axis] < float(hi[axis]))) {
+                return false;
             }
             continue;
         }
-        float lo = -a[axis] / dir[axis], hi = (float(n[axis]) - a[axis]) / dir[axis];
-        if (lo > hi) {
-            std::swap(lo, hi);
-        }
-        t0 = std::max(t0, lo), t1 = std::min(t1, hi);
+        const float enter = (float(lo[axis]) - a[axis]) * invDir[axis],
+                    leave = (float(hi[axis]) - a[axis]) * invDir[axis];
+        t0 = std::max(t0, std::min(enter, leave)), t1 = std::min(t1, std::max(enter, leave));
     }
-    if (!(t0 < t1)) {
+    return t0 < t1;
+}
+
+inline Vec3 reciprocal(Vec3 v) {
+    return {1.0f / v.x, 1.0f / v.y, 1.0f / v.z};
+}
+
+inline bool clipToCells(Vec3 a, Vec3 dir, const int lo[3], const int hi[3], float& t0, float& t1) {
+    return clipToCells(a, dir, reciprocal(dir), lo, hi, t0, t1);
+}
+
+// The start of a walk through the cells [lo, hi) (per axis): the first cell, and per axis the
+// step (+1, -1 or 0), the parameter of the first crossing and between crossings, and the
+// parameter at which the walk leaves the cells. Parameters are in fixed point, `scale` units for
+// the part [t0, t1] of the segment inside the cells: the additions of a walk are exact, so where
+// it ends is known from the start, and the choice of the next axis compiles to conditional moves
+// instead of branches that a walk's random turns would mispredict.
+template <class Fixed> struct WalkStart {
+    float t0, t1;
+    int cell[3], step[3];
+    Fixed next[3], delta[3], end;
+};
+
+// False when the segment misses the cells.
+template <class Fixed>
+bool startWalk(Vec3 a, Vec3 b, const int lo[3], const int hi[3], float scale, WalkStart<Fixed>& w) {
+    const Vec3 dir = b - a, invDir = reciprocal(dir);
+    if (!clipToCells(a, dir, invDir, lo, hi, w.t0, w.t1)) {
+        return false;
+    }
+    constexpr float kFar = 4; // beyond the end; keeps the sums of a walk far from overflow
+    const float perT = 1 / (w.t1 - w.t0);
+    const auto fixed = [&](float s) { return Fixed(std::clamp(s, 0.0f, kFar) * scale); };
+    const Vec3 entry = a + dir * w.t0;
+    int64_t end = int64_t(scale);
+    for (int axis = 0; axis < 3; ++axis) {
+        const int cell = std::clamp(int(std::floor(entry[axis])), lo[axis], hi[axis] - 1);
+        const int step = dir[axis] > 0 ? 1 : (dir[axis] < 0 ? -1 : 0);
+        w.cell[axis] = cell, w.step[axis] = step;
+        if (step == 0) {
+            w.next[axis] = fixed(kFar) * 2, w.delta[axis] = 0;
+            continue;
+        }
+        const float boundary = float(cell + (step > 0 ? 1 : 0));
+        w.next[axis] = fixed(((boundary - a[axis]) * invDir[axis] - w.t0) * perT);
+        w.delta[axis] = fixed(std::abs(invDir[axis]) * perT);
+        const int inside = step > 0 ? hi[axis] - 1 - cell : cell - lo[axis];
+        end = std::min(end, int64_t(w.next[axis]) + inside * int64_t(w.delta[axis]));
+    }
+    w.end = Fixed(end);
+    return true;
+}
+
+// Visits the cells [lo, hi) (per axis) that the segment crosses.
+template <class Visit>
+void walkCells(Vec3 a, Vec3 b, const int lo[3], const int hi[3], Visit&& visit) {
+    constexpr float kScale = 0x1p40f;
+    WalkStart<int64_t> w;
+    if (!startWalk(a, b, lo, hi, kScale, w)) {
         return;
     }
-    const Vec3 entry = a + dir * t0;
-    int cell[3], step[3];
-    float tNext[3], tDelta[3];
-    for (int axis = 0; axis < 3; ++axis) {
-        cell[axis] = std::clamp(int(std::floor(entry[axis])), 0, n[axis] - 1);
-        step[axis] = dir[axis] > 0 ? 1 : (dir[axis] < 0 ? -1 : 0);
-        tDelta[axis] = step[axis] != 0 ? std::abs(1.0f / dir[axis]) : INFINITY;
-        const float boundary = float(cell[axis] + (step[axis] > 0 ? 1 : 0));
-        tNext[axis] = step[axis] != 0 ? t0 + (boundary - entry[axis]) / dir[axis] : INFINITY;
+    const float perFixed = (w.t1 - w.t0) / kScale;
+    int x = w.cell[0], y = w.cell[1], z = w.cell[2];
+    int64_t tx = w.next[0], ty = w.next[1], tz = w.next[2];
+    int64_t s = 0;
+    float tEnter = w.t0;
+    while (s < w.end) {
+        // All-ones masks of the axis crossed next: x only when strictly first, then y, then z.
+        const int64_t mx = -int64_t((tx < ty) & (tx < tz));
+        const int64_t my = ~mx & -int64_t(ty < tz);
+        const int64_t mz = ~(mx | my);
+        s = std::min(std::min(std::min(tx, ty), tz), w.end);
+        const float tExit = w.t0 + float(s) * perFixed;
+        visit(x, y, z, tEnter, tExit);
+        tEnter = tExit;
+        x += w.step[0] & int(mx), tx += w.delta[0] & mx;
+        y += w.step[1] & int(my), ty += w.delta[1] & my;
+        z += w.step[2] & int(mz), tz += w.delta[2] & mz;
     }
-    float t = t0;
-    while (t < t1) {
-        const int axis =
-            tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
-        const float tExit = std::min(tNext[axis], t1);
-        visit(cell[0], cell[1], cell[2], t, tExit);
-        t = tExit;
-        cell[axis] += step[axis];
-        tNext[axis] += tDelta[axis];
-        if (cell[axis] < 0 || cell[axis] >= n[axis]) {
-            break;
-        }
-    }
+}
+
+template <class Visit> void walkGrid(Vec3 a, Vec3 b, const int n[3], Visit&& visit) {
+    const int origin[3] = {0, 0, 0};
+    walkCells(a, b, origin, n, visit);
 }
 
 } // namespace ls

@@ -2,6 +2,8 @@
 // legend's colour-bar image.
 #include "falsecolour/false_colour.h"
 
+#include "core/units.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -87,6 +89,37 @@ void setPixel(Image& image, size_t index, Rgb c) {
 }
 
 } // namespace
+
+FalseColourQuantity parseFalseColourQuantity(std::string_view name) {
+    if (name == "illuminance") {
+        return FalseColourQuantity::Illuminance;
+    }
+    if (name == "luminance") {
+        return FalseColourQuantity::Luminance;
+    }
+    if (name == "mean" || name == "rgb_mean") {
+        return FalseColourQuantity::RgbMean;
+    }
+    throw std::invalid_argument("unknown false-colour quantity '" + std::string(name) +
+                                "' (expected illuminance, luminance or mean)");
+}
+
+const char* unitOf(FalseColourQuantity quantity) {
+    return quantity == FalseColourQuantity::Illuminance ? "lx" : "cd/m^2";
+}
+
+std::vector<float> falseColourValues(const Image& source, FalseColourQuantity quantity) {
+    std::vector<float> values(size_t(source.width) * size_t(source.height));
+    for (int y = 0; y < source.height; ++y) {
+        for (int x = 0; x < source.width; ++x) {
+            const Rgb c = source.at(x, y);
+            values[size_t(y) * size_t(source.width) + size_t(x)] =
+                (quantity == FalseColourQuantity::RgbMean ? average(c) : luminance(c)) *
+                kLumensPerWatt;
+        }
+    }
+    return values;
+}
 
 Legend makeLegend(ColourMapId map, const FalseColourScale& scale, std::string_view unit) {
     scale.validate();

@@ -46,6 +46,18 @@ struct FalseColourImage {
     Legend legend;
 };
 
+// The scalar a false-colour image shows: illuminance at the visible surface point (lx, from the
+// SPPM irradiance image), luminance of the pixel radiance (cd/m^2), or the equal-weight RGB mean
+// of the radiance (cd/m^2 on each channel's scale).
+enum class FalseColourQuantity : uint8_t { Illuminance, Luminance, RgbMean };
+
+// "illuminance", "luminance", "mean" or "rgb_mean"; throws std::invalid_argument otherwise.
+FalseColourQuantity parseFalseColourQuantity(std::string_view name);
+const char* unitOf(FalseColourQuantity quantity); // "lx" or "cd/m^2"
+// One photometric value per pixel (row-major, top row first) of `source`: the irradiance image
+// (W/m^2) for Illuminance, the radiance image (W/(m^2 sr)) otherwise.
+std::vector<float> falseColourValues(const Image& source, FalseColourQuantity quantity);
+
 Legend makeLegend(ColourMapId map, const FalseColourScale& scale, std::string_view unit);
 
 // Colours `scalar` (width * height values, row-major, top row first; NaN or infinite = no data)

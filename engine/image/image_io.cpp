@@ -2,6 +2,7 @@
 #include "image/image_io.h"
 
 #include "core/units.h"
+#include "image/display_mapping.h"
 
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
@@ -11,11 +12,6 @@ namespace ls {
 
 namespace {
 
-float srgbEncode(float linear) {
-    linear = std::clamp(linear, 0.0f, 1.0f);
-    return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
-}
-
 std::string lowerExtension(const std::string& path) {
     const auto dot = path.find_last_of('.');
     std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
@@ -24,7 +20,21 @@ std::string lowerExtension(const std::string& path) {
     return ext;
 }
 
+float srgbEncode(float linear) {
+    linear = std::clamp(linear, 0.0f, 1.0f);
+    return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+}
+
 } // namespace
+
+std::vector<float> displayEncode(std::span<const float> linear, const ToneMap& toneMap) {
+    const float scale = kLumensPerWatt * std::exp2(toneMap.exposure);
+    std::vector<float> out(linear.size());
+    for (size_t i = 0; i < linear.size(); ++i) {
+        out[i] = srgbEncode(linear[i] * scale);
+    }
+    return out;
+}
 
 float automaticExposure(const Image& image) {
     std::vector<float> lum;
@@ -51,15 +61,11 @@ void writeImage(const std::string& path, const Image& image, const ToneMap& tone
     for (const auto& [key, value] : metadata) {
         spec.attribute(key, value);
     }
-    std::vector<float> pixels = image.data;
+    const std::vector<float> pixels = linear ? image.data : displayEncode(image.data, toneMap);
     if (linear) {
         spec.attribute("lightscope:units", "W/(m^2 sr), linear Rec.709 RGB radiance");
         spec.attribute("oiio:ColorSpace", "Linear");
     } else {
-        const float scale = kLumensPerWatt * std::exp2(toneMap.exposure);
-        for (float& v : pixels) {
-            v = srgbEncode(v * scale);
-        }
         spec.attribute("lightscope:exposure_ev", toneMap.exposure);
         spec.attribute("oiio:ColorSpace", "sRGB");
     }

@@ -6,9 +6,47 @@
 #include "core/sampling.h"
 #include "core/thread_pool.h"
 
+#include <cstring>
 #include <stdexcept>
 
 namespace ls {
+
+namespace {
+
+// Segments are tested against kLanes particles at once, with GCC's (and Clang's) vector types.
+constexpr uint32_t kLanes = 4;
+using Floats = float __attribute__((vector_size(kLanes * sizeof(float))));
+using Ints = int32_t __attribute__((vector_size(kLanes * sizeof(int32_t))));
+
+Floats load(const float* v) {
+    Floats f;
+    std::memcpy(&f, v, sizeof f);
+    return f;
+}
+
+// A segment a + ab t, t in [0, 1], |ab| > 0, and a radius, in all lanes.
+struct SegmentLanes {
+    Floats ax, ay, az, abx, aby, abz, len2, invLen2, r2;
+
+    SegmentLanes(Vec3 a, Vec3 ab, float radius) {
+        const auto lanes = [](float f) { return Floats{} + f; };
+        ax = lanes(a.x), ay = lanes(a.y), az = lanes(a.z);
+        abx = lanes(ab.x), aby = lanes(ab.y), abz = lanes(ab.z);
+        len2 = lanes(dot(ab, ab)), invLen2 = lanes(1 / dot(ab, ab)), r2 = lanes(radius * radius);
+    }
+    // The lanes whose centres are within the radius of the segment: within it of the line and
+    // projecting inside the segment, or within it of an end.
+    Ints near(Floats x, Floats y, Floats z) const {
+        const Floats cx = x - ax, cy = y - ay, cz = z - az;
+        const Floats along = cx * abx + cy * aby + cz * abz, t = along * invLen2;
+        const Floats wx = cx - abx * t, wy = cy - aby * t, wz = cz - abz * t;
+        const Floats ux = cx - abx, uy = cy - aby, uz = cz - abz;
+        return ((wx * wx + wy * wy + wz * wz <= r2) & (along >= 0) & (along <= len2)) |
+               (cx * cx + cy * cy + cz * cz <= r2) | (ux * ux + uy * uy + uz * uz <= r2);
+    }
+};
+
+} // namespace
 
 ParticleField::ParticleField(const Accel& accel, ParticleEmitter emitter, Selection selection)
     : accel_(accel), emitter_(emitter), selection_(std::move(selection)) {
@@ -20,21 +58,28 @@ ParticleField::ParticleField(const Accel& accel, ParticleEmitter emitter, Select
     }
     bounds_ = accel.scene().bounds;
     bounds_.add(emitter.centre);
-    cellSize_ = std::max(2 * emitter.particleRadius, maxComponent(bounds_.extent()) / 128.0f);
-    for (int a = 0; a < 3; ++a) {
-        cells_[a] = std::clamp(int(std::ceil(bounds_.extent()[a] / cellSize_)), 1, 128);
-    }
     spawn();
 }
 
 void ParticleField::buildCellIndex() {
+    const float r = emitter_.particleRadius;
+    Bounds3 region;
+    for (const Particle& p : particles_) {
+        region.add(p.position);
+    }
+    region.lo -= Vec3{r, r, r};
+    region.hi += Vec3{r, r, r};
+    gridOrigin_ = region.lo;
+    cellSize_ = std::max(2 * r, maxComponent(region.extent()) / 128.0f);
+    for (int a = 0; a < 3; ++a) {
+        cells_[a] = std::clamp(int(std::ceil(region.extent()[a] / cellSize_)), 1, 128);
+    }
     const size_t cellCount = size_t(cells_[0]) * size_t(cells_[1]) * size_t(cells_[2]);
     cellStart_.assign(cellCount + 1, 0);
     std::vector<std::pair<uint32_t, uint32_t>> entries; // (cell, particle)
-    const float r = emitter_.particleRadius;
     for (uint32_t p = 0; p < particles_.size(); ++p) {
-        const Vec3 lo = (particles_[p].position - Vec3{r, r, r} - bounds_.lo) / cellSize_;
-        const Vec3 hi = (particles_[p].position + Vec3{r, r, r} - bounds_.lo) / cellSize_;
+        const Vec3 lo = (particles_[p].position - Vec3{r, r, r} - gridOrigin_) / cellSize_;
+        const Vec3 hi = (particles_[p].position + Vec3{r, r, r} - gridOrigin_) / cellSize_;
         int l[3], h[3];
         for (int a = 0; a < 3; ++a) {
             l[a] = std::clamp(int(std::floor(lo[a])), 0, cells_[a] - 1);
@@ -54,14 +99,24 @@ void ParticleField::buildCellIndex() {
     for (size_t c = 0; c < cellCount; ++c) {
         cellStart_[c + 1] += cellStart_[c];
     }
-    cellParticles_.resize(entries.size());
+    // kLanes - 1 entries more, never near, for the last lanes of a cell's last test.
+    entryParticle_.assign(entries.size() + kLanes - 1, 0);
+    entryX_.assign(entries.size() + kLanes - 1, NAN);
+    entryY_.assign(entryX_.size(), NAN), entryZ_.assign(entryX_.size(), NAN);
     std::vector<uint32_t> cursor(cellStart_.begin(), cellStart_.end() - 1);
     for (const auto& [cell, p] : entries) {
-        cellParticles_[cursor[cell]++] = p;
+        const uint32_t slot = cursor[cell]++;
+        const Vec3 c = particles_[p].position;
+        entryParticle_[slot] = p;
+        entryX_[slot] = c.x, entryY_[slot] = c.y, entryZ_[slot] = c.z;
     }
 }
 
 void ParticleField::consume(const SegmentBatch& batch, ThreadPool& pool) {
+    gathered_.assign(particles_.size(), Vec3{});
+    if (particles_.empty()) {
+        return;
+    }
     buildCellIndex();
     // Work item k gathers blocks k, k + T, ... into its own sums, added in item order: the
     // result depends on the thread count only, not on scheduling.
@@ -80,7 +135,6 @@ void ParticleField::consume(const SegmentBatch& batch, ThreadPool& pool) {
             });
         }
     });
-    gathered_.assign(particles_.size(), Vec3{});
     for (const auto& sums : partial) {
         for (size_t p = 0; p < sums.size(); ++p) {
             gathered_[p] += sums[p];
@@ -95,22 +149,30 @@ void ParticleField::gatherSegment(const Segment& s, uint32_t segment, std::vecto
     if (!(len2 > 0)) {
         return;
     }
-    const float r2 = emitter_.particleRadius * emitter_.particleRadius;
+    const SegmentLanes lanes(a, ab, emitter_.particleRadius);
     const Vec3 weightedDirection = ab * (luminance(s.flux()) / std::sqrt(len2));
-    walkGrid((a - bounds_.lo) / cellSize_, (b - bounds_.lo) / cellSize_, cells_,
+    Ints laneIndex;
+    for (uint32_t lane = 0; lane < kLanes; ++lane) {
+        laneIndex[lane] = int32_t(lane);
+    }
+    walkGrid((a - gridOrigin_) / cellSize_, (b - gridOrigin_) / cellSize_, cells_,
              [&](int x, int y, int z, float, float) {
                  const size_t cell = size_t((z * cells_[1] + y) * cells_[0] + x);
-                 for (uint32_t i = cellStart_[cell]; i < cellStart_[cell + 1]; ++i) {
-                     const uint32_t p = cellParticles_[i];
-                     if (seen[p] == segment) {
+                 const uint32_t end = cellStart_[cell + 1];
+                 for (uint32_t i = cellStart_[cell]; i < end; i += kLanes) {
+                     const Ints near =
+                         (laneIndex < int32_t(end - i)) &
+                         lanes.near(load(&entryX_[i]), load(&entryY_[i]), load(&entryZ_[i]));
+                     if ((near[0] | near[1] | near[2] | near[3]) == 0) {
                          continue;
                      }
-                     const Vec3 c = particles_[p].position;
-                     const float t = std::clamp(dot(c - a, ab) / len2, 0.0f, 1.0f);
-                     const Vec3 d = a + ab * t - c;
-                     if (dot(d, d) <= r2) {
-                         seen[p] = segment;
-                         sums[p] += weightedDirection;
+                     // A particle has entries in several cells: count it once per segment.
+                     // Without branches, as hits come at random.
+                     for (uint32_t lane = 0; lane < kLanes; ++lane) {
+                         const uint32_t p = entryParticle_[i + lane];
+                         const bool hit = near[lane] != 0, first = hit & (seen[p] != segment);
+                         seen[p] = hit ? segment : seen[p];
+                         sums[p] += weightedDirection * float(first);
                      }
                  }
              });

@@ -69,10 +69,14 @@ private:
     uint32_t nextId_ = 0;
     float spawnCarry_ = 0;
     uint64_t steps_ = 0;
-    // Particles by grid cell (cells as wide as a particle's diameter), for segment lookups.
+    // Particles by grid cell, for segment lookups: a grid over the particles' bounding box (grown
+    // by their radius), cells as wide as a particle's diameter. Each cell's entries hold the
+    // particle and its centre, side by side so that a cell's distance tests vectorise.
+    Vec3 gridOrigin_;
     int cells_[3] = {1, 1, 1};
     float cellSize_ = 1;
-    std::vector<uint32_t> cellStart_, cellParticles_;
+    std::vector<uint32_t> cellStart_, entryParticle_;
+    std::vector<float> entryX_, entryY_, entryZ_;
 };
 
 } // namespace ls

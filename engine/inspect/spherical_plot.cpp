@@ -1,6 +1,7 @@
 // Spherical plot construction; see spherical_plot.h.
 #include "inspect/spherical_plot.h"
 
+#include "core/units.h"
 #include "scene/gltf_builder.h"
 
 #include <algorithm>
@@ -69,6 +70,16 @@ SphericalPlot makeSphericalPlot(const Probe& probe, const SphericalPlotSettings&
         plot.colours.push_back(peak > 0 ? radiance / peak : Rgb{});
     }
     return plot;
+}
+
+float automaticPlotScale(const Probe& probe, int subdivisions) {
+    const SphericalPlot unit = makeSphericalPlot(probe, {subdivisions, 1.0f});
+    float peak = 0;
+    for (const Rgb& r : unit.radiance) {
+        peak = std::max(peak, luminance(r));
+    }
+    const float radius = std::sqrt(probe.crossSection() / kPi);
+    return peak > 0 ? 10.0f * radius / peak : 1.0f;
 }
 
 } // namespace ls

@@ -27,4 +27,8 @@ struct SphericalPlot {
 // Throws std::invalid_argument for settings out of range.
 SphericalPlot makeSphericalPlot(const Probe& probe, const SphericalPlotSettings& settings);
 
+// Metres per W/(m^2 sr) that make the plot's longest spike ten probe radii long (1 for a dark
+// probe), so a plot is readable at any light level.
+float automaticPlotScale(const Probe& probe, int subdivisions);
+
 } // namespace ls

@@ -5,9 +5,23 @@
 #include "core/thread_pool.h"
 #include "core/units.h"
 
+#include <cstring>
 #include <stdexcept>
 
 namespace ls {
+
+namespace {
+
+// walkLanes walks kLanes segments at once, with GCC's (and Clang's) vector types.
+constexpr int kLanes = 4;
+using Ints = int32_t __attribute__((vector_size(kLanes * sizeof(int32_t))));
+using Floats = float __attribute__((vector_size(kLanes * sizeof(float))));
+
+bool any(Ints mask) {
+    return (mask[0] | mask[1] | mask[2] | mask[3]) != 0;
+}
+
+} // namespace
 
 Volume::Volume(VolumeBox box, VolumeSettings settings, Selection selection)
     : box_(box), settings_(settings), selection_(std::move(selection)), n_(settings.resolution) {
@@ -36,8 +50,9 @@ Volume::Volume(VolumeBox box, VolumeSettings settings, Selection selection)
 }
 
 void Volume::reset() {
-    value_.assign(size_t(n_) * size_t(n_) * size_t(n_) * 3, 0.0f);
-    count_.assign(size_t(n_) * size_t(n_) * size_t(n_), 0);
+    const size_t voxels = size_t(n_) * size_t(n_) * size_t(n_) + 1;
+    grid_.value.assign(voxels, {});
+    grid_.count.assign(voxels, 0);
     passes_ = 0;
 }
 
@@ -45,38 +60,50 @@ void Volume::consume(const SegmentBatch& batch, ThreadPool& pool) {
     // Work item k walks blocks k, k + T, ... into its own grid; the grids are then added in item
     // order, so the result depends on the thread count only, not on scheduling.
     const size_t items = std::min<size_t>(pool.size(), std::max<size_t>(1, batch.blocks.size()));
+    walks_.resize(items);
     partials_.resize(items);
     pool.parallelFor(items, [&](size_t k, unsigned) {
-        Accumulator& acc = partials_[k];
-        acc.value.assign(value_.size(), 0.0f);
-        acc.count.assign(count_.size(), 0);
+        std::vector<LaneWalk>& walks = walks_[k];
+        walks.clear();
         for (size_t b = k; b < batch.blocks.size(); b += items) {
             batch.blocks[b].forEachSegment([&](const Segment& s) {
-                if (selection_.accepts(s)) {
-                    depositInto(acc, s.start(), s.end(), s.flux());
+                LaneWalk walk;
+                if (selection_.accepts(s) && prepare(s.start(), s.end(), s.flux(), walk)) {
+                    walks.push_back(walk);
                 }
             });
         }
+        Grid& grid = partials_[k];
+        grid.value.resize(grid_.value.size());
+        grid.count.resize(grid_.count.size());
+        walkLanes(grid, walks.data(), walks.size());
     });
-    for (const Accumulator& acc : partials_) {
-        for (size_t i = 0; i < value_.size(); ++i) {
-            value_[i] += acc.value[i];
+    // The sum, a range of voxels per work item, leaves the item grids zero for the next pass.
+    constexpr size_t kRange = size_t(1) << 14;
+    const size_t voxels = grid_.count.size();
+    pool.parallelFor((voxels + kRange - 1) / kRange, [&](size_t r, unsigned) {
+        const size_t end = std::min(voxels, (r + 1) * kRange);
+        for (Grid& grid : partials_) {
+            for (size_t v = r * kRange; v < end; ++v) {
+                for (int c = 0; c < 3; ++c) {
+                    grid_.value[v][c] += grid.value[v][c];
+                }
+                grid_.count[v] += grid.count[v];
+                grid.value[v] = {}, grid.count[v] = 0;
+            }
         }
-        for (size_t i = 0; i < count_.size(); ++i) {
-            count_[i] += acc.count[i];
-        }
-    }
+    });
     ++passes_;
 }
 
 void Volume::deposit(Vec3 start, Vec3 end, Rgb flux) {
-    Accumulator acc{std::move(value_), std::move(count_)};
-    depositInto(acc, start, end, flux);
-    value_ = std::move(acc.value);
-    count_ = std::move(acc.count);
+    LaneWalk walk;
+    if (prepare(start, end, flux, walk)) {
+        walkLanes(grid_, &walk, 1);
+    }
 }
 
-void Volume::depositInto(Accumulator& acc, Vec3 start, Vec3 end, Rgb flux) const {
+bool Volume::prepare(Vec3 start, Vec3 end, Rgb flux, LaneWalk& walk) const {
     // Grid coordinates: voxel (i, j, k) covers [i, i+1) x [j, j+1) x [k, k+1).
     const auto toGrid = [&](Vec3 p) {
         const Vec3 d = p - box_.centre;
@@ -86,18 +113,79 @@ void Volume::depositInto(Accumulator& acc, Vec3 start, Vec3 end, Rgb flux) const
         }
         return g;
     };
-    const Rgb perUnitT = flux * (settings_.density * length(end - start));
-    const int n[3] = {n_, n_, n_};
-    walkGrid(toGrid(start), toGrid(end), n, [&](int x, int y, int z, float tEnter, float tExit) {
-        const size_t v = index(x, y, z);
-        const Rgb add = perUnitT * (tExit - tEnter);
-        acc.value[3 * v] += add.x, acc.value[3 * v + 1] += add.y, acc.value[3 * v + 2] += add.z;
-        ++acc.count[v];
-    });
+    const int lo[3] = {0, 0, 0}, hi[3] = {n_, n_, n_};
+    WalkStart<int32_t> w;
+    if (!startWalk(toGrid(start), toGrid(end), lo, hi, kWalkScale, w)) {
+        return false;
+    }
+    const int32_t axisStride[3] = {1, n_, n_ * n_};
+    walk.voxel = int32_t(index(w.cell[0], w.cell[1], w.cell[2]));
+    walk.end = w.end;
+    // flux x density x length per unit of the segment's parameter, of which a unit of the walk's
+    // is (t1 - t0) / kWalkScale.
+    const Rgb perUnit =
+        flux * (settings_.density * length(end - start) * (w.t1 - w.t0) / kWalkScale);
+    for (int a = 0; a < 3; ++a) {
+        walk.stride[a] = w.step[a] * axisStride[a];
+        walk.next[a] = w.next[a], walk.delta[a] = w.delta[a];
+        walk.perUnit[a] = perUnit[a];
+    }
+    return true;
+}
+
+void Volume::walkLanes(Grid& grid, const LaneWalk* walks, size_t count) const {
+    // Each lane runs walkCells' loop on a segment of its own and takes the next one when it is
+    // through; lanes left without one walk nothing in place at the extra voxel.
+    Ints voxel{}, sx{}, sy{}, sz{}, tx{}, ty{}, tz{}, dx{}, dy{}, dz{}, end{}, s{};
+    Floats perUnit[kLanes] = {}; // RGB and a zero, per lane
+    const LaneWalk idle{int32_t(size_t(n_) * size_t(n_) * size_t(n_)), {}, {}, {}, 0, {}};
+    size_t taken = 0;
+    const auto take = [&](int lane) {
+        const LaneWalk& w = taken < count ? walks[taken++] : idle;
+        voxel[lane] = w.voxel, s[lane] = 0, end[lane] = w.end;
+        sx[lane] = w.stride[0], sy[lane] = w.stride[1], sz[lane] = w.stride[2];
+        tx[lane] = w.next[0], ty[lane] = w.next[1], tz[lane] = w.next[2];
+        dx[lane] = w.delta[0], dy[lane] = w.delta[1], dz[lane] = w.delta[2];
+        perUnit[lane] = Floats{w.perUnit[0], w.perUnit[1], w.perUnit[2], 0};
+    };
+    for (int lane = 0; lane < kLanes; ++lane) {
+        take(lane);
+    }
+    float(*value)[4] = reinterpret_cast<float(*)[4]>(grid.value.data());
+    uint32_t* photons = grid.count.data();
+    for (Ints active = s < end; any(active); active = s < end) {
+        // All-ones masks of the axis crossed next: x only when strictly first, then y, then z.
+        const Ints mx = (tx < ty) & (tx < tz);
+        const Ints my = ~mx & (ty < tz);
+        const Ints mz = ~(mx | my);
+        Ints next = tx < ty ? tx : ty;
+        next = next < tz ? next : tz;
+        next = next < end ? next : end;
+        const Floats length = __builtin_convertvector(active & (next - s), Floats);
+        for (int lane = 0; lane < kLanes; ++lane) {
+            Floats v;
+            std::memcpy(&v, value[voxel[lane]], sizeof v);
+            v += perUnit[lane] * length[lane];
+            std::memcpy(value[voxel[lane]], &v, sizeof v);
+            photons[voxel[lane]] += uint32_t(active[lane] & 1);
+        }
+        s = next;
+        voxel += (sx & mx) | (sy & my) | (sz & mz);
+        tx += dx & mx, ty += dy & my, tz += dz & mz;
+        const Ints through = active & (s >= end);
+        if (any(through)) {
+            for (int lane = 0; lane < kLanes; ++lane) {
+                if (through[lane]) {
+                    take(lane);
+                }
+            }
+        }
+    }
 }
 
 Rgb Volume::deposited(size_t voxel) const {
-    return {value_[3 * voxel], value_[3 * voxel + 1], value_[3 * voxel + 2]};
+    const std::array<float, 4>& v = grid_.value[voxel];
+    return {v[0], v[1], v[2]};
 }
 
 Rgb Volume::radiance(size_t voxel) const {

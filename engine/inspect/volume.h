@@ -7,6 +7,7 @@
 
 #include "select/selection.h"
 
+#include <array>
 #include <vector>
 
 namespace ls {
@@ -38,13 +39,14 @@ public:
     void deposit(Vec3 start, Vec3 end, Rgb flux);
 
     int resolution() const { return n_; }
+    const VolumeBox& box() const { return box_; }
     int passes() const { return passes_; }
     size_t index(int x, int y, int z) const {
         return (size_t(z) * size_t(n_) + size_t(y)) * size_t(n_) + size_t(x);
     }
     // Summed deposit of a voxel over all passes: flux x density x length (W).
     Rgb deposited(size_t voxel) const;
-    uint32_t count(size_t voxel) const { return count_[voxel]; }
+    uint32_t count(size_t voxel) const { return grid_.count[voxel]; }
     // Isotropically scattered radiance of a voxel, averaged over passes:
     // deposit / (passes x 4 pi x voxel volume), W/(m^2 sr) per metre of path through it.
     Rgb radiance(size_t voxel) const;
@@ -52,21 +54,35 @@ public:
     Vec3 voxelCentre(int x, int y, int z) const;
 
 private:
-    struct Accumulator {
-        std::vector<float> value; // 3 per voxel
+    // Per voxel its deposit (W; RGB and a zero, for four-wide adds) and its photon count; the
+    // grids have n^3 voxels and one that takes the nothing of idle lanes in walkLanes.
+    struct Grid {
+        std::vector<std::array<float, 4>> value;
         std::vector<uint32_t> count;
     };
-    void depositInto(Accumulator& acc, Vec3 start, Vec3 end, Rgb flux) const;
+    // A segment's walk through the grid (see startWalk) for one lane of walkLanes: voxel indices
+    // and their steps per axis, walk parameters in kWalkScale units of the part inside the box.
+    static constexpr float kWalkScale = 0x1p24f;
+    struct LaneWalk {
+        int32_t voxel, stride[3];
+        int32_t next[3], delta[3], end;
+        float perUnit[3]; // deposit per unit of the walk parameter (W)
+    };
+    // The walk of a segment; false when it misses the box.
+    bool prepare(Vec3 start, Vec3 end, Rgb flux, LaneWalk& walk) const;
+    // Walks the segments into the grid.
+    void walkLanes(Grid& grid, const LaneWalk* walks, size_t count) const;
 
     VolumeBox box_;
     VolumeSettings settings_;
     Selection selection_;
     int n_;
-    Vec3 voxelSize_;           // m, along each box axis
-    std::vector<float> value_; // 3 per voxel
-    std::vector<uint32_t> count_;
+    Vec3 voxelSize_; // m, along each box axis
+    Grid grid_;
     int passes_ = 0;
-    std::vector<Accumulator> partials_; // one per work item of consume(), reused
+    // Per work item of consume(), reused: its walks, and its grid (all zero between passes).
+    std::vector<std::vector<LaneWalk>> walks_;
+    std::vector<Grid> partials_;
 };
 
 } // namespace ls

@@ -4,7 +4,67 @@
 #include "core/thread_pool.h"
 #include "core/units.h"
 
+#include <cstring>
+
 namespace ls {
+
+namespace {
+
+// The gather works on kLanes photons at once, with GCC's (and Clang's) vector types.
+constexpr size_t kLanes = PhotonGrid::kLanes;
+using Lanes = float __attribute__((vector_size(kLanes * sizeof(float))));
+using Mask = int32_t __attribute__((vector_size(kLanes * sizeof(int32_t))));
+
+Lanes load(const float* v, size_t i) {
+    Lanes lanes;
+    std::memcpy(&lanes, v + i, sizeof lanes);
+    return lanes;
+}
+
+float sum(Lanes lanes) {
+    float s = 0;
+    for (size_t lane = 0; lane < kLanes; ++lane) {
+        s += lanes[lane];
+    }
+    return s;
+}
+
+// Calls visit(i, near, wx, wy, wz, r, g, b) for every kLanes deposits from i in the runs of
+// `hood`, where near marks the lanes of the deposits that count for a gather at x with geometric
+// normal n: within `radius` of x, close to its tangent plane (not on another surface nearby) and
+// arriving on the side the point is seen from (woFront); r, g, b are their fluxes, zero elsewhere.
+template <class Visit>
+void forEachNearLanes(const PhotonColumns& d, const PhotonGrid::Neighbourhood& hood, Vec3 x, Vec3 n,
+                      float radius, bool woFront, Visit&& visit) {
+    const auto lanes = [](float f) { return Lanes{} + f; };
+    const Lanes px = lanes(x.x), py = lanes(x.y), pz = lanes(x.z);
+    const Lanes nx = lanes(n.x), ny = lanes(n.y), nz = lanes(n.z);
+    const Lanes r2 = lanes(radius * radius), maxOffset = lanes(0.25f * radius);
+    const Mask front = Mask{} - (woFront ? 1 : 0), magnitude = Mask{} + 0x7fffffff;
+    Mask laneIndex;
+    for (size_t lane = 0; lane < kLanes; ++lane) {
+        laneIndex[lane] = int32_t(lane);
+    }
+    const float *dx = d.x.data(), *dy = d.y.data(), *dz = d.z.data();
+    const float *dwx = d.wx.data(), *dwy = d.wy.data(), *dwz = d.wz.data();
+    const float *dr = d.r.data(), *dg = d.g.data(), *db = d.b.data();
+    for (int k = 0; k < hood.runCount; ++k) {
+        const PhotonGrid::Run run = hood.runs[k];
+        for (uint32_t i = run.begin; i < run.end; i += kLanes) {
+            const Lanes vx = load(dx, i) - px, vy = load(dy, i) - py, vz = load(dz, i) - pz;
+            const Lanes offset = vx * nx + vy * ny + vz * nz;
+            const Lanes wx = load(dwx, i), wy = load(dwy, i), wz = load(dwz, i);
+            const Mask near = (laneIndex < int32_t(run.end - i)) &
+                              (vx * vx + vy * vy + vz * vz <= r2) &
+                              ((Lanes)((Mask)offset & magnitude) <= maxOffset) &
+                              ((wx * nx + wy * ny + wz * nz > 0) == front);
+            visit(near, wx, wy, wz, near ? load(dr, i) : Lanes{}, near ? load(dg, i) : Lanes{},
+                  near ? load(db, i) : Lanes{});
+        }
+    }
+}
+
+} // namespace
 
 float automaticRadius(const Scene& scene, uint64_t photonsPerPass, float targetPhotons) {
     double area = 0;
@@ -50,26 +110,37 @@ float SppmRenderer::currentRadius() const {
     return static_cast<float>(std::sqrt(radius2_));
 }
 
-SppmRenderer::Gathered SppmRenderer::gather(const VisiblePoint& vp, float radius) const {
-    const Vec3 x = vp.surface.position;
+SppmRenderer::Gathered SppmRenderer::gather(const VisiblePoint& vp, float radius,
+                                            PhotonGrid::Neighbourhood& hood) const {
     const Vec3 n = vp.surface.geometricNormal;
-    const float maxOffset = 0.25f * radius; // leave out photons on other surfaces nearby
     const bool woFront = dot(vp.wo, n) > 0;
-    const bool diffuse = vp.lobe == Lobe::Diffuse;
-    Gathered g;
-    grid_.forEachNear(x, [&](const PhotonDeposit& d) {
-        if (std::abs(dot(d.position - x, n)) > maxOffset || (dot(d.wi, n) > 0) != woFront) {
-            return;
-        }
-        g.incident += d.flux;
-        if (!diffuse) {
-            g.reflected += evaluateLobe(vp.lobe, vp.params, vp.surface, vp.wo, d.wi) * d.flux;
-        }
-    });
-    if (diffuse) {
-        g.reflected = g.incident * vp.params.baseColor * kInvPi; // f is constant: apply it once
+    grid_.neighbourhood(vp.surface.position, hood);
+    Lanes r{}, g{}, b{};
+    Gathered gathered;
+    if (vp.lobe == Lobe::Diffuse) {
+        forEachNearLanes(grid_.deposits(), hood, vp.surface.position, n, radius, woFront,
+                         [&](Mask, Lanes, Lanes, Lanes, Lanes fr, Lanes fg, Lanes fb) {
+                             r += fr, g += fg, b += fb;
+                         });
+        gathered.incident = {sum(r), sum(g), sum(b)};
+        // f is constant: apply it once.
+        gathered.reflected = gathered.incident * vp.params.baseColor * kInvPi;
+        return gathered;
     }
-    return g;
+    forEachNearLanes(grid_.deposits(), hood, vp.surface.position, n, radius, woFront,
+                     [&](Mask near, Lanes wx, Lanes wy, Lanes wz, Lanes fr, Lanes fg, Lanes fb) {
+                         r += fr, g += fg, b += fb;
+                         for (size_t lane = 0; lane < kLanes; ++lane) {
+                             if (near[lane]) {
+                                 gathered.reflected +=
+                                     evaluateLobe(vp.lobe, vp.params, vp.surface, vp.wo,
+                                                  {wx[lane], wy[lane], wz[lane]}) *
+                                     Rgb{fr[lane], fg[lane], fb[lane]};
+                             }
+                         }
+                     });
+    gathered.incident = {sum(r), sum(g), sum(b)};
+    return gathered;
 }
 
 void SppmRenderer::consume(const SegmentBatch& batch, ThreadPool& pool) {
@@ -79,17 +150,18 @@ void SppmRenderer::consume(const SegmentBatch& batch, ThreadPool& pool) {
     traceVisiblePoints(accel_, rays, vps, batch.pass, pool, points_);
 
     const float radius = currentRadius();
-    grid_.build(batch, radius, settings_.selection);
+    grid_.build(batch, radius, settings_.selection, pool);
     const bool withEmission = settings_.selection.selectsAll();
     const float norm = 1.0f / (kPi * radius * radius);
     const int width = settings_.width;
     pool.parallelFor(size_t(settings_.height), [&](size_t row, unsigned) {
+        PhotonGrid::Neighbourhood hood; // neighbouring pixels mostly share it
         for (int x = 0; x < width; ++x) {
             const size_t pixel = row * size_t(width) + size_t(x);
             const VisiblePoint& vp = points_[pixel];
             Rgb estimate = withEmission ? vp.emitted : Rgb{}, irradiance{};
             if (maxComponent(vp.throughput) > 0) {
-                const Gathered g = gather(vp, radius);
+                const Gathered g = gather(vp, radius, hood);
                 estimate += vp.throughput * g.reflected * norm;
                 irradiance = g.incident * norm;
             }
@@ -113,8 +185,12 @@ Image SppmRenderer::averaged(const std::vector<double>& sum) const {
     return img;
 }
 
-Image SppmRenderer::image() const { return averaged(sum_); }
+Image SppmRenderer::image() const {
+    return averaged(sum_);
+}
 
-Image SppmRenderer::irradiance() const { return averaged(irradianceSum_); }
+Image SppmRenderer::irradiance() const {
+    return averaged(irradianceSum_);
+}
 
 } // namespace ls

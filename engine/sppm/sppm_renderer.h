@@ -53,14 +53,14 @@ private:
     struct Gathered {
         Rgb reflected, incident;
     };
-    Gathered gather(const VisiblePoint& vp, float radius) const;
+    Gathered gather(const VisiblePoint& vp, float radius, PhotonGrid::Neighbourhood& hood) const;
     Image averaged(const std::vector<double>& sum) const;
 
     const Accel& accel_;
     Camera camera_;
     SppmSettings settings_;
     std::vector<VisiblePoint> points_;
-    std::vector<double> sum_; // sum of per-iteration radiance estimates, RGB per pixel
+    std::vector<double> sum_;           // sum of per-iteration radiance estimates, RGB per pixel
     std::vector<double> irradianceSum_; // the same for the irradiance at the visible points
     PhotonGrid grid_;
     double radius2_ = 0; // r_i^2 of the next iteration

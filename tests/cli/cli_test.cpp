@@ -1,54 +1,19 @@
 // The `lightscope` command as a user runs it: a real process, real files. Renders write images
 // whose metadata and pixels make sense; bad input gives one clear error and a failing status.
+#include "cli/cli_process.h"
 #include "image/image_io.h"
 #include "scene/gltf_loader.h"
 
-#include <array>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <gtest/gtest.h>
-#include <iterator>
-#include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace ls {
 namespace {
 
-struct CommandResult {
-    int status = -1;
-    std::string output; // stdout and stderr
-};
-
-CommandResult lightscope(const std::string& arguments) {
-    CommandResult run;
-    const std::string command = std::string(LIGHTSCOPE_CLI) + " " + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) {
-        return run;
-    }
-    std::array<char, 4096> buffer;
-    while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) {
-        run.output.append(buffer.data(), n);
-    }
-    const int raw = pclose(pipe);
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return run;
-}
-
-std::string readText(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::filesystem::path tempDir() {
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("lightscope-cli-test-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    return dir;
-}
+using test::CommandResult;
+using test::lightscope;
+using test::readText;
+using test::tempDir;
 
 TEST(Cli, RendersTheDemoToExrAndPngAndReportsThroughput) {
     const auto dir = tempDir();

@@ -1,0 +1,43 @@
+# The Python client package for the Lightscope render server (lightscope.v1 gRPC API).
+"""Lightscope Python client: a thin, documented wrapper over the generated gRPC stubs.
+
+See client.py for the details (where the generated modules come from, threading in Blender).
+"""
+
+from .client import (
+    Client,
+    EventPump,
+    LocalFile,
+    Upload,
+    WatchStream,
+    decode_float,
+    decode_half,
+    event_key,
+    frame_pixels,
+    missing_ranges,
+    pb,
+    probe_faces,
+    probe_radiance,
+    to_half_precision,
+    to_selection,
+    vec3,
+)
+
+__all__ = [
+    "Client",
+    "EventPump",
+    "LocalFile",
+    "Upload",
+    "WatchStream",
+    "decode_float",
+    "decode_half",
+    "event_key",
+    "frame_pixels",
+    "missing_ranges",
+    "pb",
+    "probe_faces",
+    "probe_radiance",
+    "to_half_precision",
+    "to_selection",
+    "vec3",
+]

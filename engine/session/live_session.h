@@ -1,0 +1,139 @@
+// A live inspection session, the engine half of a server session: one scene, its photon tracer and
+// SPPM image, and the probes, volumes and particle emitters fed by every photon pass. It owns the
+// scene (edits change it) and rebuilds its pipeline after an edit, as the paper does after a scene
+// change. Not thread-safe: the caller serialises access, except that trace() touches nothing that
+// the read accessors expose, so readers may run while a pass is traced (see server/session.h).
+#pragma once
+
+#include "inspect/particles.h"
+#include "inspect/probe.h"
+#include "inspect/volume.h"
+#include "sppm/render_job.h"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <variant>
+
+namespace ls {
+
+struct ProbeDefinition {
+    ProbeShape shape;
+    Selection selection;
+    int resolution = 32; // texels per cube-map face edge
+};
+
+struct VolumeDefinition {
+    VolumeBox box;
+    VolumeSettings settings;
+    Selection selection;
+};
+
+struct EmitterDefinition {
+    ParticleEmitter emitter;
+    Selection selection;
+};
+
+// Scene edits. A transform is a column-major 4x4 affine matrix applied in world space to the
+// object's current geometry; optional fields leave the value as it is.
+struct ObjectTransformEdit {
+    ObjectId object = kNoId;
+    float matrix[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+};
+struct MaterialEdit {
+    MaterialId material = 0;
+    std::optional<Rgb> baseColor;
+    std::optional<float> metallic, roughness, transmission, ior;
+    std::optional<Rgb> emission;
+};
+struct LightEdit {
+    LightId light = kNoId;
+    std::optional<Rgb> colour;      // keeps the intensity (the brightest channel's value)
+    std::optional<float> intensity; // cd or lx
+    std::optional<float> innerConeAngle, outerConeAngle;
+};
+struct SceneEdits {
+    std::vector<ObjectTransformEdit> transforms;
+    std::vector<MaterialEdit> materials;
+    std::vector<LightEdit> lights;
+};
+
+// Applies edits to a copy of the scene; throws std::invalid_argument naming the bad field.
+Scene editedScene(const Scene& scene, const SceneEdits& edits);
+
+enum class ToolKind : uint8_t { Probe, Volume, Emitter };
+
+class LiveSession {
+public:
+    // The scene version, its accelerator, tracer and SPPM renderer.
+    struct Pipeline {
+        std::unique_ptr<Scene> scene; // first: the accelerator and everything after refer to it
+        Accel accel;
+        CpuPhotonTracer tracer;
+        SppmRenderer renderer;
+        Pipeline(std::unique_ptr<Scene> scene, const RenderSettings& settings, const Camera& camera,
+                 ThreadPool& pool);
+    };
+
+    LiveSession(Scene scene, RenderSettings settings, std::optional<Camera> camera,
+                ThreadPool& pool);
+    ~LiveSession();
+
+    // Traces the next photon pass into the session's batch. Changes nothing readers see.
+    void trace();
+    // Feeds the traced pass to the image and every tool, steps the particles. Returns the pass's
+    // statistics (trace time included).
+    IterationStats consume();
+
+    // A camera change resets the image only. With `regather` the last pass is gathered again at
+    // once, so the new view has a first frame without waiting for a photon pass (leave it out
+    // when a traced pass is about to be consumed anyway).
+    void setCamera(const Camera& camera, bool regather);
+    // New settings or a new scene: a fresh pipeline and every accumulator reset. The pipeline is
+    // built apart from the session so that a caller can build it off its lock (an accelerator
+    // build takes seconds for millions of triangles) and swap it in with replace().
+    static std::unique_ptr<Pipeline> buildPipeline(Scene scene, const RenderSettings& settings,
+                                                   const Camera& camera, ThreadPool& pool);
+    void replace(std::unique_ptr<Pipeline> pipeline, RenderSettings settings);
+
+    uint32_t addProbe(ProbeDefinition definition);
+    uint32_t addVolume(VolumeDefinition definition);
+    uint32_t addEmitter(EmitterDefinition definition);
+    // Replaces a probe's definition, clearing it; throws std::out_of_range for an unknown probe.
+    void updateProbe(uint32_t id, ProbeDefinition definition);
+    // Returns false when there is no such tool.
+    bool removeTool(uint32_t id);
+
+    const Scene& scene() const;
+    const RenderSettings& settings() const { return settings_; }
+    const Camera& camera() const { return camera_; }
+    const SppmRenderer& renderer() const;
+    uint64_t pass() const { return pass_; }       // passes consumed since the last reset
+    uint64_t photons() const { return photons_; } // photons consumed since the last reset
+    std::map<uint32_t, ToolKind> tools() const;
+    // nullptr when there is no such tool of that kind.
+    const Probe* probe(uint32_t id) const;
+    const Volume* volume(uint32_t id) const;
+    const ParticleField* emitter(uint32_t id) const;
+
+private:
+    struct Tool {
+        std::variant<ProbeDefinition, VolumeDefinition, EmitterDefinition> definition;
+        std::unique_ptr<SegmentConsumer> consumer;
+    };
+    std::unique_ptr<SegmentConsumer> makeConsumer(const Tool& tool) const;
+    uint32_t add(Tool tool);
+
+    ThreadPool& pool_;
+    RenderSettings settings_;
+    Camera camera_;
+    std::unique_ptr<Pipeline> pipeline_;
+    SegmentBatch batch_;
+    bool batchTraced_ = false; // batch_ holds a pass of the current pipeline
+    double traceSeconds_ = 0;
+    uint64_t pass_ = 0, photons_ = 0;
+    std::map<uint32_t, Tool> tools_;
+    uint32_t nextToolId_ = 1;
+};
+
+} // namespace ls

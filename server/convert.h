@@ -1,0 +1,40 @@
+// Conversions between the API's messages and the engine's types. Requests are validated here:
+// NaN, out-of-range or inconsistent fields raise INVALID_ARGUMENT naming the field, and what the
+// server's limits forbid raises RESOURCE_EXHAUSTED naming the limit. The engine never sees a
+// gRPC type.
+#pragma once
+
+#include "lightscope/v1/scenes.pb.h"
+#include "lightscope/v1/sessions.pb.h"
+#include "server/options.h"
+#include "server/scene_store.h"
+#include "server/session.h"
+#include "session/live_session.h"
+
+namespace ls::server {
+
+Vec3 fromProto(const pb::Vec3& v, const std::string& field); // throws unless finite
+Rgb fromProto(const pb::Rgb& v, const std::string& field);
+void toProto(Vec3 v, pb::Vec3& out);
+void toProto(Rgb v, pb::Rgb& out);
+
+Camera cameraFromProto(const pb::Camera& camera, const std::string& field);
+void toProto(const Camera& camera, pb::Camera& out);
+
+// The engine settings and the request with its defaults filled in.
+std::pair<RenderSettings, pb::RenderSettings>
+settingsFromProto(const pb::RenderSettings& settings, const Scene& scene, const Limits& limits);
+
+Selection selectionFromProto(const pb::Selection& selection, const Scene& scene,
+                             const std::string& field);
+ProbeDefinition probeFromProto(const pb::ProbeDefinition& probe, const Scene& scene);
+VolumeDefinition volumeFromProto(const pb::VolumeDefinition& volume, const Scene& scene,
+                                 const Limits& limits);
+EmitterDefinition emitterFromProto(const pb::EmitterDefinition& emitter, const Scene& scene,
+                                   const Limits& limits);
+SceneEdits editsFromProto(const pb::EditSceneRequest& request);
+
+void toProto(const StoredScene& scene, pb::SceneInfo& out);
+void toProto(const SessionProgress& progress, uint64_t sceneVersion, pb::Progress& out);
+
+} // namespace ls::server

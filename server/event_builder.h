@@ -1,0 +1,41 @@
+// Builds the Watch stream's events from a session's live state: frames (beauty or false colour,
+// PNG/JPEG/half, downsized), probe updates (half-float cube map, spherical-plot mesh), light
+// paths, volume updates (log-quantised and zlib-compressed), particle states and progress. The
+// same functions serve the unary export calls at full precision.
+#pragma once
+
+#include "lightscope/v1/events.pb.h"
+#include "lightscope/v1/sessions.pb.h"
+#include "session/live_session.h"
+
+#include <string>
+
+namespace ls::server {
+
+namespace pb = ::lightscope::v1;
+
+// Throws std::invalid_argument (named fields) for bad subscription parameters; call once when a
+// Watch starts so that the stream fails early.
+void validateFrameSubscription(const pb::FrameSubscription& frames);
+
+pb::Frame buildFrame(const LiveSession& live, const pb::FrameSubscription& frames);
+
+enum class Precision : uint8_t {
+    Stream,
+    Export
+}; // half floats and no counts, or float32 with counts
+
+pb::ProbeUpdate buildProbeUpdate(const LiveSession& live, uint32_t id, const Probe& probe,
+                                 const pb::ProbeSubscription& options, Precision precision);
+pb::LightPaths buildLightPaths(const LiveSession& live, uint32_t id, const Probe& probe,
+                               std::optional<float> epsilon, const std::string& clusterBy);
+pb::VolumeUpdate buildVolumeUpdate(const LiveSession& live, uint32_t id, const Volume& volume,
+                                   Precision precision);
+pb::ParticleStates buildParticleStates(const LiveSession& live, uint32_t id,
+                                       const ParticleField& field);
+
+// The inverse of the stream's volume encoding, for clients and tests: RGB per voxel.
+std::vector<float> decodeLog8Volume(const std::string& compressed, size_t voxels,
+                                    float maxRadiance);
+
+} // namespace ls::server

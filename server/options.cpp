@@ -1,0 +1,78 @@
+// Server options; see options.h.
+#include "server/options.h"
+
+#include <CLI/CLI.hpp>
+#include <stdexcept>
+
+namespace ls::server {
+
+void addServerOptions(CLI::App& app, ServerOptions& o) {
+    app.add_option("--listen", o.listen, "gRPC address host:port")->capture_default_str();
+    app.add_option("--http", o.http,
+                   "HTTP address host:port for /metrics (Prometheus) and /healthz; '' = off")
+        ->capture_default_str();
+    app.add_option("--data-dir", o.dataDir,
+                   "Folder for uploaded scenes (content-addressed; kept across restarts)")
+        ->capture_default_str();
+    app.add_option("--token-file", o.tokenFile,
+                   "File of bearer tokens, one per line ('#' starts a comment); clients send "
+                   "'authorization: Bearer TOKEN'");
+    app.add_option("--tls-cert", o.tlsCert, "TLS certificate chain (PEM)");
+    app.add_option("--tls-key", o.tlsKey, "TLS private key (PEM)");
+    app.add_flag("--insecure", o.insecure,
+                 "Allow a non-loopback --listen address without tokens or TLS");
+    app.add_option("--threads", o.threads, "Render threads shared by all sessions; 0 = all cores")
+        ->capture_default_str();
+    app.add_option("--devices", o.devices, "Render devices; 'cpu' (Embree) is the one backend")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"cpu"}));
+    app.add_option("--session-idle-timeout", o.sessionIdleSeconds,
+                   "Seconds after which a session with no watchers and no calls is closed")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_flag("--demo", o.demo,
+                 "Store the built-in demo scene and open a rendering session on it at start");
+    Limits& l = o.limits;
+    app.add_option("--max-upload-bytes", l.maxUploadBytes, "Largest upload (bytes, all files)")
+        ->capture_default_str();
+    app.add_option("--max-triangles", l.maxTriangles, "Largest scene (triangles)")
+        ->capture_default_str();
+    app.add_option("--max-sessions", l.maxSessions, "Sessions open at once")->capture_default_str();
+    app.add_option("--max-tools", l.maxToolsPerSession, "Probes + volumes + emitters per session")
+        ->capture_default_str();
+    app.add_option("--max-volume-resolution", l.maxVolumeResolution,
+                   "Largest volume grid (voxels per edge, at most 256)")
+        ->capture_default_str()
+        ->check(CLI::Range(32, 256));
+    app.add_option("--max-particles", l.maxParticles, "Particles alive per emitter")
+        ->capture_default_str();
+    app.add_option("--max-stream-rate", l.maxStreamRateHz,
+                   "Events per second per subscription of a Watch stream (Hz)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--max-watchers", l.maxWatchers, "Open Watch streams, all sessions together")
+        ->capture_default_str();
+}
+
+bool isLoopback(const std::string& address) {
+    std::string host = address.substr(0, address.rfind(':'));
+    if (host.size() >= 2 && host.front() == '[' && host.back() == ']') {
+        host = host.substr(1, host.size() - 2);
+    }
+    return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+}
+
+void validate(const ServerOptions& o) {
+    if (o.tlsCert.empty() != o.tlsKey.empty()) {
+        throw std::invalid_argument("--tls-cert and --tls-key go together");
+    }
+    const bool protectedByTokenOrTls = !o.tokenFile.empty() || !o.tlsCert.empty();
+    if (!isLoopback(o.listen) && !protectedByTokenOrTls && !o.insecure) {
+        throw std::invalid_argument(
+            "refusing to listen on " + o.listen +
+            " without --token-file or --tls-cert/--tls-key: anyone who reaches it could run "
+            "sessions. Add a token file or TLS, or pass --insecure to accept the risk.");
+    }
+}
+
+} // namespace ls::server

@@ -1,0 +1,51 @@
+// The server's command-line options: addresses, storage, security, limits and threads, with their
+// defaults, and the rule that only a loopback address may listen without a token or TLS.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace ls::server {
+
+struct Limits {
+    uint64_t maxUploadBytes = 512ull << 20;   // bytes per upload, all files together
+    uint64_t maxTriangles = 20'000'000;       // per scene
+    uint32_t maxSessions = 16;                // open at once
+    uint32_t maxToolsPerSession = 64;         // probes + volumes + emitters
+    uint32_t maxVolumeResolution = 128;       // voxels per edge
+    uint32_t maxParticles = 10'000;           // per emitter
+    float maxStreamRateHz = 30;               // events per second per subscription
+    uint32_t maxRenderPixels = 4096u * 4096u; // width x height
+    uint64_t maxPhotonsPerIteration = 100'000'000;
+    uint32_t maxWatchers = 1000; // open Watch streams, all sessions together
+};
+
+struct ServerOptions {
+    std::string listen = "127.0.0.1:50051"; // gRPC
+    std::string http = "127.0.0.1:8080";    // metrics and health; empty = off
+    std::string dataDir = "lightscope-data";
+    std::string tokenFile; // one bearer token per line
+    std::string tlsCert, tlsKey;
+    bool insecure = false;
+    unsigned threads = 0; // 0 = every core
+    std::string devices = "cpu";
+    double sessionIdleSeconds = 1800; // a session nobody watches or calls closes after this
+    bool demo = false;                // store the demo scene and open a session on it
+    Limits limits;
+};
+
+// Registers every option (with units and defaults in the help) on `app`.
+void addServerOptions(CLI::App& app, ServerOptions& options);
+
+// Whether host:port names a loopback address (127.0.0.0/8, ::1, localhost).
+bool isLoopback(const std::string& address);
+
+// Throws std::invalid_argument when the options are unsafe or inconsistent: a non-loopback
+// listen address without a token file or TLS (unless --insecure), half a TLS pair.
+void validate(const ServerOptions& options);
+
+} // namespace ls::server

@@ -1,0 +1,144 @@
+// Server wiring and lifecycle; see server_app.h.
+#include "server/server_app.h"
+
+#include "scene/demo_scenes.h"
+#include "scene/gltf_builder.h"
+#include "server/convert.h"
+#include "server/http_server.h"
+#include "server/services.h"
+
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <grpcpp/security/server_credentials.h>
+#include <grpcpp/server_builder.h>
+#include <spdlog/spdlog.h>
+#include <sstream>
+
+namespace ls::server {
+
+namespace {
+
+std::string readFile(const std::string& path, const char* option) {
+    std::ifstream in(path);
+    if (!in) {
+        throw std::runtime_error(std::string(option) + " " + path + ": cannot be read");
+    }
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::shared_ptr<grpc::ServerCredentials> credentials(const ServerOptions& o) {
+    if (o.tlsCert.empty()) {
+        return grpc::InsecureServerCredentials();
+    }
+    grpc::SslServerCredentialsOptions ssl;
+    ssl.pem_key_cert_pairs.push_back(
+        {readFile(o.tlsKey, "--tls-key"), readFile(o.tlsCert, "--tls-cert")});
+    return grpc::SslServerCredentials(ssl);
+}
+
+// Waits for SIGTERM or SIGINT (blocked in every thread, so only this wait sees them).
+int waitForSignal() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGTERM);
+    sigaddset(&set, SIGINT);
+    int signal = 0;
+    sigwait(&set, &signal);
+    return signal;
+}
+
+} // namespace
+
+struct ServerApp::State {
+    ServerOptions options;
+    Metrics metrics;
+    TokenAuth auth;
+    std::unique_ptr<SceneStore> store;
+    std::unique_ptr<SessionManager> sessions;
+    std::unique_ptr<SceneServiceImpl> sceneService;
+    std::unique_ptr<SessionServiceImpl> sessionService;
+    std::unique_ptr<grpc::Server> server;
+    std::unique_ptr<HttpServer> http;
+};
+
+ServerApp::ServerApp(ServerOptions options) : state_(std::make_unique<State>()) {
+    state_->options = std::move(options);
+}
+
+ServerApp::~ServerApp() = default;
+
+int ServerApp::run() {
+    State& s = *state_;
+    const ServerOptions& o = s.options;
+    validate(o);
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGTERM);
+    sigaddset(&set, SIGINT);
+    pthread_sigmask(SIG_BLOCK, &set, nullptr); // before any thread starts
+    if (!o.tokenFile.empty()) {
+        s.auth = TokenAuth::fromFile(o.tokenFile);
+    }
+    s.store = std::make_unique<SceneStore>(o.dataDir, o.limits, s.metrics);
+    s.sessions = std::make_unique<SessionManager>(o, s.metrics);
+    const CallEnvironment env{s.auth, s.metrics};
+    s.sceneService = std::make_unique<SceneServiceImpl>(env, *s.store, *s.sessions);
+    s.sessionService = std::make_unique<SessionServiceImpl>(env, o.limits, *s.store, *s.sessions);
+
+    grpc::EnableDefaultHealthCheckService(true);
+    grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+    grpc::ServerBuilder builder;
+    int port = 0;
+    builder.AddListeningPort(o.listen, credentials(o), &port);
+    builder.RegisterService(s.sceneService.get());
+    builder.RegisterService(s.sessionService.get());
+    builder.SetMaxReceiveMessageSize(int(SceneStore::kMaxPartBytes) + (64 << 10));
+    builder.SetMaxSendMessageSize(256 << 20);
+    s.server = builder.BuildAndStart();
+    if (!s.server || port == 0) {
+        throw std::runtime_error("--listen " + o.listen + ": cannot listen there (in use?)");
+    }
+    if (!o.http.empty()) {
+        s.http = std::make_unique<HttpServer>(o.http, [&s] {
+            return s.metrics.prometheusText(s.sessions->count(), s.sessions->photonsPerSecond());
+        });
+    }
+    const std::string host = o.listen.substr(0, o.listen.rfind(':'));
+    std::printf("lightscope-server: gRPC on %s:%d (%s%s)\n", host.c_str(), port,
+                o.tlsCert.empty() ? "plaintext" : "TLS", s.auth.enabled() ? ", bearer tokens" : "");
+    if (s.http) {
+        const std::string httpHost = o.http.substr(0, o.http.rfind(':'));
+        std::printf("lightscope-server: metrics on http://%s:%d/metrics\n", httpHost.c_str(),
+                    s.http->port());
+    }
+    if (o.demo) {
+        const std::vector<uint8_t> glb = makeCornellBox(CornellLight::Area).toGlb();
+        const StoredScene demo = s.store->importFile(
+            "cornell_area.glb",
+            std::string_view(reinterpret_cast<const char*>(glb.data()), glb.size()));
+        auto [engine, filled] = settingsFromProto({}, *demo.scene, o.limits);
+        const auto session = s.sessions->create(demo.id, *demo.scene, engine, filled, {}, false);
+        std::printf("lightscope-server: demo scene %s, session %s rendering\n", demo.id.c_str(),
+                    session->id().c_str());
+    }
+    std::printf("lightscope-server: ready; stop with Ctrl-C or SIGTERM\n");
+    std::fflush(stdout);
+
+    const int signal = waitForSignal();
+    spdlog::info("received signal {}: shutting down", signal);
+    s.sessions->shutdown(); // streams end with UNAVAILABLE
+    s.server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(5));
+    s.store->discardUploads();
+    if (s.http) {
+        s.http->stop();
+    }
+    spdlog::info("stopped");
+    return 0;
+}
+
+} // namespace ls::server

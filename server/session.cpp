@@ -1,0 +1,279 @@
+// Server sessions: changes between passes, progress, watchers and the event cache; see session.h.
+#include "server/session.h"
+
+#include "server/api_error.h"
+#include "server/convert.h"
+
+#include <spdlog/spdlog.h>
+
+namespace ls::server {
+
+namespace {
+
+int64_t nowTicks() {
+    return std::chrono::steady_clock::now().time_since_epoch().count();
+}
+
+constexpr size_t kRatePasses = 8; // photons/s is measured over this many recent passes
+
+} // namespace
+
+Session::Session(std::string id, std::string sceneId, const Scene& scene,
+                 const RenderSettings& engine, pb::RenderSettings settings,
+                 std::optional<Camera> camera, bool paused, ThreadPool& pool, const Limits& limits)
+    : id_(std::move(id)), sceneId_(std::move(sceneId)), pool_(pool), limits_(limits),
+      live_(std::make_unique<LiveSession>(scene, engine, camera, pool)),
+      settings_(std::move(settings)),
+      state_(paused ? pb::SESSION_STATE_PAUSED : pb::SESSION_STATE_RUNNING),
+      resetTime_(std::chrono::steady_clock::now()), lastActivity_(nowTicks()) {}
+
+Session::~Session() {
+    close();
+}
+
+void Session::touch() {
+    lastActivity_ = nowTicks();
+}
+
+double Session::idleSeconds() const {
+    if (watcherCount() > 0) {
+        return 0;
+    }
+    return double(nowTicks() - lastActivity_.load()) * std::chrono::steady_clock::period::num /
+           std::chrono::steady_clock::period::den;
+}
+
+void Session::setCamera(const Camera& camera) {
+    std::lock_guard lock(mutex_);
+    pendingCamera_ = camera;
+}
+
+void Session::setSettings(const RenderSettings& engine, pb::RenderSettings settings) {
+    std::lock_guard lock(mutex_);
+    pendingSettings_.emplace(engine, std::move(settings));
+    if (state_ == pb::SESSION_STATE_FINISHED) {
+        state_ = pb::SESSION_STATE_RUNNING; // a new max_iterations may allow more passes
+    }
+}
+
+void Session::edit(SceneEdits edits) {
+    std::lock_guard lock(mutex_);
+    SceneEdits all = pendingEdits_.value_or(SceneEdits{});
+    all.transforms.insert(all.transforms.end(), edits.transforms.begin(), edits.transforms.end());
+    all.materials.insert(all.materials.end(), edits.materials.begin(), edits.materials.end());
+    all.lights.insert(all.lights.end(), edits.lights.begin(), edits.lights.end());
+    editedScene(live_->scene(), all); // validates every field before anything is queued
+    pendingEdits_ = std::move(all);
+    if (state_ == pb::SESSION_STATE_FINISHED) {
+        state_ = pb::SESSION_STATE_RUNNING;
+    }
+}
+
+void Session::pause() {
+    pb::SessionState running = pb::SESSION_STATE_RUNNING;
+    state_.compare_exchange_strong(running, pb::SESSION_STATE_PAUSED);
+}
+
+void Session::resume() {
+    pb::SessionState paused = pb::SESSION_STATE_PAUSED;
+    state_.compare_exchange_strong(paused, pb::SESSION_STATE_RUNNING);
+}
+
+void Session::close(bool shuttingDown) {
+    if (state_.exchange(pb::SESSION_STATE_CLOSED) == pb::SESSION_STATE_CLOSED) {
+        return;
+    }
+    forEachWatcher([&](SessionWatcher* w) { w->sessionClosed(shuttingDown); });
+}
+
+uint32_t Session::addTool(const std::function<uint32_t(LiveSession&)>& add) {
+    std::lock_guard lock(mutex_);
+    if (live_->tools().size() >= limits_.maxToolsPerSession) {
+        throw limitExceeded("--max-tools", limits_.maxToolsPerSession,
+                            "the session's number of probes, volumes and emitters");
+    }
+    const uint32_t id = add(*live_);
+    ++version_;
+    return id;
+}
+
+void Session::updateProbe(uint32_t id, ProbeDefinition definition) {
+    std::lock_guard lock(mutex_);
+    live_->updateProbe(id, std::move(definition));
+    ++version_;
+}
+
+void Session::removeTool(uint32_t id) {
+    std::lock_guard lock(mutex_);
+    if (!live_->removeTool(id)) {
+        throw std::out_of_range("tool " + std::to_string(id) + " not found in session " + id_);
+    }
+    ++version_;
+}
+
+pb::SessionInfo Session::info() const {
+    pb::SessionInfo out;
+    out.set_session_id(id_);
+    out.set_scene_id(sceneId_);
+    out.set_state(state_);
+    out.set_watchers(uint32_t(watcherCount()));
+    out.set_scene_version(sceneVersion_);
+    const SessionProgress p = progress();
+    toProto(p, sceneVersion_, *out.mutable_progress());
+    std::lock_guard lock(mutex_);
+    *out.mutable_settings() = settings_;
+    toProto(live_->camera(), *out.mutable_camera());
+    for (const auto& [toolId, kind] : live_->tools()) {
+        pb::ToolInfo* t = out.add_tools();
+        t->set_tool_id(toolId);
+        t->set_kind(kind == ToolKind::Probe    ? "probe"
+                    : kind == ToolKind::Volume ? "volume"
+                                               : "emitter");
+    }
+    return out;
+}
+
+SessionProgress Session::progress() const {
+    std::lock_guard lock(mutex_);
+    SessionProgress p;
+    p.iteration = live_->pass();
+    p.photons = live_->photons();
+    p.radius = live_->renderer().currentRadius();
+    p.elapsedSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - resetTime_).count();
+    uint64_t photons = 0;
+    double seconds = 0;
+    for (const auto& [n, s] : recentPasses_) {
+        photons += n, seconds += s;
+    }
+    p.photonsPerSecond = seconds > 0 ? double(photons) / seconds : 0;
+    return p;
+}
+
+bool Session::runnable() const {
+    if (state_ == pb::SESSION_STATE_CLOSED) {
+        return false;
+    }
+    std::lock_guard lock(mutex_);
+    return state_ == pb::SESSION_STATE_RUNNING || pendingCamera_ || pendingSettings_ ||
+           pendingEdits_;
+}
+
+void Session::applyPending(std::unique_lock<std::mutex>& lock) {
+    if (pendingSettings_ || pendingEdits_) {
+        const auto settings = pendingSettings_;
+        const auto edits = pendingEdits_;
+        pendingSettings_.reset();
+        pendingEdits_.reset();
+        const RenderSettings engine = settings ? settings->first : live_->settings();
+        Scene scene = edits ? editedScene(live_->scene(), *edits) : live_->scene();
+        const Camera camera = pendingCamera_.value_or(live_->camera());
+        lock.unlock(); // the accelerator builds while readers go on with the old state
+        auto pipeline = LiveSession::buildPipeline(std::move(scene), engine, camera, pool_);
+        lock.lock();
+        live_->setCamera(camera, false);
+        live_->replace(std::move(pipeline), engine);
+        if (settings) {
+            settings_ = settings->second;
+        }
+        pendingCamera_.reset();
+        recentPasses_.clear();
+        resetTime_ = std::chrono::steady_clock::now();
+        ++sceneVersion_;
+        ++version_;
+    }
+    if (pendingCamera_) {
+        live_->setCamera(*pendingCamera_, true);
+        pendingCamera_.reset();
+        ++sceneVersion_;
+        ++version_;
+    }
+}
+
+void Session::step() {
+    const auto start = std::chrono::steady_clock::now();
+    std::unique_lock lock(mutex_);
+    const uint64_t before = version_;
+    applyPending(lock);
+    if (state_ == pb::SESSION_STATE_RUNNING) {
+        lock.unlock();
+        live_->trace(); // touches nothing readers see
+        lock.lock();
+        if (pendingCamera_) { // arrived during the trace: this pass is the new view's first
+            live_->setCamera(*pendingCamera_, false);
+            pendingCamera_.reset();
+            ++sceneVersion_;
+        }
+        const IterationStats stats = live_->consume();
+        recentPasses_.emplace_back(stats.photons, stats.traceSeconds + stats.gatherSeconds);
+        if (recentPasses_.size() > kRatePasses) {
+            recentPasses_.pop_front();
+        }
+        ++version_;
+        const uint32_t max = settings_.max_iterations();
+        if (max > 0 && live_->pass() >= max) {
+            pb::SessionState running = pb::SESSION_STATE_RUNNING;
+            state_.compare_exchange_strong(running, pb::SESSION_STATE_FINISHED);
+        }
+    }
+    const bool changed = version_ != before;
+    lock.unlock();
+    computeSeconds_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (changed) {
+        wakeWatchers();
+    }
+}
+
+void Session::addWatcher(SessionWatcher* watcher) {
+    std::lock_guard lock(watchersMutex_);
+    watchers_.insert(watcher);
+}
+
+void Session::removeWatcher(SessionWatcher* watcher) {
+    std::lock_guard lock(watchersMutex_);
+    watchers_.erase(watcher);
+    touch();
+}
+
+size_t Session::watcherCount() const {
+    std::lock_guard lock(watchersMutex_);
+    return watchers_.size();
+}
+
+void Session::forEachWatcher(const std::function<void(SessionWatcher*)>& f) {
+    std::vector<SessionWatcher*> held;
+    {
+        std::lock_guard lock(watchersMutex_);
+        for (SessionWatcher* w : watchers_) {
+            w->addRef();
+            held.push_back(w);
+        }
+    }
+    for (SessionWatcher* w : held) {
+        f(w);
+        w->release();
+    }
+}
+
+void Session::wakeWatchers() {
+    forEachWatcher([](SessionWatcher* w) { w->wake(); });
+}
+
+std::shared_ptr<const pb::Event>
+Session::cachedEvent(const std::string& key, const std::function<pb::Event()>& build) const {
+    const uint64_t v = version_;
+    {
+        std::lock_guard lock(cacheMutex_);
+        const auto it = cache_.find(key);
+        if (it != cache_.end() && it->second.version == v) {
+            return it->second.event;
+        }
+    }
+    auto event = std::make_shared<const pb::Event>(build());
+    std::lock_guard lock(cacheMutex_);
+    cache_[key] = {v, event};
+    return event;
+}
+
+} // namespace ls::server

@@ -1,0 +1,140 @@
+// A server session: a LiveSession with its state (running, paused, finished, closed), the
+// changes clients ask for (applied by the scheduler between passes, so the render threads are
+// only ever driven from the scheduler), progress figures, the watchers to wake after each pass and
+// a cache of encoded events shared by all watchers (a hundred reviewers cost one PNG encode).
+//
+// Locking: `mutex_` guards the LiveSession and the pending changes. The scheduler holds it while a
+// pass is consumed, not while it is traced, so readers wait at most one gather.
+#pragma once
+
+#include "lightscope/v1/sessions.pb.h"
+#include "server/options.h"
+#include "session/live_session.h"
+
+#include <atomic>
+#include <chrono>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+
+namespace ls::server {
+
+namespace pb = ::lightscope::v1;
+
+// Something that waits for a session's next state: a Watch stream. Reference-counted so that the
+// session can wake it while the stream may be ending on another thread.
+class SessionWatcher {
+public:
+    virtual ~SessionWatcher() = default;
+    virtual void wake() = 0;
+    // The session closed (shuttingDown: because the server is stopping).
+    virtual void sessionClosed(bool shuttingDown) = 0;
+    void addRef() { ++refs_; }
+    void release() {
+        if (--refs_ == 0) {
+            delete this;
+        }
+    }
+
+private:
+    std::atomic<int> refs_{1};
+};
+
+struct SessionProgress {
+    uint64_t iteration = 0;
+    uint64_t photons = 0;
+    double photonsPerSecond = 0;
+    float radius = 0;
+    double elapsedSeconds = 0;
+};
+
+class Session {
+public:
+    // `settings` must be validated (convert.h). Builds the pipeline (the accelerator) at once.
+    Session(std::string id, std::string sceneId, const Scene& scene, const RenderSettings& engine,
+            pb::RenderSettings settings, std::optional<Camera> camera, bool paused,
+            ThreadPool& pool, const Limits& limits);
+    ~Session();
+
+    const std::string& id() const { return id_; }
+    const std::string& sceneId() const { return sceneId_; }
+
+    // Client requests (any thread). Camera, settings and edits take effect before the next pass.
+    void setCamera(const Camera& camera);
+    void setSettings(const RenderSettings& engine, pb::RenderSettings settings);
+    void edit(SceneEdits edits); // validated now (throws std::invalid_argument), applied later
+    void pause();
+    void resume();
+    void close(bool shuttingDown = false);
+    uint32_t addTool(const std::function<uint32_t(LiveSession&)>& add);
+    void updateProbe(uint32_t id, ProbeDefinition definition);
+    void removeTool(uint32_t id); // throws std::out_of_range for an unknown id
+
+    // Reads the live state under the session's lock.
+    template <class F> auto read(F&& f) const {
+        std::lock_guard lock(mutex_);
+        return f(*live_);
+    }
+    pb::SessionInfo info() const;
+    SessionProgress progress() const;
+    pb::SessionState state() const { return state_.load(); }
+    uint64_t version() const { return version_.load(); } // increases with every new state
+    uint64_t sceneVersion() const { return sceneVersion_.load(); }
+    bool closed() const { return state() == pb::SESSION_STATE_CLOSED; }
+
+    // The scheduler: whether a pass is due, and running one (changes, trace, consume, wake).
+    bool runnable() const;
+    void step();
+    double computeSeconds() const { return computeSeconds_; }
+    void creditComputeSeconds(double s) { computeSeconds_ = s; }
+
+    // Watchers.
+    void addWatcher(SessionWatcher* watcher);
+    void removeWatcher(SessionWatcher* watcher);
+    size_t watcherCount() const;
+    void wakeWatchers();
+    // Seconds since the last call or watcher activity.
+    double idleSeconds() const;
+    void touch();
+
+    // An event for `key` at the current version, built at most once per version.
+    std::shared_ptr<const pb::Event> cachedEvent(const std::string& key,
+                                                 const std::function<pb::Event()>& build) const;
+
+private:
+    void applyPending(std::unique_lock<std::mutex>& lock);
+    void forEachWatcher(const std::function<void(SessionWatcher*)>& f);
+
+    const std::string id_, sceneId_;
+    ThreadPool& pool_;
+    const Limits& limits_;
+    mutable std::mutex mutex_;
+    std::unique_ptr<LiveSession> live_;
+    pb::RenderSettings settings_;
+    std::atomic<pb::SessionState> state_;
+    std::optional<Camera> pendingCamera_;
+    std::optional<std::pair<RenderSettings, pb::RenderSettings>> pendingSettings_;
+    std::optional<SceneEdits> pendingEdits_;
+    std::atomic<uint64_t> version_{1}, sceneVersion_{1};
+    std::deque<std::pair<uint64_t, double>> recentPasses_; // photons and seconds of recent passes
+    std::chrono::steady_clock::time_point resetTime_;
+    double computeSeconds_ = 0; // scheduler only
+    std::atomic<int64_t> lastActivity_;
+
+    mutable std::mutex watchersMutex_;
+    std::set<SessionWatcher*> watchers_;
+
+    struct CachedEvent {
+        uint64_t version = 0;
+        std::shared_ptr<const pb::Event> event;
+    };
+    mutable std::mutex cacheMutex_;
+    mutable std::map<std::string, CachedEvent> cache_;
+};
+
+} // namespace ls::server

@@ -1,0 +1,223 @@
+// Sessions, the fair-share scheduler and the ticker; see session_manager.h.
+#include "server/session_manager.h"
+
+#include "server/api_error.h"
+
+#include <random>
+#include <spdlog/spdlog.h>
+
+namespace ls::server {
+
+namespace {
+
+constexpr auto kTick = std::chrono::milliseconds(25);
+
+std::string newSessionId(uint64_t n) {
+    std::random_device random;
+    char id[40];
+    std::snprintf(id, sizeof id, "s%llu-%08x", static_cast<unsigned long long>(n), random());
+    return id;
+}
+
+} // namespace
+
+SessionManager::SessionManager(const ServerOptions& options, Metrics& metrics)
+    : options_(options), metrics_(metrics), pool_(options.threads) {
+    scheduler_ = std::thread([this] { schedulerLoop(); });
+    ticker_ = std::thread([this] { tickerLoop(); });
+}
+
+SessionManager::~SessionManager() {
+    shutdown();
+}
+
+std::shared_ptr<Session> SessionManager::create(const std::string& sceneId, const Scene& scene,
+                                                const RenderSettings& engine,
+                                                pb::RenderSettings settings,
+                                                std::optional<Camera> camera, bool paused) {
+    std::string id;
+    {
+        std::lock_guard lock(mutex_);
+        if (sessions_.size() >= options_.limits.maxSessions) {
+            throw limitExceeded("--max-sessions", options_.limits.maxSessions,
+                                "the number of open sessions");
+        }
+        id = newSessionId(nextId_++);
+    }
+    // The accelerator builds here, outside the lock, on the caller's thread.
+    auto session = std::make_shared<Session>(id, sceneId, scene, engine, std::move(settings),
+                                             camera, paused, pool_, options_.limits);
+    {
+        std::lock_guard lock(mutex_);
+        if (stopping_) {
+            throw ApiError(ApiCode::Unavailable, "the server is shutting down");
+        }
+        // The newcomer starts level with the others, so it neither starves them nor waits.
+        double least = -1;
+        for (const auto& [other, s] : sessions_) {
+            least = least < 0 ? s->computeSeconds() : std::min(least, s->computeSeconds());
+        }
+        session->creditComputeSeconds(std::max(0.0, least));
+        sessions_.emplace(id, session);
+    }
+    spdlog::info("session {} opened on scene {}", id, sceneId);
+    notify();
+    return session;
+}
+
+std::shared_ptr<Session> SessionManager::get(const std::string& id) const {
+    std::lock_guard lock(mutex_);
+    const auto it = sessions_.find(id);
+    if (it == sessions_.end()) {
+        throw notFound("session '" + id + "'");
+    }
+    it->second->touch();
+    return it->second;
+}
+
+std::vector<std::shared_ptr<Session>> SessionManager::list() const {
+    std::lock_guard lock(mutex_);
+    std::vector<std::shared_ptr<Session>> out;
+    for (const auto& [id, s] : sessions_) {
+        out.push_back(s);
+    }
+    return out;
+}
+
+void SessionManager::close(const std::string& id) {
+    std::shared_ptr<Session> session;
+    {
+        std::lock_guard lock(mutex_);
+        const auto it = sessions_.find(id);
+        if (it == sessions_.end()) {
+            throw notFound("session '" + id + "'");
+        }
+        session = it->second;
+        sessions_.erase(it);
+    }
+    session->close();
+    spdlog::info("session {} closed", id);
+}
+
+bool SessionManager::sceneInUse(const std::string& sceneId) const {
+    std::lock_guard lock(mutex_);
+    for (const auto& [id, s] : sessions_) {
+        if (s->sceneId() == sceneId) {
+            return true;
+        }
+    }
+    return false;
+}
+
+void SessionManager::notify() {
+    wake_.notify_all();
+}
+
+size_t SessionManager::count() const {
+    std::lock_guard lock(mutex_);
+    return sessions_.size();
+}
+
+double SessionManager::photonsPerSecond() const {
+    double total = 0;
+    for (const auto& s : list()) {
+        if (s->state() == pb::SESSION_STATE_RUNNING) {
+            total += s->progress().photonsPerSecond;
+        }
+    }
+    return total;
+}
+
+std::shared_ptr<Session> SessionManager::nextRunnable() {
+    std::shared_ptr<Session> best;
+    for (const auto& [id, s] : sessions_) {
+        if (s->runnable() && (!best || s->computeSeconds() < best->computeSeconds())) {
+            best = s;
+        }
+    }
+    return best;
+}
+
+void SessionManager::schedulerLoop() {
+    for (;;) {
+        std::shared_ptr<Session> session;
+        {
+            std::unique_lock lock(mutex_);
+            wake_.wait_for(lock, kTick * 4,
+                           [&] { return stopping_ || (session = nextRunnable()); });
+            if (stopping_) {
+                return;
+            }
+        }
+        if (!session) {
+            continue;
+        }
+        try {
+            const uint64_t before = session->progress().photons;
+            session->step();
+            const uint64_t after = session->progress().photons;
+            metrics_.photons += after > before ? after - before : 0;
+        } catch (const std::exception& e) {
+            // A pass that fails (out of memory, an engine error) pauses its session and is
+            // reported; the server and the other sessions go on.
+            spdlog::error("session {}: pass failed, pausing it: {}", session->id(), e.what());
+            session->pause();
+        }
+    }
+}
+
+void SessionManager::tickerLoop() {
+    auto lastIdleCheck = std::chrono::steady_clock::now();
+    for (;;) {
+        {
+            std::unique_lock lock(mutex_);
+            if (wake_.wait_for(lock, kTick, [&] { return stopping_; })) {
+                return;
+            }
+        }
+        for (const auto& s : list()) {
+            s->wakeWatchers();
+        }
+        const auto now = std::chrono::steady_clock::now();
+        if (now - lastIdleCheck > std::chrono::seconds(1)) {
+            lastIdleCheck = now;
+            for (const auto& s : list()) {
+                if (s->idleSeconds() > options_.sessionIdleSeconds) {
+                    spdlog::info("session {} idle for {:.0f} s: closing it", s->id(),
+                                 s->idleSeconds());
+                    try {
+                        close(s->id());
+                    } catch (const ApiError&) { // closed meanwhile
+                    }
+                }
+            }
+        }
+    }
+}
+
+void SessionManager::shutdown() {
+    {
+        std::lock_guard lock(mutex_);
+        if (stopping_ && !scheduler_.joinable()) {
+            return;
+        }
+        stopping_ = true;
+    }
+    wake_.notify_all();
+    if (scheduler_.joinable()) {
+        scheduler_.join();
+    }
+    if (ticker_.joinable()) {
+        ticker_.join();
+    }
+    std::map<std::string, std::shared_ptr<Session>> sessions;
+    {
+        std::lock_guard lock(mutex_);
+        sessions.swap(sessions_);
+    }
+    for (auto& [id, s] : sessions) {
+        s->close(true);
+    }
+}
+
+} // namespace ls::server

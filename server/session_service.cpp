@@ -1,0 +1,254 @@
+// SessionService: sessions, edits, tools, exports and the Watch stream; see services.h.
+#include "server/convert.h"
+#include "server/event_builder.h"
+#include "server/failed_stream.h"
+#include "server/services.h"
+#include "server/watch_reactor.h"
+
+namespace ls::server {
+
+namespace {
+
+template <class Request> std::shared_ptr<Session> sessionOf(SessionManager& m, const Request& r) {
+    if (r.session_id().empty()) {
+        throw invalidArgument("session_id", "is required");
+    }
+    return m.get(r.session_id());
+}
+
+void toolInfo(uint32_t id, const char* kind, pb::ToolInfo& out) {
+    out.set_tool_id(id);
+    out.set_kind(kind);
+}
+
+} // namespace
+
+grpc::ServerUnaryReactor* SessionServiceImpl::CreateSession(grpc::CallbackServerContext* c,
+                                                            const pb::CreateSessionRequest* r,
+                                                            pb::SessionInfo* out) {
+    return guardUnary(env_, "CreateSession", c, [&] {
+        if (r->scene_id().empty()) {
+            throw invalidArgument("scene_id", "is required");
+        }
+        const StoredScene scene = store_.get(r->scene_id());
+        auto [engine, filled] = settingsFromProto(r->settings(), *scene.scene, limits_);
+        std::optional<Camera> camera;
+        if (r->has_camera()) {
+            camera = cameraFromProto(r->camera(), "camera");
+        }
+        auto session = sessions_.create(scene.id, *scene.scene, engine, std::move(filled), camera,
+                                        r->start_paused());
+        *out = session->info();
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::GetSession(grpc::CallbackServerContext* c,
+                                                         const pb::SessionRef* r,
+                                                         pb::SessionInfo* out) {
+    return guardUnary(env_, "GetSession", c, [&] { *out = sessionOf(sessions_, *r)->info(); });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::ListSessions(grpc::CallbackServerContext* c,
+                                                           const pb::ListSessionsRequest*,
+                                                           pb::ListSessionsResponse* out) {
+    return guardUnary(env_, "ListSessions", c, [&] {
+        for (const auto& s : sessions_.list()) {
+            *out->add_sessions() = s->info();
+        }
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::CloseSession(grpc::CallbackServerContext* c,
+                                                           const pb::SessionRef* r,
+                                                           pb::SessionInfo* out) {
+    return guardUnary(env_, "CloseSession", c, [&] {
+        auto session = sessionOf(sessions_, *r);
+        sessions_.close(session->id());
+        *out = session->info();
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::PauseSession(grpc::CallbackServerContext* c,
+                                                           const pb::SessionRef* r,
+                                                           pb::SessionInfo* out) {
+    return guardUnary(env_, "PauseSession", c, [&] {
+        auto session = sessionOf(sessions_, *r);
+        session->pause();
+        *out = session->info();
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::ResumeSession(grpc::CallbackServerContext* c,
+                                                            const pb::SessionRef* r,
+                                                            pb::SessionInfo* out) {
+    return guardUnary(env_, "ResumeSession", c, [&] {
+        auto session = sessionOf(sessions_, *r);
+        session->resume();
+        sessions_.notify();
+        *out = session->info();
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::SetCamera(grpc::CallbackServerContext* c,
+                                                        const pb::SetCameraRequest* r,
+                                                        pb::SessionInfo* out) {
+    return guardUnary(env_, "SetCamera", c, [&] {
+        auto session = sessionOf(sessions_, *r);
+        if (!r->has_camera()) {
+            throw invalidArgument("camera", "is required");
+        }
+        session->setCamera(cameraFromProto(r->camera(), "camera"));
+        sessions_.notify();
+        *out = session->info();
+    });
+}
+
+grpc::ServerUnaryReactor*
+SessionServiceImpl::SetRenderSettings(grpc::CallbackServerContext* c,
+                                      const pb::SetRenderSettingsRequest* r, pb::SessionInfo* out) {
+    return guardUnary(env_, "SetRenderSettings", c, [&] {
+        auto session = sessionOf(sessions_, *r);
+        auto [engine, filled] = session->read([&](const LiveSession& live) {
+            return settingsFromProto(r->settings(), live.scene(), limits_);
+        });
+        session->setSettings(engine, std::move(filled));
+        sessions_.notify();
+        *out = session->info();
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::EditScene(grpc::CallbackServerContext* c,
+                                                        const pb::EditSceneRequest* r,
+                                                        pb::SessionInfo* out) {
+    return guardUnary(env_, "EditScene", c, [&] {
+        auto session = sessionOf(sessions_, *r);
+        session->edit(editsFromProto(*r));
+        sessions_.notify();
+        *out = session->info();
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::AddProbe(grpc::CallbackServerContext* c,
+                                                       const pb::AddProbeRequest* r,
+                                                       pb::ToolInfo* out) {
+    return guardUnary(env_, "AddProbe", c, [&] {
+        auto session = sessionOf(sessions_, *r);
+        const uint32_t id = session->addTool([&](LiveSession& live) {
+            return live.addProbe(probeFromProto(r->probe(), live.scene()));
+        });
+        toolInfo(id, "probe", *out);
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::AddVolume(grpc::CallbackServerContext* c,
+                                                        const pb::AddVolumeRequest* r,
+                                                        pb::ToolInfo* out) {
+    return guardUnary(env_, "AddVolume", c, [&] {
+        auto session = sessionOf(sessions_, *r);
+        const uint32_t id = session->addTool([&](LiveSession& live) {
+            return live.addVolume(volumeFromProto(r->volume(), live.scene(), limits_));
+        });
+        toolInfo(id, "volume", *out);
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::AddEmitter(grpc::CallbackServerContext* c,
+                                                         const pb::AddEmitterRequest* r,
+                                                         pb::ToolInfo* out) {
+    return guardUnary(env_, "AddEmitter", c, [&] {
+        auto session = sessionOf(sessions_, *r);
+        const uint32_t id = session->addTool([&](LiveSession& live) {
+            return live.addEmitter(emitterFromProto(r->emitter(), live.scene(), limits_));
+        });
+        toolInfo(id, "emitter", *out);
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::UpdateProbe(grpc::CallbackServerContext* c,
+                                                          const pb::UpdateProbeRequest* r,
+                                                          pb::ToolInfo* out) {
+    return guardUnary(env_, "UpdateProbe", c, [&] {
+        auto session = sessionOf(sessions_, *r);
+        const ProbeDefinition probe = session->read(
+            [&](const LiveSession& live) { return probeFromProto(r->probe(), live.scene()); });
+        session->updateProbe(r->tool_id(), probe);
+        toolInfo(r->tool_id(), "probe", *out);
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::RemoveTool(grpc::CallbackServerContext* c,
+                                                         const pb::ToolRef* r,
+                                                         pb::RemoveToolResponse*) {
+    return guardUnary(env_, "RemoveTool", c,
+                      [&] { sessionOf(sessions_, *r)->removeTool(r->tool_id()); });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::QueryLightPaths(grpc::CallbackServerContext* c,
+                                                              const pb::QueryLightPathsRequest* r,
+                                                              pb::LightPaths* out) {
+    return guardUnary(env_, "QueryLightPaths", c, [&] {
+        sessionOf(sessions_, *r)->read([&](const LiveSession& live) {
+            const Probe* probe = live.probe(r->tool_id());
+            if (!probe) {
+                throw notFound("probe " + std::to_string(r->tool_id()));
+            }
+            *out = buildLightPaths(live, r->tool_id(), *probe,
+                                   r->has_epsilon() ? std::optional(r->epsilon()) : std::nullopt,
+                                   r->cluster_by());
+        });
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::ExportProbe(grpc::CallbackServerContext* c,
+                                                          const pb::ToolRef* r,
+                                                          pb::ProbeUpdate* out) {
+    return guardUnary(env_, "ExportProbe", c, [&] {
+        sessionOf(sessions_, *r)->read([&](const LiveSession& live) {
+            const Probe* probe = live.probe(r->tool_id());
+            if (!probe) {
+                throw notFound("probe " + std::to_string(r->tool_id()));
+            }
+            *out = buildProbeUpdate(live, r->tool_id(), *probe, {}, Precision::Export);
+        });
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::ExportVolume(grpc::CallbackServerContext* c,
+                                                           const pb::ToolRef* r,
+                                                           pb::VolumeUpdate* out) {
+    return guardUnary(env_, "ExportVolume", c, [&] {
+        sessionOf(sessions_, *r)->read([&](const LiveSession& live) {
+            const Volume* volume = live.volume(r->tool_id());
+            if (!volume) {
+                throw notFound("volume " + std::to_string(r->tool_id()));
+            }
+            *out = buildVolumeUpdate(live, r->tool_id(), *volume, Precision::Export);
+        });
+    });
+}
+
+grpc::ServerWriteReactor<pb::Event>* SessionServiceImpl::Watch(grpc::CallbackServerContext* c,
+                                                               const pb::WatchRequest* r) {
+    const auto start = std::chrono::steady_clock::now();
+    grpc::Status status = env_.auth.check(*c);
+    if (status.ok()) {
+        try {
+            auto session = sessionOf(sessions_, *r);
+            validateWatchRequest(*r, limits_);
+            if (env_.metrics.streamClients.load() >= int64_t(limits_.maxWatchers)) {
+                throw limitExceeded("--max-watchers", limits_.maxWatchers,
+                                    "the number of open Watch streams");
+            }
+            logCall(env_.metrics, "Watch", *c, status, start);
+            auto* reactor = new WatchReactor(std::move(session), *r, limits_, env_.metrics);
+            reactor->start();
+            return reactor;
+        } catch (...) {
+            status = statusOf(std::current_exception());
+        }
+    }
+    logCall(env_.metrics, "Watch", *c, status, start);
+    return new FailedStream<pb::Event>(status);
+}
+
+} // namespace ls::server

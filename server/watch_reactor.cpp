@@ -1,0 +1,282 @@
+// Latest-wins event streams; see watch_reactor.h.
+#include "server/watch_reactor.h"
+
+#include "server/api_error.h"
+#include "server/call_guard.h"
+#include "server/convert.h"
+#include "server/event_builder.h"
+
+#include <cmath>
+
+namespace ls::server {
+
+namespace {
+
+constexpr double kProgressInterval = 0.1; // s: progress events at most 10 per second
+
+void checkRate(float hz, const std::string& field) {
+    if (!std::isfinite(hz) || hz < 0) {
+        throw invalidArgument(field, "must be a finite number >= 0 (0 = the server limit)");
+    }
+}
+
+bool wanted(const google::protobuf::RepeatedField<uint32_t>& ids, uint32_t id) {
+    return ids.empty() || std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+
+} // namespace
+
+void validateWatchRequest(const pb::WatchRequest& r, const Limits&) {
+    if (r.has_frames()) {
+        validateFrameSubscription(r.frames());
+    }
+    if (r.has_probes()) {
+        checkRate(r.probes().max_rate_hz(), "probes.max_rate_hz");
+        if (r.probes().plot_subdivisions() > 6) {
+            throw invalidArgument("probes.plot_subdivisions", "must be in [0, 6]");
+        }
+        if (!std::isfinite(r.probes().plot_scale()) || r.probes().plot_scale() < 0) {
+            throw invalidArgument("probes.plot_scale", "must be a finite number >= 0");
+        }
+    }
+    if (r.has_light_paths()) {
+        checkRate(r.light_paths().max_rate_hz(), "light_paths.max_rate_hz");
+        const auto& lp = r.light_paths();
+        if (lp.has_epsilon() && !(lp.epsilon() >= 0 && lp.epsilon() < 1)) {
+            throw invalidArgument("light_paths.epsilon", "must be in [0, 1)");
+        }
+        if (!lp.cluster_by().empty() && lp.cluster_by() != "interaction" &&
+            lp.cluster_by() != "object") {
+            throw invalidArgument("light_paths.cluster_by", "must be interaction or object");
+        }
+    }
+    if (r.has_volumes()) {
+        checkRate(r.volumes().max_rate_hz(), "volumes.max_rate_hz");
+    }
+    if (r.has_particles()) {
+        checkRate(r.particles().max_rate_hz(), "particles.max_rate_hz");
+    }
+}
+
+WatchReactor::WatchReactor(std::shared_ptr<Session> session, pb::WatchRequest request,
+                           const Limits& limits, Metrics& metrics)
+    : session_(std::move(session)), request_(std::move(request)), limits_(limits),
+      metrics_(metrics) {
+    ++metrics_.streamClients;
+}
+
+void WatchReactor::start() {
+    session_->addWatcher(this);
+    if (session_->closed()) {
+        sessionClosed(false);
+    }
+    wake();
+}
+
+void WatchReactor::wake() {
+    pending_ = true;
+    schedule();
+}
+
+void WatchReactor::schedule() {
+    // Whoever holds the mutex re-checks pending_ before it lets go, so a wake is never lost and
+    // never waits for another stream's encoding.
+    while (pending_.load()) {
+        std::unique_lock lock(mutex_, std::try_to_lock);
+        if (!lock) {
+            return;
+        }
+        while (pending_.exchange(false)) {
+            sendNext();
+        }
+    }
+}
+
+void WatchReactor::sessionClosed(bool shuttingDown) {
+    {
+        std::lock_guard lock(mutex_);
+        if (!finishStatus_) {
+            finishStatus_ =
+                shuttingDown
+                    ? grpc::Status(grpc::StatusCode::UNAVAILABLE, "the server is shutting down")
+                    : grpc::Status::OK; // the session closed: the stream is complete
+        }
+    }
+    wake();
+}
+
+void WatchReactor::OnWriteDone(bool ok) {
+    writing_ = false;
+    if (!ok) {
+        std::lock_guard lock(mutex_);
+        finishStatus_ = grpc::Status(grpc::StatusCode::CANCELLED, "the client went away");
+    }
+    wake();
+}
+
+void WatchReactor::OnCancel() {
+    {
+        std::lock_guard lock(mutex_);
+        finishStatus_ = grpc::Status(grpc::StatusCode::CANCELLED, "cancelled by the client");
+    }
+    wake();
+}
+
+void WatchReactor::OnDone() {
+    session_->removeWatcher(this);
+    --metrics_.streamClients;
+    release();
+}
+
+void WatchReactor::finish(grpc::Status status) {
+    finished_ = true;
+    Finish(std::move(status));
+}
+
+void WatchReactor::sendNext() {
+    if (finished_ || writing_) {
+        return;
+    }
+    if (finishStatus_) {
+        finish(*finishStatus_);
+        return;
+    }
+    try {
+        inFlight_ = nextEvent();
+    } catch (...) {
+        finish(statusOf(std::current_exception()));
+        return;
+    }
+    if (inFlight_) {
+        writing_ = true;
+        ++metrics_.eventsSent;
+        metrics_.bytesSent += inFlight_->ByteSizeLong();
+        StartWrite(inFlight_.get());
+    }
+}
+
+std::vector<std::pair<std::string, double>> WatchReactor::channels() const {
+    const auto interval = [&](float hz) {
+        const float rate = hz > 0 ? std::min(hz, limits_.maxStreamRateHz) : limits_.maxStreamRateHz;
+        return 1.0 / double(rate);
+    };
+    std::vector<std::pair<std::string, double>> out;
+    if (request_.progress()) {
+        out.emplace_back("progress", kProgressInterval);
+    }
+    if (request_.has_frames()) {
+        out.emplace_back("frame", interval(request_.frames().max_rate_hz()));
+    }
+    const auto tools = session_->read([](const LiveSession& l) { return l.tools(); });
+    for (const auto& [id, kind] : tools) {
+        const std::string n = std::to_string(id);
+        if (kind == ToolKind::Probe && request_.has_probes() &&
+            wanted(request_.probes().tool_ids(), id)) {
+            out.emplace_back("probe:" + n, interval(request_.probes().max_rate_hz()));
+        }
+        if (kind == ToolKind::Probe && request_.has_light_paths() &&
+            wanted(request_.light_paths().tool_ids(), id)) {
+            out.emplace_back("paths:" + n, interval(request_.light_paths().max_rate_hz()));
+        }
+        if (kind == ToolKind::Volume && request_.has_volumes() &&
+            wanted(request_.volumes().tool_ids(), id)) {
+            out.emplace_back("volume:" + n, interval(request_.volumes().max_rate_hz()));
+        }
+        if (kind == ToolKind::Emitter && request_.has_particles() &&
+            wanted(request_.particles().tool_ids(), id)) {
+            out.emplace_back("particles:" + n, interval(request_.particles().max_rate_hz()));
+        }
+    }
+    return out;
+}
+
+pb::Event WatchReactor::build(const std::string& key) const {
+    pb::Event event;
+    const auto colon = key.find(':');
+    const std::string kind = key.substr(0, colon);
+    const uint32_t id =
+        colon == std::string::npos ? 0 : uint32_t(std::stoul(key.substr(colon + 1)));
+    if (kind == "progress") {
+        toProto(session_->progress(), session_->sceneVersion(), *event.mutable_progress());
+        return event;
+    }
+    session_->read([&](const LiveSession& live) {
+        if (kind == "frame") {
+            *event.mutable_frame() = buildFrame(live, request_.frames());
+            event.mutable_frame()->set_scene_version(session_->sceneVersion());
+        } else if (kind == "probe" || kind == "paths") {
+            const Probe* probe = live.probe(id);
+            if (!probe) {
+                return; // removed meanwhile
+            }
+            if (kind == "probe") {
+                *event.mutable_probe() =
+                    buildProbeUpdate(live, id, *probe, request_.probes(), Precision::Stream);
+            } else {
+                const auto& lp = request_.light_paths();
+                *event.mutable_light_paths() = buildLightPaths(
+                    live, id, *probe, lp.has_epsilon() ? std::optional(lp.epsilon()) : std::nullopt,
+                    lp.cluster_by());
+            }
+        } else if (kind == "volume") {
+            if (const Volume* v = live.volume(id)) {
+                *event.mutable_volume() = buildVolumeUpdate(live, id, *v, Precision::Stream);
+            }
+        } else if (kind == "particles") {
+            if (const ParticleField* f = live.emitter(id)) {
+                *event.mutable_particles() = buildParticleStates(live, id, *f);
+            }
+        }
+    });
+    return event;
+}
+
+std::shared_ptr<const pb::Event> WatchReactor::nextEvent() {
+    const uint64_t sceneVersion = session_->sceneVersion();
+    if (sceneVersion != sceneVersionSent_) {
+        const bool first = sceneVersionSent_ == 0;
+        sceneVersionSent_ = sceneVersion;
+        if (!first) {
+            auto event = std::make_shared<pb::Event>();
+            event->mutable_scene_changed()->set_scene_version(sceneVersion);
+            event->mutable_scene_changed()->set_reason(
+                "the view, the settings or the scene changed");
+            return event;
+        }
+    }
+    const uint64_t version = session_->version();
+    const auto now = std::chrono::steady_clock::now();
+    const auto list = channels();
+    for (size_t k = 0; k < list.size(); ++k) {
+        const auto& [key, interval] = list[(cursor_ + k) % list.size()];
+        Channel& ch = sent_[key];
+        if (ch.version >= version ||
+            std::chrono::duration<double>(now - ch.sent).count() < interval) {
+            continue;
+        }
+        if (ch.version > 0 && version > ch.version + 1) {
+            metrics_.eventsSkipped += version - ch.version - 1;
+        }
+        cursor_ = (cursor_ + k + 1) % list.size();
+        ch.version = version;
+        ch.sent = now;
+        // Events that depend only on the session's state and the subscription's parameters are
+        // built once per state for every watcher with the same parameters.
+        std::string cacheKey = key;
+        if (key == "frame") {
+            cacheKey += request_.frames().SerializeAsString();
+        } else if (key.rfind("probe:", 0) == 0) {
+            cacheKey += request_.probes().SerializeAsString();
+        } else if (key.rfind("paths:", 0) == 0) {
+            cacheKey += request_.light_paths().SerializeAsString();
+        }
+        auto event = session_->cachedEvent(cacheKey, [&] { return build(key); });
+        if (event->event_case() == pb::Event::EVENT_NOT_SET) {
+            continue; // the tool is gone
+        }
+        return event;
+    }
+    return nullptr;
+}
+
+} // namespace ls::server

@@ -1,0 +1,19 @@
+# Server tests: a real lightscope-server process on real loopback ports, driven by real gRPC
+# clients (C++ here; Python and Node in their folders).
+add_library(lightscope_server_test_support STATIC server_process.cpp session_helpers.cpp)
+target_link_libraries(lightscope_server_test_support PUBLIC lightscope_test_support lightscope_proto)
+target_compile_definitions(lightscope_server_test_support PUBLIC
+  LIGHTSCOPE_SERVER="$<TARGET_FILE:lightscope-server>")
+
+function(lightscope_server_test name)
+  lightscope_test(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE lightscope_server_test_support)
+  add_dependencies(${name} lightscope-server)
+endfunction()
+
+lightscope_server_test(scene_upload_test)
+lightscope_server_test(session_parity_test)
+lightscope_server_test(request_validation_test)
+lightscope_server_test(stream_test)
+add_subdirectory(python)
+add_subdirectory(node)

@@ -1,0 +1,154 @@
+// Bad requests against a real server: each gets INVALID_ARGUMENT naming the field, NOT_FOUND,
+// RESOURCE_EXHAUSTED naming the limit, or UNAUTHENTICATED; the server keeps serving throughout,
+// and it refuses to listen beyond loopback unprotected.
+#include "server/session_helpers.h"
+
+#include <cmath>
+#include <fstream>
+#include <gtest/gtest.h>
+
+namespace ls::test {
+namespace {
+
+pb::RenderSettings tiny() {
+    pb::RenderSettings s;
+    s.set_width(16);
+    s.set_height(16);
+    s.set_photons_per_iteration(2000);
+    s.set_max_iterations(1);
+    return s;
+}
+
+template <class Request, class Response, class Call>
+grpc::Status call(const ServerProcess& server, Call method, const Request& request) {
+    auto stub = server.sessions();
+    Response response;
+    grpc::ClientContext c;
+    return ((*stub).*method)(&c, request, &response);
+}
+
+void expectStatus(const grpc::Status& s, grpc::StatusCode code, const std::string& text) {
+    EXPECT_EQ(s.error_code(), code) << s.error_message();
+    EXPECT_NE(s.error_message().find(text), std::string::npos) << s.error_message();
+}
+
+TEST(RequestValidation, BadFieldsAreNamedAndUnknownIdsAreNotFound) {
+    ServerProcess server({"--max-volume-resolution=64", "--max-sessions=1"});
+    const DemoSession demo = openDemoSession(server, tiny());
+    using S = pb::SessionService::Stub;
+
+    pb::AddProbeRequest probe;
+    probe.set_session_id(demo.sessionId);
+    probe.mutable_probe()->mutable_sphere()->set_radius(std::nanf(""));
+    expectStatus(call<pb::AddProbeRequest, pb::ToolInfo>(server, &S::AddProbe, probe),
+                 grpc::StatusCode::INVALID_ARGUMENT, "probe.sphere.radius");
+    probe.mutable_probe()->mutable_sphere()->set_radius(-1);
+    expectStatus(call<pb::AddProbeRequest, pb::ToolInfo>(server, &S::AddProbe, probe),
+                 grpc::StatusCode::INVALID_ARGUMENT, "probe.sphere.radius");
+    probe.mutable_probe()->mutable_disc()->set_radius(0.1f); // zero normal
+    expectStatus(call<pb::AddProbeRequest, pb::ToolInfo>(server, &S::AddProbe, probe),
+                 grpc::StatusCode::INVALID_ARGUMENT, "probe.disc.normal");
+    probe.mutable_probe()->mutable_sphere()->set_radius(0.1f);
+    probe.mutable_probe()->mutable_selection()->set_expression("L (D");
+    expectStatus(call<pb::AddProbeRequest, pb::ToolInfo>(server, &S::AddProbe, probe),
+                 grpc::StatusCode::INVALID_ARGUMENT, "probe.selection");
+    probe.mutable_probe()->clear_selection();
+    probe.mutable_probe()->set_resolution(4);
+    expectStatus(call<pb::AddProbeRequest, pb::ToolInfo>(server, &S::AddProbe, probe),
+                 grpc::StatusCode::INVALID_ARGUMENT, "probe.resolution");
+    probe.set_session_id("no-such-session");
+    expectStatus(call<pb::AddProbeRequest, pb::ToolInfo>(server, &S::AddProbe, probe),
+                 grpc::StatusCode::NOT_FOUND, "no-such-session");
+
+    pb::AddVolumeRequest volume;
+    volume.set_session_id(demo.sessionId);
+    volume.mutable_volume()->set_resolution(128);
+    expectStatus(call<pb::AddVolumeRequest, pb::ToolInfo>(server, &S::AddVolume, volume),
+                 grpc::StatusCode::RESOURCE_EXHAUSTED, "--max-volume-resolution = 64");
+    volume.mutable_volume()->set_resolution(16);
+    expectStatus(call<pb::AddVolumeRequest, pb::ToolInfo>(server, &S::AddVolume, volume),
+                 grpc::StatusCode::INVALID_ARGUMENT, "volume.resolution");
+
+    pb::ToolRef unknownTool;
+    unknownTool.set_session_id(demo.sessionId);
+    unknownTool.set_tool_id(99);
+    expectStatus(call<pb::ToolRef, pb::ProbeUpdate>(server, &S::ExportProbe, unknownTool),
+                 grpc::StatusCode::NOT_FOUND, "probe 99");
+    expectStatus(call<pb::ToolRef, pb::RemoveToolResponse>(server, &S::RemoveTool, unknownTool),
+                 grpc::StatusCode::NOT_FOUND, "tool 99");
+
+    pb::SetCameraRequest camera;
+    camera.set_session_id(demo.sessionId);
+    camera.mutable_camera()->mutable_forward()->set_z(-1);
+    camera.mutable_camera()->mutable_up()->set_z(1); // parallel to forward
+    expectStatus(call<pb::SetCameraRequest, pb::SessionInfo>(server, &S::SetCamera, camera),
+                 grpc::StatusCode::INVALID_ARGUMENT, "camera.up");
+
+    pb::EditSceneRequest edit;
+    edit.set_session_id(demo.sessionId);
+    edit.add_materials()->set_roughness(2);
+    expectStatus(call<pb::EditSceneRequest, pb::SessionInfo>(server, &S::EditScene, edit),
+                 grpc::StatusCode::INVALID_ARGUMENT, "materials.roughness");
+
+    pb::CreateSessionRequest second;
+    second.set_scene_id(demo.sceneId);
+    *second.mutable_settings() = tiny();
+    expectStatus(call<pb::CreateSessionRequest, pb::SessionInfo>(server, &S::CreateSession, second),
+                 grpc::StatusCode::RESOURCE_EXHAUSTED, "--max-sessions = 1");
+    second.set_scene_id("no-such-scene");
+    expectStatus(call<pb::CreateSessionRequest, pb::SessionInfo>(server, &S::CreateSession, second),
+                 grpc::StatusCode::NOT_FOUND, "no-such-scene");
+
+    pb::WatchRequest watch;
+    watch.set_session_id(demo.sessionId);
+    watch.mutable_frames()->set_encoding("gif");
+    grpc::ClientContext wc;
+    auto reader = server.sessions()->Watch(&wc, watch);
+    pb::Event event;
+    EXPECT_FALSE(reader->Read(&event));
+    expectStatus(reader->Finish(), grpc::StatusCode::INVALID_ARGUMENT, "frames.encoding");
+
+    // After all that, the server still serves.
+    EXPECT_TRUE(server.running());
+    EXPECT_EQ(sessionInfo(server, demo.sessionId).session_id(), demo.sessionId);
+}
+
+TEST(RequestValidation, TokensAreCheckedAndNeverLogged) {
+    const auto tokens = std::filesystem::temp_directory_path() / "lightscope-test-tokens";
+    std::ofstream(tokens) << "# reviewers\nsecret-token-123\n";
+    ServerProcess server({"--token-file=" + tokens.string()});
+    auto stub = server.scenes();
+    pb::ListScenesResponse list;
+    {
+        grpc::ClientContext c;
+        expectStatus(stub->ListScenes(&c, {}, &list), grpc::StatusCode::UNAUTHENTICATED, "missing");
+    }
+    {
+        grpc::ClientContext c;
+        c.AddMetadata("authorization", "Bearer wrong-token-456");
+        expectStatus(stub->ListScenes(&c, {}, &list), grpc::StatusCode::UNAUTHENTICATED, "invalid");
+    }
+    {
+        grpc::ClientContext c;
+        c.AddMetadata("authorization", "Bearer secret-token-123");
+        EXPECT_TRUE(stub->ListScenes(&c, {}, &list).ok());
+    }
+    EXPECT_EQ(server.output().find("secret-token-123"), std::string::npos);
+    EXPECT_EQ(server.output().find("wrong-token-456"), std::string::npos);
+    EXPECT_NE(server.output().find("UNAUTHENTICATED"), std::string::npos);
+}
+
+TEST(RequestValidation, RefusesToListenBeyondLoopbackWithoutTokenOrTls) {
+    const std::string address = "0.0.0.0:" + std::to_string(freePort());
+    try {
+        ServerProcess refused({"--listen=" + address});
+        ADD_FAILURE() << "the server started on " << address << " without a token or TLS";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("refusing to listen"), std::string::npos) << e.what();
+    }
+    ServerProcess insecure({"--listen=" + address, "--insecure"});
+    EXPECT_TRUE(insecure.running());
+}
+
+} // namespace
+} // namespace ls::test

@@ -1,0 +1,225 @@
+// Test server processes and helpers; see server_process.h.
+#include "server/server_process.h"
+
+#include "core/sha256.h"
+#include "scene/demo_scenes.h"
+#include "scene/gltf_builder.h"
+
+#include <arpa/inet.h>
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <fstream>
+#include <netinet/in.h>
+#include <sstream>
+#include <stdexcept>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace ls::test {
+
+namespace fs = std::filesystem;
+
+int freePort() {
+    const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    socklen_t size = sizeof a;
+    ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &size);
+    ::close(s);
+    return ntohs(a.sin_port);
+}
+
+ServerProcess::ServerProcess(std::vector<std::string> flags, fs::path dataDir) {
+    static int counter = 0;
+    const fs::path scratch = fs::temp_directory_path() /
+                             ("lightscope-server-test-" + std::to_string(::getpid()) + "-" +
+                              std::to_string(counter++));
+    fs::create_directories(scratch);
+    dataDir_ = dataDir.empty() ? scratch / "data" : dataDir;
+    log_ = scratch / "server.log";
+    const auto has = [&](const std::string& flag) {
+        for (const auto& f : flags) {
+            if (f.rfind(flag, 0) == 0) {
+                return true;
+            }
+        }
+        return false;
+    };
+    if (!has("--listen")) {
+        address_ = "127.0.0.1:" + std::to_string(freePort());
+        flags.push_back("--listen=" + address_);
+    } else {
+        for (const auto& f : flags) {
+            if (f.rfind("--listen=", 0) == 0) {
+                address_ = f.substr(9);
+            }
+        }
+    }
+    if (!has("--http")) {
+        httpPort_ = freePort();
+        flags.push_back("--http=127.0.0.1:" + std::to_string(httpPort_));
+    }
+    if (!has("--data-dir")) {
+        flags.push_back("--data-dir=" + dataDir_.string());
+    }
+    pid_ = ::fork();
+    if (pid_ == 0) {
+        const int fd = ::open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        ::dup2(fd, 1);
+        ::dup2(fd, 2);
+        std::vector<char*> argv{const_cast<char*>(LIGHTSCOPE_SERVER)};
+        for (auto& f : flags) {
+            argv.push_back(f.data());
+        }
+        argv.push_back(nullptr);
+        ::execv(LIGHTSCOPE_SERVER, argv.data());
+        ::_exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (output().find("lightscope-server: ready") != std::string::npos) {
+            return;
+        }
+        if (!running()) {
+            throw std::runtime_error("lightscope-server exited early:\n" + output());
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    throw std::runtime_error("lightscope-server not ready after 60 s:\n" + output());
+}
+
+ServerProcess::~ServerProcess() {
+    if (pid_ > 0) {
+        ::kill(pid_, SIGKILL);
+        ::waitpid(pid_, nullptr, 0);
+    }
+}
+
+bool ServerProcess::running() {
+    if (pid_ <= 0) {
+        return false;
+    }
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        return false;
+    }
+    return true;
+}
+
+int ServerProcess::stop() {
+    if (pid_ <= 0) {
+        return -1;
+    }
+    ::kill(pid_, SIGTERM);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+std::string ServerProcess::output() const {
+    std::ifstream in(log_);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+long ServerProcess::residentKb() const {
+    std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.rfind("VmRSS:", 0) == 0) {
+            return std::stol(line.substr(6));
+        }
+    }
+    return -1;
+}
+
+std::shared_ptr<grpc::Channel> ServerProcess::channel() const {
+    grpc::ChannelArguments args;
+    args.SetMaxReceiveMessageSize(256 << 20);
+    return grpc::CreateCustomChannel(address_, grpc::InsecureChannelCredentials(), args);
+}
+
+std::unique_ptr<pb::SceneService::Stub> ServerProcess::scenes() const {
+    return pb::SceneService::NewStub(channel());
+}
+
+std::unique_ptr<pb::SessionService::Stub> ServerProcess::sessions() const {
+    return pb::SessionService::NewStub(channel());
+}
+
+std::string httpGet(int port, const std::string& path) {
+    const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(uint16_t(port));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    if (::connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+        ::close(s);
+        return "";
+    }
+    const std::string request = "GET " + path + " HTTP/1.1\r\nHost: localhost\r\n\r\n";
+    ::send(s, request.data(), request.size(), 0);
+    std::string reply;
+    char buffer[4096];
+    ssize_t n;
+    while ((n = ::recv(s, buffer, sizeof buffer, 0)) > 0) {
+        reply.append(buffer, size_t(n));
+    }
+    ::close(s);
+    const auto body = reply.find("\r\n\r\n");
+    return body == std::string::npos ? "" : reply.substr(body + 4);
+}
+
+std::string demoSceneGlb() {
+    const std::vector<uint8_t> glb = makeCornellBox(CornellLight::Area).toGlb();
+    return {glb.begin(), glb.end()};
+}
+
+grpc::Status upload(pb::SceneService::Stub& stub,
+                    const std::vector<std::pair<std::string, std::string>>& files,
+                    pb::SceneInfo* info) {
+    pb::BeginUploadRequest begin;
+    for (const auto& [path, bytes] : files) {
+        auto* f = begin.add_files();
+        f->set_path(path);
+        f->set_size(bytes.size());
+        f->set_sha256(sha256Hex(bytes));
+    }
+    pb::BeginUploadResponse started;
+    grpc::ClientContext c1;
+    if (auto s = stub.BeginUpload(&c1, begin, &started); !s.ok()) {
+        return s;
+    }
+    constexpr size_t kPart = 64 << 10;
+    for (uint32_t i = 0; i < files.size(); ++i) {
+        const std::string& bytes = files[i].second;
+        const size_t parts = (bytes.size() + kPart - 1) / kPart;
+        for (size_t p = parts; p-- > 0;) {
+            pb::UploadPartRequest part;
+            part.set_upload_id(started.upload_id());
+            part.set_file_index(i);
+            part.set_offset(p * kPart);
+            part.set_data(bytes.substr(p * kPart, kPart));
+            pb::UploadPartResponse done;
+            grpc::ClientContext c;
+            if (auto s = stub.UploadPart(&c, part, &done); !s.ok()) {
+                return s;
+            }
+        }
+    }
+    pb::CommitUploadRequest commit;
+    commit.set_upload_id(started.upload_id());
+    grpc::ClientContext c2;
+    pb::SceneInfo ignored;
+    return stub.CommitUpload(&c2, commit, info ? info : &ignored);
+}
+
+} // namespace ls::test

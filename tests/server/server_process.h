@@ -1,0 +1,62 @@
+// A real `lightscope-server` process for tests (LIGHTSCOPE_SERVER is its path): started on free
+// loopback ports with a scratch data directory, ready when it prints "ready", stopped with
+// SIGTERM; plus gRPC stubs on a real socket and the process's resident memory.
+#pragma once
+
+#include "lightscope/v1/scenes.grpc.pb.h"
+#include "lightscope/v1/sessions.grpc.pb.h"
+
+#include <filesystem>
+#include <grpcpp/grpcpp.h>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ls::test {
+
+namespace pb = ::lightscope::v1;
+
+class ServerProcess {
+public:
+    // Starts the server with these extra flags (--listen, --http and --data-dir are added unless
+    // given). Throws std::runtime_error if it does not get ready within 60 s.
+    explicit ServerProcess(std::vector<std::string> flags = {},
+                           std::filesystem::path dataDir = {});
+    ~ServerProcess(); // SIGKILL if still running
+
+    // SIGTERM and wait; returns the exit status (or -signal).
+    int stop();
+    bool running();
+    const std::string& address() const { return address_; }
+    int httpPort() const { return httpPort_; }
+    const std::filesystem::path& dataDir() const { return dataDir_; }
+    std::string output() const; // everything the process printed so far
+    long residentKb() const;    // VmRSS from /proc
+
+    std::shared_ptr<grpc::Channel> channel() const;
+    std::unique_ptr<pb::SceneService::Stub> scenes() const;
+    std::unique_ptr<pb::SessionService::Stub> sessions() const;
+
+private:
+    pid_t pid_ = -1;
+    std::string address_;
+    int httpPort_ = 0;
+    std::filesystem::path dataDir_, log_;
+};
+
+// A loopback TCP port nobody listens on right now.
+int freePort();
+
+// GET http://127.0.0.1:port/path; returns the body ("" on failure).
+std::string httpGet(int port, const std::string& path);
+
+// The built-in demo scene as .glb bytes.
+std::string demoSceneGlb();
+
+// Uploads files through BeginUpload / UploadPart / CommitUpload in 64 KiB parts, sent in reverse
+// order to exercise out-of-order parts. Returns the commit's status; fills `info` on success.
+grpc::Status upload(pb::SceneService::Stub& stub,
+                    const std::vector<std::pair<std::string, std::string>>& files,
+                    pb::SceneInfo* info);
+
+} // namespace ls::test

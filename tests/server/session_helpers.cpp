@@ -1,0 +1,90 @@
+// Session helpers for server tests; see session_helpers.h.
+#include "server/session_helpers.h"
+
+#include <chrono>
+#include <gtest/gtest.h>
+#include <thread>
+
+namespace ls::test {
+
+DemoSession openDemoSession(const ServerProcess& server, const pb::RenderSettings& settings,
+                            bool startPaused) {
+    DemoSession out;
+    pb::SceneInfo info;
+    const grpc::Status s = upload(*server.scenes(), {{"cornell.glb", demoSceneGlb()}}, &info);
+    EXPECT_TRUE(s.ok()) << s.error_message();
+    out.sceneId = info.scene_id();
+    pb::CreateSessionRequest r;
+    r.set_scene_id(out.sceneId);
+    *r.mutable_settings() = settings;
+    r.set_start_paused(startPaused);
+    pb::SessionInfo session;
+    grpc::ClientContext c;
+    const grpc::Status created = server.sessions()->CreateSession(&c, r, &session);
+    EXPECT_TRUE(created.ok()) << created.error_message();
+    out.sessionId = session.session_id();
+    return out;
+}
+
+pb::SessionInfo sessionInfo(const ServerProcess& server, const std::string& sessionId) {
+    pb::SessionRef ref;
+    ref.set_session_id(sessionId);
+    pb::SessionInfo info;
+    grpc::ClientContext c;
+    EXPECT_TRUE(server.sessions()->GetSession(&c, ref, &info).ok());
+    return info;
+}
+
+pb::SessionInfo waitForState(const ServerProcess& server, const std::string& sessionId,
+                             pb::SessionState state, double seconds) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    pb::SessionInfo info;
+    while (std::chrono::steady_clock::now() < deadline) {
+        info = sessionInfo(server, sessionId);
+        if (info.state() == state) {
+            return info;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ADD_FAILURE() << "session " << sessionId << " did not reach state " << state << " in "
+                  << seconds << " s (state " << info.state() << ")";
+    return info;
+}
+
+uint32_t addSphereProbe(const ServerProcess& server, const std::string& sessionId, float x,
+                        float y, float z, float radius, int resolution) {
+    pb::AddProbeRequest r;
+    r.set_session_id(sessionId);
+    auto* sphere = r.mutable_probe()->mutable_sphere();
+    sphere->mutable_centre()->set_x(x);
+    sphere->mutable_centre()->set_y(y);
+    sphere->mutable_centre()->set_z(z);
+    sphere->set_radius(radius);
+    r.mutable_probe()->set_resolution(uint32_t(resolution));
+    pb::ToolInfo tool;
+    grpc::ClientContext c;
+    const grpc::Status s = server.sessions()->AddProbe(&c, r, &tool);
+    EXPECT_TRUE(s.ok()) << s.error_message();
+    return tool.tool_id();
+}
+
+bool watchUntil(const ServerProcess& server, const pb::WatchRequest& request,
+                const std::function<bool(const pb::Event&)>& done, double seconds) {
+    grpc::ClientContext c;
+    c.set_deadline(std::chrono::system_clock::now() +
+                   std::chrono::milliseconds(int64_t(seconds * 1000)));
+    auto stub = server.sessions();
+    auto reader = stub->Watch(&c, request);
+    pb::Event event;
+    while (reader->Read(&event)) {
+        if (done(event)) {
+            c.TryCancel();
+            reader->Finish();
+            return true;
+        }
+    }
+    reader->Finish();
+    return false;
+}
+
+} // namespace ls::test

@@ -1,0 +1,32 @@
+// Session helpers for server tests: opening a session on the demo scene, waiting for a state,
+// adding a probe, and reading Watch events until a condition holds.
+#pragma once
+
+#include "server/server_process.h"
+
+#include <functional>
+
+namespace ls::test {
+
+struct DemoSession {
+    std::string sceneId, sessionId;
+};
+
+// Uploads the demo scene and creates a session with these settings.
+DemoSession openDemoSession(const ServerProcess& server, const pb::RenderSettings& settings,
+                            bool startPaused = false);
+
+pb::SessionInfo sessionInfo(const ServerProcess& server, const std::string& sessionId);
+
+// Polls GetSession until the state is reached (fails the test after `seconds`).
+pb::SessionInfo waitForState(const ServerProcess& server, const std::string& sessionId,
+                             pb::SessionState state, double seconds = 60);
+
+uint32_t addSphereProbe(const ServerProcess& server, const std::string& sessionId, float x,
+                        float y, float z, float radius, int resolution = 32);
+
+// Reads events until `done` returns true or `seconds` pass; returns whether it was done.
+bool watchUntil(const ServerProcess& server, const pb::WatchRequest& request,
+                const std::function<bool(const pb::Event&)>& done, double seconds = 60);
+
+} // namespace ls::test

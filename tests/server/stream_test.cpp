@@ -1,0 +1,144 @@
+// Watch streams against a real server: latest wins (a client that reads nothing holds the
+// server's memory flat), many watchers share one session, SIGTERM ends streams with UNAVAILABLE,
+// and the metrics endpoint counts what happened.
+#include "server/session_helpers.h"
+
+#include <atomic>
+#include <gtest/gtest.h>
+#include <thread>
+
+namespace ls::test {
+namespace {
+
+pb::RenderSettings interactive() {
+    pb::RenderSettings s;
+    s.set_width(256);
+    s.set_height(256);
+    s.set_photons_per_iteration(16000);
+    return s;
+}
+
+pb::WatchRequest everything(const std::string& session) {
+    pb::WatchRequest w;
+    w.set_session_id(session);
+    w.set_progress(true);
+    w.mutable_frames()->set_encoding("half");
+    w.mutable_probes()->set_cube_map(true);
+    w.mutable_probes()->set_plot(true);
+    w.mutable_volumes();
+    w.mutable_particles();
+    return w;
+}
+
+void addTools(const ServerProcess& server, const std::string& session) {
+    addSphereProbe(server, session, 0, 1, 0, 0.1f, 64);
+    pb::AddVolumeRequest v;
+    v.set_session_id(session);
+    pb::ToolInfo tool;
+    grpc::ClientContext vc;
+    ASSERT_TRUE(server.sessions()->AddVolume(&vc, v, &tool).ok());
+    pb::AddEmitterRequest e;
+    e.set_session_id(session);
+    e.mutable_emitter()->mutable_centre()->set_y(1);
+    e.mutable_emitter()->set_radius(0.2f);
+    grpc::ClientContext ec;
+    ASSERT_TRUE(server.sessions()->AddEmitter(&ec, e, &tool).ok());
+}
+
+TEST(Stream, AClientThatReadsNothingDoesNotGrowTheServer) {
+    ServerProcess server;
+    const DemoSession demo = openDemoSession(server, interactive());
+    addTools(server, demo.sessionId);
+    // Warm up: one full round of every event kind, read normally.
+    std::set<int> kinds;
+    ASSERT_TRUE(watchUntil(server, everything(demo.sessionId), [&](const pb::Event& e) {
+        kinds.insert(int(e.event_case()));
+        return kinds.size() >= 5;
+    }));
+    const long before = server.residentKb();
+    // Eight streams that never read, for five seconds, while the session renders on.
+    std::vector<std::unique_ptr<grpc::ClientContext>> contexts;
+    std::vector<std::unique_ptr<grpc::ClientReader<pb::Event>>> readers;
+    auto stub = server.sessions();
+    for (int i = 0; i < 8; ++i) {
+        contexts.push_back(std::make_unique<grpc::ClientContext>());
+        readers.push_back(stub->Watch(contexts.back().get(), everything(demo.sessionId)));
+    }
+    std::this_thread::sleep_for(std::chrono::seconds(5));
+    const long during = server.residentKb();
+    const uint64_t iterations = sessionInfo(server, demo.sessionId).progress().iteration();
+    for (auto& c : contexts) {
+        c->TryCancel();
+    }
+    readers.clear();
+    // Each stalled stream holds at most the one event in flight plus gRPC's flow-control window
+    // (~1 MB here: a 256^2 half frame is 384 KiB), so 8 of them stay far below 64 MB.
+    EXPECT_LT(during - before, 64 * 1024) << "RSS " << before << " kB -> " << during << " kB over "
+                                          << iterations << " iterations";
+    EXPECT_GT(iterations, 10u);
+    EXPECT_TRUE(server.running());
+}
+
+TEST(Stream, ManyWatchersShareOneSessionAndMetricsCountThem) {
+    ServerProcess server;
+    const DemoSession demo = openDemoSession(server, interactive());
+    constexpr int kWatchers = 50;
+    std::atomic<int> satisfied{0};
+    std::vector<std::thread> threads;
+    for (int i = 0; i < kWatchers; ++i) {
+        threads.emplace_back([&] {
+            pb::WatchRequest w;
+            w.set_session_id(demo.sessionId);
+            w.mutable_frames()->set_encoding("png");
+            w.mutable_frames()->set_max_width(128);
+            w.mutable_frames()->set_max_height(128);
+            int frames = 0;
+            if (watchUntil(server, w, [&](const pb::Event& e) { return e.has_frame() && ++frames == 3; })) {
+                ++satisfied;
+            }
+        });
+    }
+    for (auto& t : threads) {
+        t.join();
+    }
+    EXPECT_EQ(satisfied.load(), kWatchers);
+    const std::string metrics = httpGet(server.httpPort(), "/metrics");
+    EXPECT_NE(metrics.find("lightscope_sessions 1"), std::string::npos) << metrics;
+    EXPECT_NE(metrics.find("lightscope_stream_events_sent_total"), std::string::npos);
+    const std::string sample = "\nlightscope_stream_events_sent_total ";
+    const auto sent = metrics.find(sample);
+    ASSERT_NE(sent, std::string::npos) << metrics;
+    EXPECT_GE(std::stod(metrics.substr(sent + sample.size())), 3.0 * kWatchers);
+    EXPECT_EQ(httpGet(server.httpPort(), "/healthz"), "ok\n");
+}
+
+TEST(Stream, SigtermEndsStreamsWithUnavailableAndExitsCleanly) {
+    ServerProcess server;
+    const DemoSession demo = openDemoSession(server, interactive());
+    grpc::ClientContext c;
+    pb::WatchRequest w;
+    w.set_session_id(demo.sessionId);
+    w.set_progress(true);
+    auto reader = server.sessions()->Watch(&c, w);
+    pb::Event event;
+    ASSERT_TRUE(reader->Read(&event));
+    // An upload in progress is discarded on the way out.
+    pb::BeginUploadRequest begin;
+    auto* f = begin.add_files();
+    f->set_path("half.glb");
+    f->set_size(100);
+    f->set_sha256(std::string(64, 'a'));
+    pb::BeginUploadResponse begun;
+    grpc::ClientContext uc;
+    ASSERT_TRUE(server.scenes()->BeginUpload(&uc, begin, &begun).ok());
+    std::thread stopper([&] { EXPECT_EQ(server.stop(), 0); });
+    while (reader->Read(&event)) {
+    }
+    const grpc::Status status = reader->Finish();
+    stopper.join();
+    EXPECT_EQ(status.error_code(), grpc::StatusCode::UNAVAILABLE) << status.error_message();
+    EXPECT_TRUE(std::filesystem::is_empty(server.dataDir() / "uploads"));
+}
+
+} // namespace
+} // namespace ls::test
