@@ -2,7 +2,10 @@
 # Every test: installs what is missing, then
 #   1. a short fuzzing run of the glTF loader (clang + libFuzzer, ASan, UBSan),
 #   2. the tracer, renderer and thread-pool tests under ThreadSanitizer (build-tsan),
-#   3. the whole ctest suite (build-test): unit, physics, loader and command-line tests.
+#   3. a short fuzzing run of the server's request handling (libFuzzer, ASan, UBSan),
+#   4. the server tests under AddressSanitizer and LeakSanitizer (build-asan): clients killed
+#      mid-stream, bad input and shutdown must leave no leak and no memory error,
+#   5. the whole ctest suite (build-test): unit, physics, loader, server, client and CLI tests.
 # Usage: scripts/test.sh                     everything
 #        LIGHTSCOPE_QUICK=1 scripts/test.sh  the main suite only
 #        LIGHTSCOPE_FUZZ_SECONDS=N           length of the fuzzing run (default 30)
@@ -13,6 +16,19 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 if [ "${LIGHTSCOPE_QUICK:-0}" != "1" ]; then
   echo "== fuzz the glTF loader for ${LIGHTSCOPE_FUZZ_SECONDS:-30} s"
   "$root/scripts/fuzz-loader.sh" "${LIGHTSCOPE_FUZZ_SECONDS:-30}"
+
+  echo "== fuzz the server's request handling for ${LIGHTSCOPE_FUZZ_SECONDS:-30} s"
+  "$root/scripts/fuzz-requests.sh" "${LIGHTSCOPE_FUZZ_SECONDS:-30}"
+
+  echo "== server tests under AddressSanitizer (build-asan)"
+  asan_tests=(lightscope-server scene_upload_test request_validation_test stream_test)
+  cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DLIGHTSCOPE_ASAN=ON -DLIGHTSCOPE_BENCHMARKS=OFF >/dev/null
+  cmake --build "$root/build-asan" --parallel "$(nproc)" --target "${asan_tests[@]}"
+  ASAN_OPTIONS="detect_leaks=1:abort_on_error=0" \
+    LSAN_OPTIONS="suppressions=$root/tests/server/lsan.supp:print_suppressions=0" \
+    ctest --test-dir "$root/build-asan" --output-on-failure --timeout 900 \
+    -R 'SceneUpload|RequestValidation|Stream\.'
 
   echo "== tracer, renderer and thread-pool tests under ThreadSanitizer (build-tsan)"
   tsan_tests=(core_test determinism_test enriched_state_test photon_grid_test)

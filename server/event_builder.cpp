@@ -98,10 +98,19 @@ void validateFrameSubscription(const pb::FrameSubscription& f) {
     }
 }
 
-pb::Frame buildFrame(const LiveSession& live, const pb::FrameSubscription& f) {
+FrameSource frameSource(const LiveSession& live, const pb::FrameSubscription& f) {
+    const bool illuminance =
+        falseColour(f) &&
+        parseFalseColourQuantity(f.quantity().empty() ? "illuminance" : f.quantity()) ==
+            FalseColourQuantity::Illuminance;
+    return {illuminance ? live.renderer().irradiance() : live.renderer().image(),
+            uint64_t(live.renderer().iterations())};
+}
+
+pb::Frame buildFrame(const FrameSource& source, const pb::FrameSubscription& f) {
     const ImageEncoding encoding = parseImageEncoding(f.encoding().empty() ? "png" : f.encoding());
     pb::Frame frame;
-    frame.set_iteration(live.renderer().iterations());
+    frame.set_iteration(source.iteration);
     frame.set_encoding(f.encoding().empty() ? "png" : f.encoding());
     frame.set_kind(falseColour(f) ? "false_colour" : "beauty");
     Image image;
@@ -109,9 +118,7 @@ pb::Frame buildFrame(const LiveSession& live, const pb::FrameSubscription& f) {
     if (falseColour(f)) {
         const FalseColourQuantity q =
             parseFalseColourQuantity(f.quantity().empty() ? "illuminance" : f.quantity());
-        const Image source = q == FalseColourQuantity::Illuminance ? live.renderer().irradiance()
-                                                                   : live.renderer().image();
-        const Image small = resizeToFit(source, int(f.max_width()), int(f.max_height()));
+        const Image small = resizeToFit(source.image, int(f.max_width()), int(f.max_height()));
         const std::vector<float> values = falseColourValues(small, q);
         FalseColourScale scale{f.logarithmic(), f.range_min(), f.range_max(), int(f.bands())};
         if (f.range_min() == 0 && f.range_max() == 0) {
@@ -143,7 +150,7 @@ pb::Frame buildFrame(const LiveSession& live, const pb::FrameSubscription& f) {
             frame.add_ticks(t.value);
         }
     } else {
-        image = resizeToFit(live.renderer().image(), int(f.max_width()), int(f.max_height()));
+        image = resizeToFit(source.image, int(f.max_width()), int(f.max_height()));
         toneMap.exposure = f.fixed_exposure() ? f.exposure_ev() : automaticExposure(image);
     }
     frame.set_width(uint32_t(image.width));

@@ -18,7 +18,14 @@ namespace pb = ::lightscope::v1;
 // Watch starts so that the stream fails early.
 void validateFrameSubscription(const pb::FrameSubscription& frames);
 
-pb::Frame buildFrame(const LiveSession& live, const pb::FrameSubscription& frames);
+// What a frame needs from the live state, copied so that encoding runs off the session's lock:
+// the radiance image, or the irradiance image for an illuminance false-colour frame.
+struct FrameSource {
+    Image image;
+    uint64_t iteration = 0;
+};
+FrameSource frameSource(const LiveSession& live, const pb::FrameSubscription& frames);
+pb::Frame buildFrame(const FrameSource& source, const pb::FrameSubscription& frames);
 
 enum class Precision : uint8_t {
     Stream,

@@ -1,9 +1,9 @@
 // Uploads and the content-addressed scene store; see scene_store.h.
 #include "server/scene_store.h"
 
+#include "core/sha256.h"
 #include "scene/gltf_loader.h"
 #include "server/api_error.h"
-#include "core/sha256.h"
 
 #include <algorithm>
 #include <chrono>

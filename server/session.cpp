@@ -193,8 +193,14 @@ void Session::applyPending(std::unique_lock<std::mutex>& lock) {
 void Session::step() {
     const auto start = std::chrono::steady_clock::now();
     std::unique_lock lock(mutex_);
-    const uint64_t before = version_;
+    uint64_t before = version_;
     applyPending(lock);
+    if (version_ != before) { // a new view or scene: its first frame goes out before the next pass
+        before = version_;
+        lock.unlock();
+        wakeWatchers();
+        lock.lock();
+    }
     if (state_ == pb::SESSION_STATE_RUNNING) {
         lock.unlock();
         live_->trace(); // touches nothing readers see

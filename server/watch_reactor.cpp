@@ -200,11 +200,16 @@ pb::Event WatchReactor::build(const std::string& key) const {
         toProto(session_->progress(), session_->sceneVersion(), *event.mutable_progress());
         return event;
     }
+    if (kind == "frame") {
+        const uint64_t sceneVersion = session_->sceneVersion();
+        const FrameSource source = session_->read(
+            [&](const LiveSession& live) { return frameSource(live, request_.frames()); });
+        *event.mutable_frame() = buildFrame(source, request_.frames());
+        event.mutable_frame()->set_scene_version(sceneVersion);
+        return event;
+    }
     session_->read([&](const LiveSession& live) {
-        if (kind == "frame") {
-            *event.mutable_frame() = buildFrame(live, request_.frames());
-            event.mutable_frame()->set_scene_version(session_->sceneVersion());
-        } else if (kind == "probe" || kind == "paths") {
+        if (kind == "probe" || kind == "paths") {
             const Probe* probe = live.probe(id);
             if (!probe) {
                 return; // removed meanwhile
@@ -248,7 +253,8 @@ std::shared_ptr<const pb::Event> WatchReactor::nextEvent() {
     const auto now = std::chrono::steady_clock::now();
     const auto list = channels();
     for (size_t k = 0; k < list.size(); ++k) {
-        const auto& [key, interval] = list[(cursor_ + k) % list.size()];
+        const std::string& key = list[(cursor_ + k) % list.size()].first;
+        const double interval = list[(cursor_ + k) % list.size()].second;
         Channel& ch = sent_[key];
         if (ch.version >= version ||
             std::chrono::duration<double>(now - ch.sent).count() < interval) {

@@ -70,25 +70,36 @@ void ParticleField::buildCellIndex() {
     region.lo -= Vec3{r, r, r};
     region.hi += Vec3{r, r, r};
     gridOrigin_ = region.lo;
-    cellSize_ = std::max(2 * r, maxComponent(region.extent()) / 128.0f);
+    cellSize_ = std::max(r * (getenv("CF") ? float(atof(getenv("CF"))) : 1.0f), maxComponent(region.extent()) / 128.0f);
     for (int a = 0; a < 3; ++a) {
         cells_[a] = std::clamp(int(std::ceil(region.extent()[a] / cellSize_)), 1, 128);
     }
     const size_t cellCount = size_t(cells_[0]) * size_t(cells_[1]) * size_t(cells_[2]);
     cellStart_.assign(cellCount + 1, 0);
+    // Each particle goes into the cells its sphere overlaps (a hair larger, so that rounding in
+    // the walk cannot take a segment through a cell it is missing from).
+    const float reach2 = (1.001f * r) * (1.001f * r);
     std::vector<std::pair<uint32_t, uint32_t>> entries; // (cell, particle)
     for (uint32_t p = 0; p < particles_.size(); ++p) {
-        const Vec3 lo = (particles_[p].position - Vec3{r, r, r} - gridOrigin_) / cellSize_;
-        const Vec3 hi = (particles_[p].position + Vec3{r, r, r} - gridOrigin_) / cellSize_;
+        const Vec3 c = (particles_[p].position - gridOrigin_) / cellSize_;
+        const float reach = 1.001f * r / cellSize_;
         int l[3], h[3];
         for (int a = 0; a < 3; ++a) {
-            l[a] = std::clamp(int(std::floor(lo[a])), 0, cells_[a] - 1);
-            h[a] = std::clamp(int(std::floor(hi[a])), 0, cells_[a] - 1);
+            l[a] = std::clamp(int(std::floor(c[a] - reach)), 0, cells_[a] - 1);
+            h[a] = std::clamp(int(std::floor(c[a] + reach)), 0, cells_[a] - 1);
         }
+        // Squared distance (in cells) from the centre to cell k along axis a.
+        const auto gap2 = [&](int a, int k) {
+            const float d = std::max({0.0f, float(k) - c[a], c[a] - float(k + 1)});
+            return d * d;
+        };
+        const float limit = reach2 / (cellSize_ * cellSize_);
         for (int z = l[2]; z <= h[2]; ++z) {
             for (int y = l[1]; y <= h[1]; ++y) {
                 for (int x = l[0]; x <= h[0]; ++x) {
-                    entries.emplace_back(uint32_t((z * cells_[1] + y) * cells_[0] + x), p);
+                    if (gap2(0, x) + gap2(1, y) + gap2(2, z) <= limit) {
+                        entries.emplace_back(uint32_t((z * cells_[1] + y) * cells_[0] + x), p);
+                    }
                 }
             }
         }

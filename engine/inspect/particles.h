@@ -70,8 +70,9 @@ private:
     float spawnCarry_ = 0;
     uint64_t steps_ = 0;
     // Particles by grid cell, for segment lookups: a grid over the particles' bounding box (grown
-    // by their radius), cells as wide as a particle's diameter. Each cell's entries hold the
-    // particle and its centre, side by side so that a cell's distance tests vectorise.
+    // by their radius), cells as wide as that radius, each particle in the cells its sphere
+    // overlaps. A cell's entries hold the particle and its centre, side by side so that a cell's
+    // distance tests vectorise.
     Vec3 gridOrigin_;
     int cells_[3] = {1, 1, 1};
     float cellSize_ = 1;

@@ -135,13 +135,15 @@ bool Volume::prepare(Vec3 start, Vec3 end, Rgb flux, LaneWalk& walk) const {
 
 void Volume::walkLanes(Grid& grid, const LaneWalk* walks, size_t count) const {
     // Each lane runs walkCells' loop on a segment of its own and takes the next one when it is
-    // through; lanes left without one walk nothing in place at the extra voxel.
+    // through. Lanes left without one stand still, adding nothing but counts to the extra voxel.
     Ints voxel{}, sx{}, sy{}, sz{}, tx{}, ty{}, tz{}, dx{}, dy{}, dz{}, end{}, s{};
     Floats perUnit[kLanes] = {}; // RGB and a zero, per lane
-    const LaneWalk idle{int32_t(size_t(n_) * size_t(n_) * size_t(n_)), {}, {}, {}, 0, {}};
+    const LaneWalk idle{int32_t(size_t(n_) * size_t(n_) * size_t(n_)), {}, {}, {}, 1, {}};
     size_t taken = 0;
+    int busy = 0;
     const auto take = [&](int lane) {
         const LaneWalk& w = taken < count ? walks[taken++] : idle;
+        busy += &w == &idle ? 0 : 1;
         voxel[lane] = w.voxel, s[lane] = 0, end[lane] = w.end;
         sx[lane] = w.stride[0], sy[lane] = w.stride[1], sz[lane] = w.stride[2];
         tx[lane] = w.next[0], ty[lane] = w.next[1], tz[lane] = w.next[2];
@@ -153,29 +155,29 @@ void Volume::walkLanes(Grid& grid, const LaneWalk* walks, size_t count) const {
     }
     float(*value)[4] = reinterpret_cast<float(*)[4]>(grid.value.data());
     uint32_t* photons = grid.count.data();
-    for (Ints active = s < end; any(active); active = s < end) {
+    while (busy > 0) {
         // All-ones masks of the axis crossed next: x only when strictly first, then y, then z.
         const Ints mx = (tx < ty) & (tx < tz);
         const Ints my = ~mx & (ty < tz);
         const Ints mz = ~(mx | my);
-        Ints next = tx < ty ? tx : ty;
-        next = next < tz ? next : tz;
+        Ints next = (tx & mx) | (ty & my) | (tz & mz);
         next = next < end ? next : end;
-        const Floats length = __builtin_convertvector(active & (next - s), Floats);
+        const Floats length = __builtin_convertvector(next - s, Floats);
         for (int lane = 0; lane < kLanes; ++lane) {
             Floats v;
             std::memcpy(&v, value[voxel[lane]], sizeof v);
             v += perUnit[lane] * length[lane];
             std::memcpy(value[voxel[lane]], &v, sizeof v);
-            photons[voxel[lane]] += uint32_t(active[lane] & 1);
+            ++photons[voxel[lane]];
         }
         s = next;
         voxel += (sx & mx) | (sy & my) | (sz & mz);
         tx += dx & mx, ty += dy & my, tz += dz & mz;
-        const Ints through = active & (s >= end);
+        const Ints through = s >= end;
         if (any(through)) {
             for (int lane = 0; lane < kLanes; ++lane) {
                 if (through[lane]) {
+                    --busy;
                     take(lane);
                 }
             }

@@ -8,6 +8,7 @@
 #include "core/sha256.h"
 
 #include <cstdlib>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -82,6 +83,35 @@ TEST_F(RemoteCli, UploadIsContentAddressedAndListsTheScene) {
     EXPECT_NE(show.output.find("area_light"), std::string::npos) << show.output;
     EXPECT_NE(show.output.find("triangles: "), std::string::npos) << show.output;
     EXPECT_NE(show.output.find(" W"), std::string::npos) << "light power with its unit";
+}
+
+// Splits a GLB into a .gltf whose buffer is the external file `binPath` (relative to the .gltf).
+void writeGltfWithExternalBuffer(const std::string& glb, const fs::path& gltf,
+                                 const std::string& binPath) {
+    const auto le32 = [&](size_t at) {
+        return uint32_t(uint8_t(glb[at])) | uint32_t(uint8_t(glb[at + 1])) << 8 |
+               uint32_t(uint8_t(glb[at + 2])) << 16 | uint32_t(uint8_t(glb[at + 3])) << 24;
+    };
+    const uint32_t jsonLength = le32(12);
+    nlohmann::json json = nlohmann::json::parse(glb.substr(20, jsonLength));
+    const size_t bin = 20 + jsonLength;
+    json["buffers"][0]["uri"] = binPath;
+    fs::create_directories((gltf.parent_path() / binPath).parent_path());
+    std::ofstream(gltf) << json.dump();
+    std::ofstream(gltf.parent_path() / binPath, std::ios::binary) << glb.substr(bin + 8, le32(bin));
+}
+
+TEST_F(RemoteCli, GltfUploadCarriesItsExternalFilesRelativeToTheScene) {
+    const fs::path gltf = dir_ / "split" / "room.gltf";
+    writeGltfWithExternalBuffer(readText(dir_ / "x.glb"), gltf, "buffers/room.bin");
+    const CommandResult run = remote("upload " + gltf.string() + " " +
+                                     (gltf.parent_path() / "buffers/room.bin").string());
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_NE(run.output.find("buffers/room.bin"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("glass_sphere"), std::string::npos) << run.output;
+    const CommandResult alone = remote("upload " + gltf.string());
+    EXPECT_EQ(alone.status, 1);
+    EXPECT_NE(alone.output.find("error: INVALID_ARGUMENT"), std::string::npos) << alone.output;
 }
 
 TEST_F(RemoteCli, WatchedSessionWritesPngFramesAndToolResults) {
@@ -173,7 +203,6 @@ TEST_F(RemoteCli, UnknownSessionFailsWithNotFound) {
 TEST(RemoteCliAuth, TokenFileServerRejectsCallsWithoutTheToken) {
     ::unsetenv("LIGHTSCOPE_TOKEN");
     const fs::path tokens = test::tempDir() / "tokens.txt";
-    test::lightscope("demo-scene -o /dev/null"); // makes sure the scratch folder exists
     {
         std::ofstream out(tokens);
         out << "# test tokens\ns3cret-token\n";

@@ -18,3 +18,21 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   target_link_options(gltf_loader_fuzz PRIVATE -fsanitize=fuzzer ${fuzz_sanitizers})
   target_link_libraries(gltf_loader_fuzz PRIVATE lightscope_scene_fuzz)
 endif()
+
+# request_fuzz: the server's request validation and conversion (a second, instrumented copy of
+# its sources) fed with arbitrary protobuf messages. scripts/fuzz-requests.sh runs it.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  get_target_property(server_dir lightscope_server_core SOURCE_DIR)
+  add_library(lightscope_request_fuzz STATIC
+    ${server_dir}/convert.cpp ${server_dir}/call_guard.cpp ${server_dir}/watch_reactor.cpp
+    ${server_dir}/event_builder.cpp ${server_dir}/session.cpp
+    ${PROJECT_SOURCE_DIR}/engine/session/live_session.cpp)
+  target_compile_options(lightscope_request_fuzz PRIVATE -fsanitize=fuzzer-no-link ${fuzz_sanitizers})
+  target_include_directories(lightscope_request_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(lightscope_request_fuzz PUBLIC lightscope_engine lightscope_proto spdlog::spdlog ZLIB::ZLIB)
+
+  add_executable(request_fuzz request_fuzz.cpp)
+  target_compile_options(request_fuzz PRIVATE -fsanitize=fuzzer ${fuzz_sanitizers})
+  target_link_options(request_fuzz PRIVATE -fsanitize=fuzzer ${fuzz_sanitizers})
+  target_link_libraries(request_fuzz PRIVATE lightscope_request_fuzz)
+endif()

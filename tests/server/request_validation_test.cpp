@@ -111,6 +111,7 @@ TEST(RequestValidation, BadFieldsAreNamedAndUnknownIdsAreNotFound) {
     // After all that, the server still serves.
     EXPECT_TRUE(server.running());
     EXPECT_EQ(sessionInfo(server, demo.sessionId).session_id(), demo.sessionId);
+    EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
 TEST(RequestValidation, TokensAreCheckedAndNeverLogged) {

@@ -138,8 +138,9 @@ TEST(SceneUpload, BadUploadsGetTheirStatusAndTheServerKeepsServing) {
     ASSERT_TRUE(beginUpload(*stub, "b.glb", 10, std::string(64, 'a'), &begun).ok());
     EXPECT_EQ(part(*stub, begun.upload_id(), 8, "abcd").error_code(),
               grpc::StatusCode::INVALID_ARGUMENT);
-    EXPECT_EQ(beginUpload(*stub, "../../etc/passwd.glb", 10, std::string(64, 'a'), &begun).error_code(),
-              grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_EQ(
+        beginUpload(*stub, "../../etc/passwd.glb", 10, std::string(64, 'a'), &begun).error_code(),
+        grpc::StatusCode::INVALID_ARGUMENT);
     EXPECT_EQ(part(*stub, "no-such-upload", 0, "x").error_code(), grpc::StatusCode::NOT_FOUND);
 
     // Still serving: a good upload goes through.

@@ -36,9 +36,9 @@ int freePort() {
 
 ServerProcess::ServerProcess(std::vector<std::string> flags, fs::path dataDir) {
     static int counter = 0;
-    const fs::path scratch = fs::temp_directory_path() /
-                             ("lightscope-server-test-" + std::to_string(::getpid()) + "-" +
-                              std::to_string(counter++));
+    const fs::path scratch =
+        fs::temp_directory_path() /
+        ("lightscope-server-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     fs::create_directories(scratch);
     dataDir_ = dataDir.empty() ? scratch / "data" : dataDir;
     log_ = scratch / "server.log";
@@ -118,7 +118,15 @@ int ServerProcess::stop() {
     }
     ::kill(pid_, SIGTERM);
     int status = 0;
-    ::waitpid(pid_, &status, 0);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (::waitpid(pid_, &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() > deadline) { // a shutdown that hangs is a failure
+            ::kill(pid_, SIGKILL);
+            ::waitpid(pid_, &status, 0);
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
     pid_ = -1;
     return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }

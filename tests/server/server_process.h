@@ -20,11 +20,10 @@ class ServerProcess {
 public:
     // Starts the server with these extra flags (--listen, --http and --data-dir are added unless
     // given). Throws std::runtime_error if it does not get ready within 60 s.
-    explicit ServerProcess(std::vector<std::string> flags = {},
-                           std::filesystem::path dataDir = {});
+    explicit ServerProcess(std::vector<std::string> flags = {}, std::filesystem::path dataDir = {});
     ~ServerProcess(); // SIGKILL if still running
 
-    // SIGTERM and wait; returns the exit status (or -signal).
+    // SIGTERM and wait (SIGKILL after 30 s); returns the exit status (or -signal).
     int stop();
     bool running();
     const std::string& address() const { return address_; }

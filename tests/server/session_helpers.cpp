@@ -51,8 +51,8 @@ pb::SessionInfo waitForState(const ServerProcess& server, const std::string& ses
     return info;
 }
 
-uint32_t addSphereProbe(const ServerProcess& server, const std::string& sessionId, float x,
-                        float y, float z, float radius, int resolution) {
+uint32_t addSphereProbe(const ServerProcess& server, const std::string& sessionId, float x, float y,
+                        float z, float radius, int resolution) {
     pb::AddProbeRequest r;
     r.set_session_id(sessionId);
     auto* sphere = r.mutable_probe()->mutable_sphere();

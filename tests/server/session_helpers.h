@@ -22,8 +22,8 @@ pb::SessionInfo sessionInfo(const ServerProcess& server, const std::string& sess
 pb::SessionInfo waitForState(const ServerProcess& server, const std::string& sessionId,
                              pb::SessionState state, double seconds = 60);
 
-uint32_t addSphereProbe(const ServerProcess& server, const std::string& sessionId, float x,
-                        float y, float z, float radius, int resolution = 32);
+uint32_t addSphereProbe(const ServerProcess& server, const std::string& sessionId, float x, float y,
+                        float z, float radius, int resolution = 32);
 
 // Reads events until `done` returns true or `seconds` pass; returns whether it was done.
 bool watchUntil(const ServerProcess& server, const pb::WatchRequest& request,

@@ -28,7 +28,8 @@ pb::RenderSettings smallSettings() {
 
 Scene demoScene() {
     const std::string glb = demoSceneGlb();
-    return loadGltfMemory({reinterpret_cast<const uint8_t*>(glb.data()), glb.size()}, "cornell.glb");
+    return loadGltfMemory({reinterpret_cast<const uint8_t*>(glb.data()), glb.size()},
+                          "cornell.glb");
 }
 
 TEST(SessionParity, HalfFloatFrameEqualsTheEngineRunDirectly) {

@@ -73,10 +73,11 @@ TEST(Stream, AClientThatReadsNothingDoesNotGrowTheServer) {
     readers.clear();
     // Each stalled stream holds at most the one event in flight plus gRPC's flow-control window
     // (~1 MB here: a 256^2 half frame is 384 KiB), so 8 of them stay far below 64 MB.
-    EXPECT_LT(during - before, 64 * 1024) << "RSS " << before << " kB -> " << during << " kB over "
-                                          << iterations << " iterations";
+    EXPECT_LT(during - before, 64 * 1024)
+        << "RSS " << before << " kB -> " << during << " kB over " << iterations << " iterations";
     EXPECT_GT(iterations, 10u);
-    EXPECT_TRUE(server.running());
+    // Exit status 0 also means no leak when the server runs under LeakSanitizer.
+    EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
 TEST(Stream, ManyWatchersShareOneSessionAndMetricsCountThem) {
@@ -93,7 +94,8 @@ TEST(Stream, ManyWatchersShareOneSessionAndMetricsCountThem) {
             w.mutable_frames()->set_max_width(128);
             w.mutable_frames()->set_max_height(128);
             int frames = 0;
-            if (watchUntil(server, w, [&](const pb::Event& e) { return e.has_frame() && ++frames == 3; })) {
+            if (watchUntil(server, w,
+                           [&](const pb::Event& e) { return e.has_frame() && ++frames == 3; })) {
                 ++satisfied;
             }
         });
@@ -110,6 +112,7 @@ TEST(Stream, ManyWatchersShareOneSessionAndMetricsCountThem) {
     ASSERT_NE(sent, std::string::npos) << metrics;
     EXPECT_GE(std::stod(metrics.substr(sent + sample.size())), 3.0 * kWatchers);
     EXPECT_EQ(httpGet(server.httpPort(), "/healthz"), "ok\n");
+    EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
 TEST(Stream, SigtermEndsStreamsWithUnavailableAndExitsCleanly) {
@@ -135,7 +138,7 @@ TEST(Stream, SigtermEndsStreamsWithUnavailableAndExitsCleanly) {
     while (reader->Read(&event)) {
     }
     const grpc::Status status = reader->Finish();
-    stopper.join();
+    stopper.join(); // the stopper checks the exit status (0: clean, and no leak under LSan)
     EXPECT_EQ(status.error_code(), grpc::StatusCode::UNAVAILABLE) << status.error_message();
     EXPECT_TRUE(std::filesystem::is_empty(server.dataDir() / "uploads"));
 }

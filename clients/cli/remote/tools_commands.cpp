@@ -66,6 +66,9 @@ void addRemoveCommand(CLI::App& group, const std::string& kind, int& exitCode) {
 std::vector<double> rgbJson(const pb::Rgb& c) {
     return {c.r(), c.g(), c.b()};
 }
+double meanRgb(const pb::Rgb& c) {
+    return (double(c.r()) + c.g() + c.b()) / 3;
+}
 std::vector<double> vecJson(const pb::Vec3& v) {
     return {v.x(), v.y(), v.z()};
 }
@@ -148,9 +151,8 @@ int printPaths(Remote& remote, const ToolTarget& t, const PathOptions& o) {
                 t.tool, static_cast<unsigned long long>(paths.iteration()), paths.paths_size(),
                 o.by.c_str(), 100.0 * double(o.epsilonGiven ? o.epsilon : 0.1f));
     for (const pb::LightPath& p : paths.paths()) {
-        const double flux = (double(p.flux().r()) + p.flux().g() + p.flux().b()) / 3;
-        std::printf("  %6.2f %%  %10.4g W per pass  %s\n", 100.0 * double(p.share()), flux,
-                    withoutShare(p.description()).c_str());
+        std::printf("  %6.2f %%  %10.4g W per pass  %s\n", 100.0 * double(p.share()),
+                    meanRgb(p.flux()), withoutShare(p.description()).c_str());
     }
     return 0;
 }
@@ -188,11 +190,11 @@ int exportProbe(Remote& remote, const ToolTarget& t, const std::string& prefix) 
         {"irradiance_W_per_m2", rgbJson(u.irradiance())},
         {"illuminance_lux", u.illuminance_lux()}};
     writeTextFile(prefix + ".json", json.dump(2));
-    const double flux = (double(u.total_flux().r()) + u.total_flux().g() + u.total_flux().b()) / 3;
     std::printf("probe %u at iteration %llu, %s photons: total flux %.4g W per pass, illuminance "
                 "%.4g lx\n",
                 u.tool_id(), static_cast<unsigned long long>(u.iteration()),
-                formatCount(double(u.photons_emitted())).c_str(), flux, u.illuminance_lux());
+                formatCount(double(u.photons_emitted())).c_str(), meanRgb(u.total_flux()),
+                u.illuminance_lux());
     std::printf("wrote %s.raw (%ux%u x 6 faces, float32 RGB radiance, W/(m^2 sr)), %s-counts.raw "
                 "(uint32 photons per texel) and %s.json\n",
                 prefix.c_str(), u.resolution(), u.resolution(), prefix.c_str(), prefix.c_str());

@@ -331,7 +331,7 @@ private:
     void show() {
         char detail[256];
         std::snprintf(detail, sizeof detail,
-                      "iteration %llu, %s photons, %s photons/s, radius %.4g m, %llu frames",
+                      "iteration %llu, %s photons, %s photons/s, radius %.4g m; frames saved: %llu",
                       static_cast<unsigned long long>(last_.iteration()),
                       formatCount(double(last_.photons())).c_str(),
                       formatCount(last_.photons_per_second()).c_str(), double(last_.radius()),

@@ -1,0 +1,2 @@
+# Live sessions: scene edits, tools fed by passes, camera changes.
+lightscope_test(live_session_test live_session_test.cpp)

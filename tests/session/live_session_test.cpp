@@ -1,0 +1,104 @@
+// LiveSession: scene edits (transforms move geometry and turn normals, bad values are refused
+// naming the field), tools fed by every pass, and a camera change that keeps the photon passes.
+#include "scene/demo_scenes.h"
+#include "session/live_session.h"
+#include "support/trace_fixture.h"
+
+#include <gtest/gtest.h>
+
+namespace ls {
+namespace {
+
+const Scene& demo() {
+    static const Scene scene = test::loadBuilt(makeCornellBox(CornellLight::Point, 16, 8), "demo");
+    return scene;
+}
+
+ObjectId objectNamed(const Scene& scene, const std::string& name) {
+    for (ObjectId o = 0; o < scene.objects.size(); ++o) {
+        if (scene.objects[o].name == name) {
+            return o;
+        }
+    }
+    return kNoId;
+}
+
+TEST(SceneEdits, TransformMovesPositionsAndRotatesNormals) {
+    const ObjectId floor = objectNamed(demo(), "floor");
+    ASSERT_NE(floor, kNoId);
+    ObjectTransformEdit t;
+    t.object = floor;
+    // 90 degrees about +X (column-major), then up by 0.5 m: the floor's +Y normal becomes +Z.
+    const float m[16] = {1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0.5f, 0, 1};
+    std::copy(m, m + 16, t.matrix);
+    const Scene edited = editedScene(demo(), {{t}, {}, {}});
+    const Shape& before = demo().shapes[demo().objects[floor].shapes[0]];
+    const Shape& after = edited.shapes[edited.objects[floor].shapes[0]];
+    for (size_t i = 0; i < before.positions.size(); ++i) {
+        const Vec3 p = before.positions[i];
+        EXPECT_NEAR(after.positions[i].x, p.x, 1e-6f);
+        EXPECT_NEAR(after.positions[i].y, -p.z + 0.5f, 1e-6f);
+        EXPECT_NEAR(after.positions[i].z, p.y, 1e-6f);
+        EXPECT_NEAR(after.normals[i].z, before.normals[i].y, 1e-6f);
+    }
+    EXPECT_LT(edited.bounds.lo.y, demo().bounds.lo.y + 1e-3f); // the floor now spans -0.5..1.5
+}
+
+TEST(SceneEdits, BadValuesAreRefusedNamingTheField) {
+    MaterialEdit rough;
+    rough.material = 0;
+    rough.roughness = 1.5f;
+    try {
+        editedScene(demo(), {{}, {rough}, {}});
+        FAIL() << "roughness 1.5 accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("materials.roughness"), std::string::npos);
+    }
+    ObjectTransformEdit singular;
+    singular.object = 0;
+    std::fill(singular.matrix, singular.matrix + 15, 0.0f);
+    EXPECT_THROW(editedScene(demo(), {{singular}, {}, {}}), std::invalid_argument);
+    LightEdit unknown;
+    unknown.light = 99;
+    EXPECT_THROW(editedScene(demo(), {{}, {}, {unknown}}), std::invalid_argument);
+}
+
+TEST(SceneEdits, LightIntensityAndColourScaleThePhotonPower) {
+    LightEdit doubled;
+    doubled.light = 0;
+    doubled.intensity = 2 * maxComponent(demo().lights[0].intensity);
+    doubled.colour = Rgb{1, 0.5f, 0.25f};
+    const Scene edited = editedScene(demo(), {{}, {}, {doubled}});
+    const Rgb i = edited.lights[0].intensity;
+    EXPECT_FLOAT_EQ(i.x, 2 * 1.0625f);
+    EXPECT_FLOAT_EQ(i.y, 1.0625f);
+    EXPECT_FLOAT_EQ(i.z, 0.5f * 1.0625f);
+}
+
+TEST(LiveSession, ToolsAccumulateEveryPassAndACameraChangeKeepsThePasses) {
+    ThreadPool pool(2);
+    RenderSettings settings;
+    settings.sppm.width = settings.sppm.height = 16;
+    settings.photonsPerIteration = 5000;
+    LiveSession live(demo(), settings, std::nullopt, pool);
+    const uint32_t probe = live.addProbe({SphereProbe{{0, 1, 0}, 0.2f}, Selection(), 8});
+    for (int i = 0; i < 3; ++i) {
+        live.trace();
+        live.consume();
+    }
+    EXPECT_EQ(live.pass(), 3u);
+    EXPECT_EQ(live.probe(probe)->passes(), 3);
+    EXPECT_EQ(live.probe(probe)->photonsEmitted(), 15000u);
+    Camera moved = live.camera();
+    moved.position.z += 0.5f;
+    live.setCamera(moved, true);
+    EXPECT_EQ(live.renderer().iterations(), 1); // the last pass gathered again for the new view
+    EXPECT_EQ(live.pass(), 3u);                 // and the tools keep what they have
+    EXPECT_EQ(live.probe(probe)->passes(), 3);
+    EXPECT_TRUE(live.removeTool(probe));
+    EXPECT_EQ(live.probe(probe), nullptr);
+    EXPECT_FALSE(live.removeTool(probe));
+}
+
+} // namespace
+} // namespace ls
