@@ -1,11 +1,12 @@
 // The remote subcommands of `lightscope` against a real `lightscope-server` process: uploads are
-// content-addressed (the same file twice is the same 64-hex scene id), a session of 3 iterations
-// watched to its end writes valid 32 x 32 PNG frames and tool results, a probe's light paths have
-// shares in (0, 100] %, exports have the promised sizes, errors give exit 1 with the gRPC status
-// name, and a server with a token file refuses calls without the right token.
+// content-addressed (the same file twice is the same 64-hex scene id) and a .gltf carries its
+// external buffer by its path relative to the scene; a session of 3 iterations watched to its end
+// writes valid 32 x 32 PNG frames and tool results; a probe's light paths have shares in
+// (0, 100] %; exports have the promised sizes; errors give exit 1 with the gRPC status name; a
+// server with a token file refuses calls without the right token.
 #include "cli/cli_process.h"
-#include "cli/server_process.h"
 #include "core/sha256.h"
+#include "server/server_process.h"
 
 #include <cstdlib>
 #include <fstream>
