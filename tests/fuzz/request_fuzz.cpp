@@ -10,6 +10,7 @@
 #include "server/watch_reactor.h"
 
 #include <cstdio>
+#include <google/protobuf/stubs/logging.h>
 #include <cstdlib>
 
 namespace {
@@ -109,6 +110,13 @@ void handle(uint8_t kind, const uint8_t* data, size_t size) {
 }
 
 } // namespace
+
+// Malformed strings are part of the game; protobuf's log line about each one is only noise.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    google::protobuf::SetLogHandler([](google::protobuf::LogLevel, const char*, int,
+                                       const std::string&) {});
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size == 0) {
