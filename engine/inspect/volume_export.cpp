@@ -55,6 +55,19 @@ void writeVolumeRaw(const std::string& path, const Volume& volume) {
     }
 }
 
+nlohmann::json rawVolumeLayout(int n, const std::string& rawFileName) {
+    return {{"format", "lightscope volume, raw float32"},
+            {"file", rawFileName},
+            {"dims", {n, n, n}},
+            {"components", 3},
+            {"data_type", "float32"},
+            {"byte_order", "little-endian"},
+            {"order", "x fastest, then y, then z; RGB interleaved per voxel"},
+            {"quantity", "radiance scattered isotropically by the medium, per metre of path "
+                         "through it, averaged over passes (linear Rec.709 RGB)"},
+            {"units", {{"radiance", "W/(m^2 sr m)"}, {"length", "m"}}}};
+}
+
 std::string volumeRawJson(const Volume& volume, const VolumeExportInfo& info,
                           const std::string& rawFileName) {
     const VolumeFrame frame(info.box, volume);
@@ -68,39 +81,31 @@ std::string volumeRawJson(const Volume& volume, const VolumeExportInfo& info,
     }
     const int peak[3] = {int(s.peakVoxel % size_t(n)), int(s.peakVoxel / size_t(n) % size_t(n)),
                          int(s.peakVoxel / (size_t(n) * size_t(n)))};
-    const nlohmann::json json = {
-        {"format", "lightscope volume, raw float32"},
-        {"file", rawFileName},
-        {"dims", {n, n, n}},
-        {"components", 3},
-        {"data_type", "float32"},
-        {"byte_order", "little-endian"},
-        {"order", "x fastest, then y, then z; RGB interleaved per voxel"},
-        {"quantity", "radiance scattered isotropically by the medium, per metre of path through "
-                     "it, averaged over passes (linear Rec.709 RGB)"},
-        {"units",
-         {{"radiance", "W/(m^2 sr m)"}, {"length", "m"}, {"density", "1/m"}, {"power", "W"}}},
-        {"box",
-         {{"centre_m", jsonVec(info.box.centre)},
-          {"axes",
-           {jsonVec(info.box.axes[0]), jsonVec(info.box.axes[1]), jsonVec(info.box.axes[2])}},
-          {"half_extent_m", jsonVec(info.box.halfExtent)}}},
-        {"voxel_size_m", jsonVec(frame.voxelSize())},
-        {"index_to_world", matrix},
-        {"index_to_world_note", "row-major 4x4 on column vectors (i, j, k, 1); voxel (i, j, k) "
-                                "has its centre at index (i, j, k)"},
-        {"density_per_m", jsonNumber(info.density)},
-        {"passes", volume.passes()},
-        {"photons_per_pass", info.photonsPerPass},
-        {"photons", info.photonsPerPass * uint64_t(volume.passes())},
-        {"selection", info.selection},
-        {"scene", info.scene},
-        {"deposited_W_per_pass", jsonVec(s.depositedPerPass)},
-        {"peak_radiance", jsonNumber(s.peakRadiance)},
-        {"peak_radiance_note", "luminance (Rec.709 Y) of the brightest voxel's radiance"},
-        {"peak_voxel", {peak[0], peak[1], peak[2]}},
-        {"lit_voxels", s.litVoxels},
-        {"voxel_crossings", s.crossings}};
+    nlohmann::json json = rawVolumeLayout(n, rawFileName);
+    json["units"]["density"] = "1/m";
+    json["units"]["power"] = "W";
+    json.update(
+        {{"box",
+          {{"centre_m", jsonVec(info.box.centre)},
+           {"axes",
+            {jsonVec(info.box.axes[0]), jsonVec(info.box.axes[1]), jsonVec(info.box.axes[2])}},
+           {"half_extent_m", jsonVec(info.box.halfExtent)}}},
+         {"voxel_size_m", jsonVec(frame.voxelSize())},
+         {"index_to_world", matrix},
+         {"index_to_world_note", "row-major 4x4 on column vectors (i, j, k, 1); voxel (i, j, k) "
+                                 "has its centre at index (i, j, k)"},
+         {"density_per_m", jsonNumber(info.density)},
+         {"passes", volume.passes()},
+         {"photons_per_pass", info.photonsPerPass},
+         {"photons", info.photonsPerPass * uint64_t(volume.passes())},
+         {"selection", info.selection},
+         {"scene", info.scene},
+         {"deposited_W_per_pass", jsonVec(s.depositedPerPass)},
+         {"peak_radiance", jsonNumber(s.peakRadiance)},
+         {"peak_radiance_note", "luminance (Rec.709 Y) of the brightest voxel's radiance"},
+         {"peak_voxel", {peak[0], peak[1], peak[2]}},
+         {"lit_voxels", s.litVoxels},
+         {"voxel_crossings", s.crossings}});
     return json.dump(2);
 }
 

@@ -5,9 +5,15 @@
 
 #include "inspect/volume_frame.h"
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace ls {
+
+// The fields every raw volume sidecar shares (the engine's export and the remote client's):
+// format, file, dims, components, data_type, byte_order, order, quantity and the units of
+// radiance and length.
+nlohmann::json rawVolumeLayout(int resolution, const std::string& rawFileName);
 
 // What the files say about the run that filled the volume.
 struct VolumeExportInfo {

@@ -1,6 +1,7 @@
 // `lightscope probes`, `volumes` and `emitters`; see tools_commands.h.
 #include "tools_commands.h"
 
+#include "inspect/volume_export.h"
 #include "number_list.h"
 #include "remote_connection.h"
 #include "remote_format.h"
@@ -285,31 +286,21 @@ int exportVolume(Remote& remote, const ToolTarget& t, const std::string& prefix)
     checkPayload("volume counts", size_t(u.counts_size()), voxels);
     writeRawPair(prefix, u.radiance(), u.counts());
     const auto voxelSize = [&](float half) { return 2.0 * half / n; };
-    const nlohmann::json json = {
-        {"format", "lightscope volume, raw float32"},
-        {"file", fileName(prefix + ".raw")},
-        {"counts_file", fileName(prefix + "-counts.raw")},
-        {"counts_data_type", "uint32"},
-        {"dims", {n, n, n}},
-        {"components", 3},
-        {"data_type", "float32"},
-        {"byte_order", "little-endian"},
-        {"order", "x fastest, then y, then z; RGB interleaved per voxel"},
-        {"quantity", "radiance scattered isotropically by the medium, per metre of path through "
-                     "it, averaged over passes (linear Rec.709 RGB)"},
-        {"units", {{"radiance", "W/(m^2 sr m)"}, {"length", "m"}}},
-        {"box",
-         {{"centre_m", vecJson(u.centre())},
-          {"axes", {vecJson(u.axis_x()), vecJson(u.axis_y()), vecJson(u.axis_z())}},
-          {"half_extent_m", vecJson(u.half_extent())}}},
-        {"voxel_size_m",
-         {voxelSize(u.half_extent().x()), voxelSize(u.half_extent().y()),
-          voxelSize(u.half_extent().z())}},
-        {"session", t.session},
-        {"tool_id", u.tool_id()},
-        {"iteration", u.iteration()},
-        {"max_radiance", u.max_radiance()},
-        {"max_radiance_note", "the largest channel value in the grid"}};
+    nlohmann::json json = rawVolumeLayout(int(n), fileName(prefix + ".raw"));
+    json.update({{"counts_file", fileName(prefix + "-counts.raw")},
+                 {"counts_data_type", "uint32"},
+                 {"box",
+                  {{"centre_m", vecJson(u.centre())},
+                   {"axes", {vecJson(u.axis_x()), vecJson(u.axis_y()), vecJson(u.axis_z())}},
+                   {"half_extent_m", vecJson(u.half_extent())}}},
+                 {"voxel_size_m",
+                  {voxelSize(u.half_extent().x()), voxelSize(u.half_extent().y()),
+                   voxelSize(u.half_extent().z())}},
+                 {"session", t.session},
+                 {"tool_id", u.tool_id()},
+                 {"iteration", u.iteration()},
+                 {"max_radiance", u.max_radiance()},
+                 {"max_radiance_note", "the largest channel value in the grid"}});
     writeTextFile(prefix + ".json", json.dump(2));
     std::printf("volume %u at iteration %llu: %u^3 voxels, largest radiance %.4g W/(m^2 sr m)\n",
                 u.tool_id(), static_cast<unsigned long long>(u.iteration()), n,
