@@ -17,9 +17,7 @@ corpus=$build/fuzz-corpus/gltf_loader
 seeds=$build/fuzz-seeds/gltf_loader
 artifacts=$build/fuzz-artifacts/
 
-# shellcheck disable=SC2086 # the extra arguments are meant to be split
-CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DLIGHTSCOPE_BENCHMARKS=OFF ${LIGHTSCOPE_FUZZ_CMAKE_ARGS:-} >/dev/null
+"$root/scripts/configure-fuzz.sh"
 cmake --build "$build" --target gltf_loader_fuzz
 
 mkdir -p "$corpus" "$seeds" "$artifacts"

@@ -15,8 +15,7 @@ corpus=$build/fuzz-corpus/request
 seeds=$build/fuzz-seeds/request
 artifacts=$build/fuzz-artifacts/
 
-CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DLIGHTSCOPE_BENCHMARKS=OFF ${LIGHTSCOPE_FUZZ_CMAKE_ARGS:-} >/dev/null
+"$root/scripts/configure-fuzz.sh"
 cmake --build "$build" --target request_fuzz lightscope_proto_python
 
 mkdir -p "$corpus" "$seeds" "$artifacts"

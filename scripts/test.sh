@@ -3,7 +3,7 @@
 #   1. a short fuzzing run of the glTF loader (clang + libFuzzer, ASan, UBSan),
 #   2. the tracer, renderer and thread-pool tests under ThreadSanitizer (build-tsan),
 #   3. a short fuzzing run of the server's request handling (libFuzzer, ASan, UBSan),
-#   4. the server tests under AddressSanitizer and LeakSanitizer (build-asan): clients killed
+#   4. the server tests under AddressSanitizer and LeakSanitizer (build-fuzz): clients killed
 #      mid-stream, bad input and shutdown must leave no leak and no memory error,
 #   5. the whole ctest suite (build-test): unit, physics, loader, server, client and CLI tests.
 # Usage: scripts/test.sh                     everything
@@ -20,14 +20,12 @@ if [ "${LIGHTSCOPE_QUICK:-0}" != "1" ]; then
   echo "== fuzz the server's request handling for ${LIGHTSCOPE_FUZZ_SECONDS:-30} s"
   "$root/scripts/fuzz-requests.sh" "${LIGHTSCOPE_FUZZ_SECONDS:-30}"
 
-  echo "== server tests under AddressSanitizer (build-asan)"
+  echo "== server tests under AddressSanitizer (build-fuzz: the same clang ASan build)"
   asan_tests=(lightscope-server scene_upload_test request_validation_test stream_test)
-  cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DLIGHTSCOPE_ASAN=ON -DLIGHTSCOPE_BENCHMARKS=OFF >/dev/null
-  cmake --build "$root/build-asan" --parallel "$(nproc)" --target "${asan_tests[@]}"
+  cmake --build "$root/build-fuzz" --parallel "$(nproc)" --target "${asan_tests[@]}"
   ASAN_OPTIONS="detect_leaks=1:abort_on_error=0" \
     LSAN_OPTIONS="suppressions=$root/tests/server/lsan.supp:print_suppressions=0" \
-    ctest --test-dir "$root/build-asan" --output-on-failure --timeout 900 \
+    ctest --test-dir "$root/build-fuzz" --output-on-failure --timeout 900 \
     -R 'SceneUpload|RequestValidation|Stream\.'
 
   echo "== tracer, renderer and thread-pool tests under ThreadSanitizer (build-tsan)"
