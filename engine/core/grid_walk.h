@@ -2,7 +2,8 @@
 // visit(x, y, z, tEnter, tExit) for every cell [x, x+1) x [y, y+1) x [z, z+1) of an
 // n[0] x n[1] x n[2] grid that the segment a + (b - a) t, t in [0, 1], crosses, in order.
 // a and b are in grid coordinates; the parameter range is clipped to the grid. walkCells does the
-// same within a window of the grid's cells; startWalk sets up a walk for walkers of their own.
+// same within a window of the grid's cells; startWalk sets up a walk for walkers of their own, and
+// restrictWalk cuts one down to a slab of cells exactly as the whole walk passes it.
 #pragma once
 
 #include "core/vec.h"
@@ -50,6 +51,7 @@ template <class Fixed> struct WalkStart {
     float t0, t1;
     int cell[3], step[3];
     Fixed next[3], delta[3], end;
+    Fixed start = 0; // the parameter at the first cell: 0 but after restrictWalk
 };
 
 // False when the segment misses the cells.
@@ -82,7 +84,46 @@ bool startWalk(Vec3 a, Vec3 b, const int lo[3], const int hi[3], float scale, Wa
     return true;
 }
 
-// Visits the cells [lo, hi) (per axis) that the segment crosses.
+// Restricts a walk to its cells with lo <= cell[axis] < hi, exactly as the whole walk passes
+// them: moves it to where it enters them and ends it where it leaves them. At equal parameters a
+// walk crosses z before y before x (see walkCells). False when the walk misses those cells.
+template <class Fixed> bool restrictWalk(WalkStart<Fixed>& w, int axis, int lo, int hi) {
+    const int step = w.step[axis], first = w.cell[axis];
+    const int64_t next = w.next[axis], delta = w.delta[axis];
+    if (first < lo || first >= hi) {
+        if (step == 0 || (step > 0) != (first < lo)) {
+            return false;
+        }
+        // The crossing into the cells, and the state of the walk there.
+        const int64_t enter = next + (step > 0 ? lo - first - 1 : first - hi) * delta;
+        if (enter >= int64_t(w.end)) {
+            return false;
+        }
+        for (int a = 0; a < 3; ++a) {
+            if (a == axis || w.step[a] == 0) {
+                continue;
+            }
+            // Crossings of axis a before `enter`, and at it when a crosses first.
+            const int64_t before = enter - w.next[a] + (a > axis ? 1 : 0);
+            const int64_t crossed = before > 0 ? (before - 1) / int64_t(w.delta[a]) + 1 : 0;
+            w.cell[a] += w.step[a] * int(crossed);
+            w.next[a] = Fixed(w.next[a] + crossed * int64_t(w.delta[a]));
+        }
+        w.cell[axis] = step > 0 ? lo : hi - 1;
+        w.next[axis] = Fixed(enter + delta);
+        w.start = Fixed(enter);
+    }
+    if (step != 0) {
+        const int64_t leave =
+            w.next[axis] +
+            (step > 0 ? hi - 1 - w.cell[axis] : w.cell[axis] - lo) * int64_t(w.delta[axis]);
+        w.end = Fixed(std::min(int64_t(w.end), leave));
+    }
+    return true;
+}
+
+// Visits the cells [lo, hi) (per axis) that the segment crosses; the visits' parameter ranges
+// [tEnter, tExit] meet end to end from t0 to t1 of clipToCells.
 template <class Visit>
 void walkCells(Vec3 a, Vec3 b, const int lo[3], const int hi[3], Visit&& visit) {
     constexpr float kScale = 0x1p40f;
@@ -101,7 +142,7 @@ void walkCells(Vec3 a, Vec3 b, const int lo[3], const int hi[3], Visit&& visit) 
         const int64_t my = ~mx & -int64_t(ty < tz);
         const int64_t mz = ~(mx | my);
         s = std::min(std::min(std::min(tx, ty), tz), w.end);
-        const float tExit = w.t0 + float(s) * perFixed;
+        const float tExit = s < w.end ? w.t0 + float(s) * perFixed : w.t1; // t1 exactly at the end
         visit(x, y, z, tEnter, tExit);
         tEnter = tExit;
         x += w.step[0] & int(mx), tx += w.delta[0] & mx;

@@ -26,23 +26,24 @@ Floats load(const float* v) {
 
 // A segment a + ab t, t in [0, 1], |ab| > 0, and a radius, in all lanes.
 struct SegmentLanes {
-    Floats ax, ay, az, abx, aby, abz, len2, invLen2, r2;
+    Floats ax, ay, az, abx, aby, abz, invLen2, r2;
 
     SegmentLanes(Vec3 a, Vec3 ab, float radius) {
         const auto lanes = [](float f) { return Floats{} + f; };
         ax = lanes(a.x), ay = lanes(a.y), az = lanes(a.z);
         abx = lanes(ab.x), aby = lanes(ab.y), abz = lanes(ab.z);
-        len2 = lanes(dot(ab, ab)), invLen2 = lanes(1 / dot(ab, ab)), r2 = lanes(radius * radius);
+        invLen2 = lanes(1 / dot(ab, ab)), r2 = lanes(radius * radius);
     }
-    // The lanes whose centres are within the radius of the segment: within it of the line and
-    // projecting inside the segment, or within it of an end.
-    Ints near(Floats x, Floats y, Floats z) const {
+    // The lanes whose centres are within the radius of the segment, with the segment's closest
+    // point to them in the parameter range [tEnter, tExit), or [tEnter, tExit] when closed.
+    Ints near(Floats x, Floats y, Floats z, float tEnter, float tExit, bool closed) const {
         const Floats cx = x - ax, cy = y - ay, cz = z - az;
-        const Floats along = cx * abx + cy * aby + cz * abz, t = along * invLen2;
-        const Floats wx = cx - abx * t, wy = cy - aby * t, wz = cz - abz * t;
-        const Floats ux = cx - abx, uy = cy - aby, uz = cz - abz;
-        return ((wx * wx + wy * wy + wz * wz <= r2) & (along >= 0) & (along <= len2)) |
-               (cx * cx + cy * cy + cz * cz <= r2) | (ux * ux + uy * uy + uz * uz <= r2);
+        Floats t = (cx * abx + cy * aby + cz * abz) * invLen2;
+        t = t < 0 ? Floats{} : t;
+        t = t > 1 ? Floats{} + 1 : t;
+        const Floats dx = abx * t - cx, dy = aby * t - cy, dz = abz * t - cz;
+        return (dx * dx + dy * dy + dz * dz <= r2) & (t >= tEnter) &
+               ((t < tExit) | (closed ? -1 : 0));
     }
 };
 
@@ -67,10 +68,13 @@ void ParticleField::buildCellIndex() {
     for (const Particle& p : particles_) {
         region.add(p.position);
     }
-    region.lo -= Vec3{r, r, r};
-    region.hi += Vec3{r, r, r};
+    // Grown by a little more than the radius, so that every point within the radius of a particle
+    // is well inside.
+    const float margin = 1.01f * r;
+    region.lo -= Vec3{margin, margin, margin};
+    region.hi += Vec3{margin, margin, margin};
     gridOrigin_ = region.lo;
-    cellSize_ = std::max(r * (getenv("CF") ? float(atof(getenv("CF"))) : 1.0f), maxComponent(region.extent()) / 128.0f);
+    cellSize_ = std::max(r, maxComponent(region.extent()) / 128.0f);
     for (int a = 0; a < 3; ++a) {
         cells_[a] = std::clamp(int(std::ceil(region.extent()[a] / cellSize_)), 1, 128);
     }
@@ -79,7 +83,8 @@ void ParticleField::buildCellIndex() {
     // Each particle goes into the cells its sphere overlaps (a hair larger, so that rounding in
     // the walk cannot take a segment through a cell it is missing from).
     const float reach2 = (1.001f * r) * (1.001f * r);
-    std::vector<std::pair<uint32_t, uint32_t>> entries; // (cell, particle)
+    std::vector<std::pair<uint32_t, uint32_t>>& entries = entries_;
+    entries.clear();
     for (uint32_t p = 0; p < particles_.size(); ++p) {
         const Vec3 c = (particles_[p].position - gridOrigin_) / cellSize_;
         const float reach = 1.001f * r / cellSize_;
@@ -114,9 +119,9 @@ void ParticleField::buildCellIndex() {
     entryParticle_.assign(entries.size() + kLanes - 1, 0);
     entryX_.assign(entries.size() + kLanes - 1, NAN);
     entryY_.assign(entryX_.size(), NAN), entryZ_.assign(entryX_.size(), NAN);
-    std::vector<uint32_t> cursor(cellStart_.begin(), cellStart_.end() - 1);
+    cursor_.assign(cellStart_.begin(), cellStart_.end() - 1);
     for (const auto& [cell, p] : entries) {
-        const uint32_t slot = cursor[cell]++;
+        const uint32_t slot = cursor_[cell]++;
         const Vec3 c = particles_[p].position;
         entryParticle_[slot] = p;
         entryX_[slot] = c.x, entryY_[slot] = c.y, entryZ_[slot] = c.z;
@@ -129,35 +134,31 @@ void ParticleField::consume(const SegmentBatch& batch, ThreadPool& pool) {
         return;
     }
     buildCellIndex();
-    // Work item k gathers blocks k, k + T, ... into its own sums, added in item order: the
-    // result depends on the thread count only, not on scheduling.
-    const size_t items = std::min<size_t>(pool.size(), std::max<size_t>(1, batch.blocks.size()));
-    std::vector<std::vector<Vec3>> partial(items);
-    pool.parallelFor(items, [&](size_t k, unsigned) {
-        partial[k].assign(particles_.size(), Vec3{});
-        std::vector<uint32_t> seen(particles_.size(), 0); // last segment that reached each one
-        uint32_t segment = 0;
-        for (size_t b = k; b < batch.blocks.size(); b += items) {
-            batch.blocks[b].forEachSegment([&](const Segment& s) {
-                ++segment;
-                if (selection_.accepts(s)) {
-                    gatherSegment(s, segment, seen, partial[k]);
-                }
-            });
-        }
+    // One work item per photon block, each into sums of its own, added in block order: the
+    // result does not depend on the threads, and they share the blocks out as they go.
+    partials_.resize(batch.blocks.size());
+    pool.parallelFor(batch.blocks.size(), [&](size_t b, unsigned) {
+        partials_[b].assign(particles_.size(), Vec3{});
+        batch.blocks[b].forEachSegment([&](const Segment& s) {
+            if (selection_.accepts(s)) {
+                gatherSegment(s, partials_[b]);
+            }
+        });
     });
-    for (const auto& sums : partial) {
+    for (const auto& sums : partials_) {
         for (size_t p = 0; p < sums.size(); ++p) {
             gathered_[p] += sums[p];
         }
     }
 }
 
-void ParticleField::gatherSegment(const Segment& s, uint32_t segment, std::vector<uint32_t>& seen,
-                                  std::vector<Vec3>& sums) const {
+void ParticleField::gatherSegment(const Segment& s, std::vector<Vec3>& sums) const {
     const Vec3 a = s.start(), b = s.end(), ab = b - a;
     const float len2 = dot(ab, ab);
-    if (!(len2 > 0)) {
+    const Vec3 ga = (a - gridOrigin_) / cellSize_, gb = (b - gridOrigin_) / cellSize_;
+    const int origin[3] = {0, 0, 0};
+    float t0, t1;
+    if (!(len2 > 0) || !clipToCells(ga, gb - ga, origin, cells_, t0, t1)) {
         return;
     }
     const SegmentLanes lanes(a, ab, emitter_.particleRadius);
@@ -166,27 +167,25 @@ void ParticleField::gatherSegment(const Segment& s, uint32_t segment, std::vecto
     for (uint32_t lane = 0; lane < kLanes; ++lane) {
         laneIndex[lane] = int32_t(lane);
     }
-    walkGrid((a - gridOrigin_) / cellSize_, (b - gridOrigin_) / cellSize_, cells_,
-             [&](int x, int y, int z, float, float) {
-                 const size_t cell = size_t((z * cells_[1] + y) * cells_[0] + x);
-                 const uint32_t end = cellStart_[cell + 1];
-                 for (uint32_t i = cellStart_[cell]; i < end; i += kLanes) {
-                     const Ints near =
-                         (laneIndex < int32_t(end - i)) &
-                         lanes.near(load(&entryX_[i]), load(&entryY_[i]), load(&entryZ_[i]));
-                     if ((near[0] | near[1] | near[2] | near[3]) == 0) {
-                         continue;
-                     }
-                     // A particle has entries in several cells: count it once per segment.
-                     // Without branches, as hits come at random.
-                     for (uint32_t lane = 0; lane < kLanes; ++lane) {
-                         const uint32_t p = entryParticle_[i + lane];
-                         const bool hit = near[lane] != 0, first = hit & (seen[p] != segment);
-                         seen[p] = hit ? segment : seen[p];
-                         sums[p] += weightedDirection * float(first);
-                     }
-                 }
-             });
+    // A particle has entries in every cell its sphere overlaps; it counts in the one visited while
+    // the walk passes the segment's closest point to it, so once.
+    walkGrid(ga, gb, cells_, [&](int x, int y, int z, float tEnter, float tExit) {
+        const size_t cell = size_t((z * cells_[1] + y) * cells_[0] + x);
+        const uint32_t end = cellStart_[cell + 1];
+        for (uint32_t i = cellStart_[cell]; i < end; i += kLanes) {
+            const Ints near = (laneIndex < int32_t(end - i)) &
+                              lanes.near(load(&entryX_[i]), load(&entryY_[i]), load(&entryZ_[i]),
+                                         tEnter, tExit, tExit == t1 && tEnter < tExit);
+            uint64_t halves[2]; // whether any lane is near, a word at a time
+            std::memcpy(halves, &near, sizeof halves);
+            if ((halves[0] | halves[1]) == 0) {
+                continue;
+            }
+            for (uint32_t lane = 0; lane < kLanes; ++lane) { // no branches: hits come at random
+                sums[entryParticle_[i + lane]] += weightedDirection * float(near[lane] & 1);
+            }
+        }
+    });
 }
 
 void ParticleField::step() {

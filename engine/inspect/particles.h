@@ -57,20 +57,20 @@ private:
     void spawn();
     void buildCellIndex();
     // Adds the segment's flux-weighted direction to every particle it passes through.
-    void gatherSegment(const Segment& s, uint32_t segment, std::vector<uint32_t>& seen,
-                       std::vector<Vec3>& sums) const;
+    void gatherSegment(const Segment& s, std::vector<Vec3>& sums) const;
 
     const Accel& accel_;
     ParticleEmitter emitter_;
     Selection selection_;
     Bounds3 bounds_;
     std::vector<Particle> particles_;
-    std::vector<Vec3> gathered_; // flux-weighted direction sum per particle (W)
+    std::vector<Vec3> gathered_;              // flux-weighted direction sum per particle (W)
+    std::vector<std::vector<Vec3>> partials_; // gathered_ per photon block of consume(), reused
     uint32_t nextId_ = 0;
     float spawnCarry_ = 0;
     uint64_t steps_ = 0;
     // Particles by grid cell, for segment lookups: a grid over the particles' bounding box (grown
-    // by their radius), cells as wide as that radius, each particle in the cells its sphere
+    // by about their radius), cells as wide as that radius, each particle in the cells its sphere
     // overlaps. A cell's entries hold the particle and its centre, side by side so that a cell's
     // distance tests vectorise.
     Vec3 gridOrigin_;
@@ -78,6 +78,9 @@ private:
     float cellSize_ = 1;
     std::vector<uint32_t> cellStart_, entryParticle_;
     std::vector<float> entryX_, entryY_, entryZ_;
+    // Scratch space of buildCellIndex(), kept so that steps reuse their memory.
+    std::vector<std::pair<uint32_t, uint32_t>> entries_; // (cell, particle)
+    std::vector<uint32_t> cursor_;
 };
 
 } // namespace ls

@@ -1,4 +1,4 @@
-// Voxel grid deposition by 3D DDA; see volume.h.
+// Voxel grid deposition by 3D DDA, four segments at a time, in slabs of z layers; see volume.h.
 #include "inspect/volume.h"
 
 #include "core/grid_walk.h"
@@ -18,7 +18,9 @@ using Ints = int32_t __attribute__((vector_size(kLanes * sizeof(int32_t))));
 using Floats = float __attribute__((vector_size(kLanes * sizeof(float))));
 
 bool any(Ints mask) {
-    return (mask[0] | mask[1] | mask[2] | mask[3]) != 0;
+    uint64_t halves[2];
+    std::memcpy(halves, &mask, sizeof halves);
+    return (halves[0] | halves[1]) != 0;
 }
 
 } // namespace
@@ -51,100 +53,24 @@ Volume::Volume(VolumeBox box, VolumeSettings settings, Selection selection)
 
 void Volume::reset() {
     const size_t voxels = size_t(n_) * size_t(n_) * size_t(n_) + 1;
-    grid_.value.assign(voxels, {});
-    grid_.count.assign(voxels, 0);
+    value_.assign(voxels, {});
+    count_.assign(voxels, 0);
     passes_ = 0;
 }
 
-void Volume::consume(const SegmentBatch& batch, ThreadPool& pool) {
-    // Work item k walks blocks k, k + T, ... into its own grid; the grids are then added in item
-    // order, so the result depends on the thread count only, not on scheduling.
-    const size_t items = std::min<size_t>(pool.size(), std::max<size_t>(1, batch.blocks.size()));
-    walks_.resize(items);
-    partials_.resize(items);
-    pool.parallelFor(items, [&](size_t k, unsigned) {
-        std::vector<LaneWalk>& walks = walks_[k];
-        walks.clear();
-        for (size_t b = k; b < batch.blocks.size(); b += items) {
-            batch.blocks[b].forEachSegment([&](const Segment& s) {
-                LaneWalk walk;
-                if (selection_.accepts(s) && prepare(s.start(), s.end(), s.flux(), walk)) {
-                    walks.push_back(walk);
-                }
-            });
-        }
-        Grid& grid = partials_[k];
-        grid.value.resize(grid_.value.size());
-        grid.count.resize(grid_.count.size());
-        walkLanes(grid, walks.data(), walks.size());
-    });
-    // The sum, a range of voxels per work item, leaves the item grids zero for the next pass.
-    constexpr size_t kRange = size_t(1) << 14;
-    const size_t voxels = grid_.count.size();
-    pool.parallelFor((voxels + kRange - 1) / kRange, [&](size_t r, unsigned) {
-        const size_t end = std::min(voxels, (r + 1) * kRange);
-        for (Grid& grid : partials_) {
-            for (size_t v = r * kRange; v < end; ++v) {
-                for (int c = 0; c < 3; ++c) {
-                    grid_.value[v][c] += grid.value[v][c];
-                }
-                grid_.count[v] += grid.count[v];
-                grid.value[v] = {}, grid.count[v] = 0;
-            }
-        }
-    });
-    ++passes_;
-}
-
-void Volume::deposit(Vec3 start, Vec3 end, Rgb flux) {
-    LaneWalk walk;
-    if (prepare(start, end, flux, walk)) {
-        walkLanes(grid_, &walk, 1);
-    }
-}
-
-bool Volume::prepare(Vec3 start, Vec3 end, Rgb flux, LaneWalk& walk) const {
-    // Grid coordinates: voxel (i, j, k) covers [i, i+1) x [j, j+1) x [k, k+1).
-    const auto toGrid = [&](Vec3 p) {
-        const Vec3 d = p - box_.centre;
-        Vec3 g;
-        for (int a = 0; a < 3; ++a) {
-            g[a] = (dot(d, box_.axes[a]) + box_.halfExtent[a]) / voxelSize_[a];
-        }
-        return g;
-    };
-    const int lo[3] = {0, 0, 0}, hi[3] = {n_, n_, n_};
-    WalkStart<int32_t> w;
-    if (!startWalk(toGrid(start), toGrid(end), lo, hi, kWalkScale, w)) {
-        return false;
-    }
-    const int32_t axisStride[3] = {1, n_, n_ * n_};
-    walk.voxel = int32_t(index(w.cell[0], w.cell[1], w.cell[2]));
-    walk.end = w.end;
-    // flux x density x length per unit of the segment's parameter, of which a unit of the walk's
-    // is (t1 - t0) / kWalkScale.
-    const Rgb perUnit =
-        flux * (settings_.density * length(end - start) * (w.t1 - w.t0) / kWalkScale);
-    for (int a = 0; a < 3; ++a) {
-        walk.stride[a] = w.step[a] * axisStride[a];
-        walk.next[a] = w.next[a], walk.delta[a] = w.delta[a];
-        walk.perUnit[a] = perUnit[a];
-    }
-    return true;
-}
-
-void Volume::walkLanes(Grid& grid, const LaneWalk* walks, size_t count) const {
-    // Each lane runs walkCells' loop on a segment of its own and takes the next one when it is
+template <class Next> void Volume::walkLanes(Next&& next) {
+    // Each lane runs walkCells' loop on a walk of its own and takes the next one when it is
     // through. Lanes left without one stand still, adding nothing but counts to the extra voxel.
     Ints voxel{}, sx{}, sy{}, sz{}, tx{}, ty{}, tz{}, dx{}, dy{}, dz{}, end{}, s{};
     Floats perUnit[kLanes] = {}; // RGB and a zero, per lane
-    const LaneWalk idle{int32_t(size_t(n_) * size_t(n_) * size_t(n_)), {}, {}, {}, 1, {}};
-    size_t taken = 0;
+    const LaneWalk idle{int32_t(size_t(n_) * size_t(n_) * size_t(n_)), {}, {}, {}, 0, 1, {}};
     int busy = 0;
     const auto take = [&](int lane) {
-        const LaneWalk& w = taken < count ? walks[taken++] : idle;
-        busy += &w == &idle ? 0 : 1;
-        voxel[lane] = w.voxel, s[lane] = 0, end[lane] = w.end;
+        LaneWalk walk;
+        const bool got = next(walk);
+        const LaneWalk& w = got ? walk : idle;
+        busy += got ? 1 : 0;
+        voxel[lane] = w.voxel, s[lane] = w.start, end[lane] = w.end;
         sx[lane] = w.stride[0], sy[lane] = w.stride[1], sz[lane] = w.stride[2];
         tx[lane] = w.next[0], ty[lane] = w.next[1], tz[lane] = w.next[2];
         dx[lane] = w.delta[0], dy[lane] = w.delta[1], dz[lane] = w.delta[2];
@@ -153,8 +79,8 @@ void Volume::walkLanes(Grid& grid, const LaneWalk* walks, size_t count) const {
     for (int lane = 0; lane < kLanes; ++lane) {
         take(lane);
     }
-    float(*value)[4] = reinterpret_cast<float(*)[4]>(grid.value.data());
-    uint32_t* photons = grid.count.data();
+    float(*value)[4] = reinterpret_cast<float(*)[4]>(value_.data());
+    uint32_t* photons = count_.data();
     while (busy > 0) {
         // All-ones masks of the axis crossed next: x only when strictly first, then y, then z.
         const Ints mx = (tx < ty) & (tx < tz);
@@ -185,8 +111,122 @@ void Volume::walkLanes(Grid& grid, const LaneWalk* walks, size_t count) const {
     }
 }
 
+void Volume::consume(const SegmentBatch& batch, ThreadPool& pool) {
+    // First the walks of each block's selected segments, with their work per z layer: their voxel
+    // visits, spread evenly over the layers they cross.
+    blocks_.resize(batch.blocks.size());
+    pool.parallelFor(batch.blocks.size(), [&](size_t b, unsigned) {
+        BlockWalks& out = blocks_[b];
+        out.walks.clear();
+        out.workSteps.assign(size_t(n_) + 1, 0.0f);
+        batch.blocks[b].forEachSegment([&](const Segment& s) {
+            BoxWalk box;
+            if (!selection_.accepts(s) || !startBoxWalk(s.start(), s.end(), s.flux(), box)) {
+                return;
+            }
+            const int first = std::min(int(box.zLo), n_ - 1), last = std::min(int(box.zHi), n_ - 1);
+            const float perLayer = box.visits / float(last - first + 1);
+            out.workSteps[size_t(first)] += perLayer, out.workSteps[size_t(last) + 1] -= perLayer;
+            out.walks.push_back(box);
+        });
+    });
+    // Slab boundaries where the summed work reaches 1/S, 2/S, ... of the total.
+    std::vector<float> work(size_t(n_), 0.0f);
+    float perLayer = 0, total = 0;
+    for (int z = 0; z < n_; ++z) {
+        for (const BlockWalks& block : blocks_) {
+            perLayer += block.workSteps[size_t(z)];
+        }
+        work[size_t(z)] = total += std::max(perLayer, 0.0f);
+    }
+    const size_t slabs = 2 * size_t(pool.size());
+    std::vector<int> boundary(slabs + 1, n_);
+    boundary[0] = 0;
+    for (size_t k = 1; k < slabs; ++k) {
+        const float share = total * float(k) / float(slabs);
+        const int layer = int(std::lower_bound(work.begin(), work.end(), share) - work.begin());
+        boundary[k] = std::clamp(layer + 1, boundary[k - 1], n_);
+    }
+    // Then each slab walks its part of the walks that reach it, block by block.
+    pool.parallelFor(slabs, [&](size_t slab, unsigned) {
+        const int zBegin = boundary[slab], zEnd = boundary[slab + 1];
+        size_t b = 0, i = 0;
+        walkLanes([&](LaneWalk& walk) {
+            for (; b < blocks_.size(); ++b, i = 0) {
+                const std::vector<BoxWalk>& walks = blocks_[b].walks;
+                while (i < walks.size()) {
+                    const BoxWalk& box = walks[i++];
+                    if (box.zHi >= float(zBegin) && box.zLo < float(zEnd) &&
+                        prepare(box, zBegin, zEnd, walk)) {
+                        return true;
+                    }
+                }
+            }
+            return false;
+        });
+    });
+    ++passes_;
+}
+
+void Volume::deposit(Vec3 start, Vec3 end, Rgb flux) {
+    BoxWalk box;
+    bool pending = startBoxWalk(start, end, flux, box);
+    walkLanes([&](LaneWalk& walk) {
+        const bool walks = pending && prepare(box, 0, n_, walk);
+        pending = false;
+        return walks;
+    });
+}
+
+bool Volume::startBoxWalk(Vec3 start, Vec3 end, Rgb flux, BoxWalk& box) const {
+    // Grid coordinates: voxel (i, j, k) covers [i, i+1) x [j, j+1) x [k, k+1).
+    const auto toGrid = [&](Vec3 p) {
+        const Vec3 d = p - box_.centre;
+        Vec3 g;
+        for (int a = 0; a < 3; ++a) {
+            g[a] = (dot(d, box_.axes[a]) + box_.halfExtent[a]) / voxelSize_[a];
+        }
+        return g;
+    };
+    const Vec3 a = toGrid(start), b = toGrid(end), d = b - a;
+    const int lo[3] = {0, 0, 0}, hi[3] = {n_, n_, n_};
+    WalkStart<int32_t>& w = box.walk;
+    if (!startWalk(a, b, lo, hi, kWalkScale, w)) {
+        return false;
+    }
+    // flux x density x length per unit of the segment's parameter, of which a unit of the walk's
+    // is (t1 - t0) / kWalkScale.
+    box.perUnit = flux * (settings_.density * length(end - start) * (w.t1 - w.t0) / kWalkScale);
+    // Widened by a little, so that rounding cannot hide a slab the walk enters from the test that
+    // saves the others their restrictWalk.
+    constexpr float kMargin = 1e-3f;
+    const float z0 = a.z + d.z * w.t0, z1 = a.z + d.z * w.t1;
+    box.zLo = std::clamp(std::min(z0, z1) - kMargin, 0.0f, float(n_));
+    box.zHi = std::clamp(std::max(z0, z1) + kMargin, 0.0f, float(n_));
+    // Starting a walk costs about as much as kStartVisits visits.
+    constexpr float kStartVisits = 16;
+    box.visits = (std::abs(d.x) + std::abs(d.y) + std::abs(d.z)) * (w.t1 - w.t0) + kStartVisits;
+    return true;
+}
+
+bool Volume::prepare(const BoxWalk& box, int zBegin, int zEnd, LaneWalk& walk) const {
+    WalkStart<int32_t> w = box.walk;
+    if (zBegin >= zEnd || !restrictWalk(w, 2, zBegin, zEnd)) {
+        return false;
+    }
+    const int32_t axisStride[3] = {1, n_, n_ * n_};
+    walk.voxel = int32_t(index(w.cell[0], w.cell[1], w.cell[2]));
+    walk.start = w.start, walk.end = w.end;
+    for (int a = 0; a < 3; ++a) {
+        walk.stride[a] = w.step[a] * axisStride[a];
+        walk.next[a] = w.next[a], walk.delta[a] = w.delta[a];
+        walk.perUnit[a] = box.perUnit[a];
+    }
+    return true;
+}
+
 Rgb Volume::deposited(size_t voxel) const {
-    const std::array<float, 4>& v = grid_.value[voxel];
+    const std::array<float, 4>& v = value_[voxel];
     return {v[0], v[1], v[2]};
 }
 

@@ -5,6 +5,7 @@
 // attenuation. Accumulates over passes; per-voxel photon counts let clients blend by confidence.
 #pragma once
 
+#include "core/grid_walk.h"
 #include "select/selection.h"
 
 #include <array>
@@ -46,7 +47,7 @@ public:
     }
     // Summed deposit of a voxel over all passes: flux x density x length (W).
     Rgb deposited(size_t voxel) const;
-    uint32_t count(size_t voxel) const { return grid_.count[voxel]; }
+    uint32_t count(size_t voxel) const { return count_[voxel]; }
     // Isotropically scattered radiance of a voxel, averaged over passes:
     // deposit / (passes x 4 pi x voxel volume), W/(m^2 sr) per metre of path through it.
     Rgb radiance(size_t voxel) const;
@@ -54,35 +55,51 @@ public:
     Vec3 voxelCentre(int x, int y, int z) const;
 
 private:
-    // Per voxel its deposit (W; RGB and a zero, for four-wide adds) and its photon count; the
-    // grids have n^3 voxels and one that takes the nothing of idle lanes in walkLanes.
-    struct Grid {
-        std::vector<std::array<float, 4>> value;
-        std::vector<uint32_t> count;
-    };
-    // A segment's walk through the grid (see startWalk) for one lane of walkLanes: voxel indices
-    // and their steps per axis, walk parameters in kWalkScale units of the part inside the box.
+    // A segment's walk through the voxels of some z layers (see startWalk), for a lane of
+    // walkLanes: voxel indices and their steps per axis, and walk parameters in kWalkScale units
+    // of the segment's part inside the box.
     static constexpr float kWalkScale = 0x1p24f;
     struct LaneWalk {
         int32_t voxel, stride[3];
-        int32_t next[3], delta[3], end;
+        int32_t next[3], delta[3], start, end;
         float perUnit[3]; // deposit per unit of the walk parameter (W)
     };
-    // The walk of a segment; false when it misses the box.
-    bool prepare(Vec3 start, Vec3 end, Rgb flux, LaneWalk& walk) const;
-    // Walks the segments into the grid.
-    void walkLanes(Grid& grid, const LaneWalk* walks, size_t count) const;
+    // A selected segment's walk through the whole grid, with its deposit per unit of the walk
+    // parameter (W), and the z range [zLo, zHi] (grid units) of its part inside the box and about
+    // how much work walking that part is (in voxel visits).
+    struct BoxWalk {
+        WalkStart<int32_t> walk;
+        Rgb perUnit;
+        float zLo, zHi, visits;
+    };
+    // The selected segments of a photon block that cross the box, and an estimate of the work of
+    // walking them per z layer, as differences from one layer to the next.
+    struct BlockWalks {
+        std::vector<BoxWalk> walks;
+        std::vector<float> workSteps;
+    };
+    // The walk of a segment through the grid; false when it misses the box.
+    bool startBoxWalk(Vec3 start, Vec3 end, Rgb flux, BoxWalk& box) const;
+    // The part of a walk in the z layers [zBegin, zEnd); false when it has none.
+    bool prepare(const BoxWalk& box, int zBegin, int zEnd, LaneWalk& walk) const;
+    // Walks the walks that next(walk) gives until it returns false, kLanes at a time.
+    template <class Next> void walkLanes(Next&& next);
 
     VolumeBox box_;
     VolumeSettings settings_;
     Selection selection_;
     int n_;
     Vec3 voxelSize_; // m, along each box axis
-    Grid grid_;
+    // Per voxel its deposit (W; RGB and a zero, for four-wide adds) and its photon count: n^3
+    // voxels and an extra one, which idle lanes of walkLanes count into.
+    std::vector<std::array<float, 4>> value_;
+    std::vector<uint32_t> count_;
     int passes_ = 0;
-    // Per work item of consume(), reused: its walks, and its grid (all zero between passes).
-    std::vector<std::vector<LaneWalk>> walks_;
-    std::vector<Grid> partials_;
+    // consume() splits the grid into slabs of z layers, two per thread, with about the same work
+    // each: the threads' slabs stay apart (and in their caches) without grids of their own, and
+    // each walk is cut where it crosses from one slab to the next, exactly, so that the result is
+    // the same on any thread count but for the order of additions.
+    std::vector<BlockWalks> blocks_; // one per photon block of consume(), reused
 };
 
 } // namespace ls

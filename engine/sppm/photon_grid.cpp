@@ -112,13 +112,35 @@ void PhotonGrid::sort(size_t blocks) {
     }
 }
 
+bool PhotonGrid::holds(const Neighbourhood& hood, const int cell[3]) const {
+    return hood.build == builds_ && std::equal(cell, cell + 3, hood.cell);
+}
+
 void PhotonGrid::neighbourhood(Vec3 p, Neighbourhood& hood) const {
-    const int x = cellCoord(p.x), y = cellCoord(p.y), z = cellCoord(p.z);
-    if (hood.build == builds_ && hood.cell[0] == x && hood.cell[1] == y && hood.cell[2] == z) {
-        return;
+    const int cell[3] = {cellCoord(p.x), cellCoord(p.y), cellCoord(p.z)};
+    if (!holds(hood, cell)) {
+        fill(cell, hood);
     }
+}
+
+const PhotonGrid::Neighbourhood& PhotonGrid::NeighbourhoodCache::get(const PhotonGrid& grid,
+                                                                     Vec3 p) {
+    const int cell[3] = {grid.cellCoord(p.x), grid.cellCoord(p.y), grid.cellCoord(p.z)};
+    for (const Neighbourhood& hood : hoods_) {
+        if (grid.holds(hood, cell)) {
+            return hood;
+        }
+    }
+    Neighbourhood& hood = hoods_[next_];
+    next_ = (next_ + 1) % kSize;
+    grid.fill(cell, hood);
+    return hood;
+}
+
+void PhotonGrid::fill(const int cell[3], Neighbourhood& hood) const {
+    const int x = cell[0], y = cell[1], z = cell[2];
     hood.build = builds_;
-    hood.cell[0] = x, hood.cell[1] = y, hood.cell[2] = z;
+    std::copy(cell, cell + 3, hood.cell);
     // Bucket ranges [first, last] of the 9 rows of 3 cells, split where they wrap.
     uint32_t first[Neighbourhood::kMaxRuns], last[Neighbourhood::kMaxRuns];
     int count = 0;

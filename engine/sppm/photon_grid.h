@@ -45,9 +45,21 @@ public:
         static constexpr int kMaxRuns = 18; // 9 rows, each split at most once by wrapping
         Run runs[kMaxRuns];
         int runCount = 0;
-        // What it holds: the grid's build and the centre cell; set by PhotonGrid::neighbourhood.
+        // What it holds: the grid's build and the centre cell; set by PhotonGrid.
         uint64_t build = 0;
         int cell[3] = {};
+    };
+    // Recent neighbourhoods, for gathers that move about a small area (a tile of pixels): get()
+    // returns the neighbourhood of p's cell, made in place of the least recent one when it holds
+    // none.
+    class NeighbourhoodCache {
+    public:
+        const Neighbourhood& get(const PhotonGrid& grid, Vec3 p);
+
+    private:
+        static constexpr int kSize = 4;
+        Neighbourhood hoods_[kSize];
+        int next_ = 0;
     };
 
     // Collects every selected segment that ends on a surface; `radius` is the gather radius (m).
@@ -89,6 +101,9 @@ private:
     int cellCoord(float x) const { return static_cast<int>(std::floor(x * invCell_)); }
     // The hash of a cell; the hash of (x + 1, y, z) is one more. Buckets take it modulo the table.
     static uint32_t hash(int x, int y, int z);
+    bool holds(const Neighbourhood& hood, const int cell[3]) const;
+    // Makes `hood` the neighbourhood of the cell.
+    void fill(const int cell[3], Neighbourhood& hood) const;
 
     float radius_ = 0, invCell_ = 0;
     uint32_t mask_ = 0;

@@ -29,10 +29,10 @@ float sum(Lanes lanes) {
     return s;
 }
 
-// Calls visit(i, near, wx, wy, wz, r, g, b) for every kLanes deposits from i in the runs of
-// `hood`, where near marks the lanes of the deposits that count for a gather at x with geometric
-// normal n: within `radius` of x, close to its tangent plane (not on another surface nearby) and
-// arriving on the side the point is seen from (woFront); r, g, b are their fluxes, zero elsewhere.
+// Calls visit(near, wx, wy, wz, r, g, b) for every kLanes deposits in the runs of `hood`, where
+// near marks the lanes of the deposits that count for a gather at x with geometric normal n:
+// within `radius` of x, close to its tangent plane (not on another surface nearby) and arriving on
+// the side the point is seen from (woFront); wi is theirs, and r, g, b their flux, zero elsewhere.
 template <class Visit>
 void forEachNearLanes(const PhotonColumns& d, const PhotonGrid::Neighbourhood& hood, Vec3 x, Vec3 n,
                       float radius, bool woFront, Visit&& visit) {
@@ -111,35 +111,35 @@ float SppmRenderer::currentRadius() const {
 }
 
 SppmRenderer::Gathered SppmRenderer::gather(const VisiblePoint& vp, float radius,
-                                            PhotonGrid::Neighbourhood& hood) const {
+                                            const PhotonGrid::Neighbourhood& hood) const {
     const Vec3 n = vp.surface.geometricNormal;
     const bool woFront = dot(vp.wo, n) > 0;
-    grid_.neighbourhood(vp.surface.position, hood);
+    const bool diffuse = vp.lobe == Lobe::Diffuse;
     Lanes r{}, g{}, b{};
     Gathered gathered;
-    if (vp.lobe == Lobe::Diffuse) {
+    if (diffuse) { // f is constant: it is applied once, below
         forEachNearLanes(grid_.deposits(), hood, vp.surface.position, n, radius, woFront,
                          [&](Mask, Lanes, Lanes, Lanes, Lanes fr, Lanes fg, Lanes fb) {
                              r += fr, g += fg, b += fb;
                          });
-        gathered.incident = {sum(r), sum(g), sum(b)};
-        // f is constant: apply it once.
-        gathered.reflected = gathered.incident * vp.params.baseColor * kInvPi;
-        return gathered;
+    } else {
+        forEachNearLanes(
+            grid_.deposits(), hood, vp.surface.position, n, radius, woFront,
+            [&](Mask near, Lanes wx, Lanes wy, Lanes wz, Lanes fr, Lanes fg, Lanes fb) {
+                r += fr, g += fg, b += fb;
+                for (size_t lane = 0; lane < kLanes; ++lane) {
+                    if (near[lane]) {
+                        gathered.reflected += evaluateLobe(vp.lobe, vp.params, vp.surface, vp.wo,
+                                                           {wx[lane], wy[lane], wz[lane]}) *
+                                              Rgb{fr[lane], fg[lane], fb[lane]};
+                    }
+                }
+            });
     }
-    forEachNearLanes(grid_.deposits(), hood, vp.surface.position, n, radius, woFront,
-                     [&](Mask near, Lanes wx, Lanes wy, Lanes wz, Lanes fr, Lanes fg, Lanes fb) {
-                         r += fr, g += fg, b += fb;
-                         for (size_t lane = 0; lane < kLanes; ++lane) {
-                             if (near[lane]) {
-                                 gathered.reflected +=
-                                     evaluateLobe(vp.lobe, vp.params, vp.surface, vp.wo,
-                                                  {wx[lane], wy[lane], wz[lane]}) *
-                                     Rgb{fr[lane], fg[lane], fb[lane]};
-                             }
-                         }
-                     });
     gathered.incident = {sum(r), sum(g), sum(b)};
+    if (diffuse) {
+        gathered.reflected = gathered.incident * vp.params.baseColor * kInvPi;
+    }
     return gathered;
 }
 
@@ -153,22 +153,28 @@ void SppmRenderer::consume(const SegmentBatch& batch, ThreadPool& pool) {
     grid_.build(batch, radius, settings_.selection, pool);
     const bool withEmission = settings_.selection.selectsAll();
     const float norm = 1.0f / (kPi * radius * radius);
-    const int width = settings_.width;
-    pool.parallelFor(size_t(settings_.height), [&](size_t row, unsigned) {
-        PhotonGrid::Neighbourhood hood; // neighbouring pixels mostly share it
-        for (int x = 0; x < width; ++x) {
-            const size_t pixel = row * size_t(width) + size_t(x);
-            const VisiblePoint& vp = points_[pixel];
-            Rgb estimate = withEmission ? vp.emitted : Rgb{}, irradiance{};
-            if (maxComponent(vp.throughput) > 0) {
-                const Gathered g = gather(vp, radius, hood);
-                estimate += vp.throughput * g.reflected * norm;
-                irradiance = g.incident * norm;
+    // Tiles of pixels, whose visible points mostly share a few neighbourhoods of the grid.
+    constexpr int kTile = 8;
+    const int width = settings_.width, height = settings_.height;
+    const int tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
+    pool.parallelFor(size_t(tilesX) * size_t(tilesY), [&](size_t tile, unsigned) {
+        PhotonGrid::NeighbourhoodCache hoods;
+        const int x0 = int(tile % size_t(tilesX)) * kTile, y0 = int(tile / size_t(tilesX)) * kTile;
+        for (int y = y0; y < std::min(height, y0 + kTile); ++y) {
+            for (int x = x0; x < std::min(width, x0 + kTile); ++x) {
+                const size_t pixel = size_t(y) * size_t(width) + size_t(x);
+                const VisiblePoint& vp = points_[pixel];
+                Rgb estimate = withEmission ? vp.emitted : Rgb{}, irradiance{};
+                if (maxComponent(vp.throughput) > 0) {
+                    const Gathered g = gather(vp, radius, hoods.get(grid_, vp.surface.position));
+                    estimate += vp.throughput * g.reflected * norm;
+                    irradiance = g.incident * norm;
+                }
+                double* s = &sum_[3 * pixel];
+                s[0] += estimate.x, s[1] += estimate.y, s[2] += estimate.z;
+                double* e = &irradianceSum_[3 * pixel];
+                e[0] += irradiance.x, e[1] += irradiance.y, e[2] += irradiance.z;
             }
-            double* s = &sum_[3 * pixel];
-            s[0] += estimate.x, s[1] += estimate.y, s[2] += estimate.z;
-            double* e = &irradianceSum_[3 * pixel];
-            e[0] += irradiance.x, e[1] += irradiance.y, e[2] += irradiance.z;
         }
     });
     ++iterations_;

@@ -53,7 +53,9 @@ private:
     struct Gathered {
         Rgb reflected, incident;
     };
-    Gathered gather(const VisiblePoint& vp, float radius, PhotonGrid::Neighbourhood& hood) const;
+    // `hood` is the neighbourhood of the point's cell.
+    Gathered gather(const VisiblePoint& vp, float radius,
+                    const PhotonGrid::Neighbourhood& hood) const;
     Image averaged(const std::vector<double>& sum) const;
 
     const Accel& accel_;

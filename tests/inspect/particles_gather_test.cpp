@@ -1,6 +1,7 @@
 // The particles' gather through their cell grid finds what a brute-force search of every segment
 // against every particle finds: each particle's velocity follows the flux-weighted direction of
-// the segments passing within its radius.
+// the segments passing within its radius. It sums photon block by photon block, so the flow is
+// the same bit for bit on any thread count.
 #include "inspect/particles.h"
 #include "scene/demo_scenes.h"
 #include "support/trace_fixture.h"
@@ -63,6 +64,37 @@ TEST(ParticlesGather, VelocitiesFollowABruteForceGather) {
         ++checked;
     }
     EXPECT_GT(checked, 250);
+}
+
+TEST(ParticlesGather, FlowIsTheSameOnAnyThreadCount) {
+    const Scene scene = test::loadBuilt(makeCornellBox(CornellLight::Area, 32, 16), "cornell");
+    ParticleEmitter emitter;
+    emitter.centre = {0, 1, 0};
+    emitter.radius = 0.4f;
+    emitter.spawnPerStep = 100;
+    emitter.particleRadius = 0.05f;
+    emitter.speed = 0.02f;
+    std::vector<std::vector<Particle>> flows;
+    for (unsigned threads : {1u, 3u}) {
+        test::TracedScene traced(scene, threads);
+        ParticleField field(traced.accel, emitter, Selection());
+        SegmentBatch batch;
+        for (uint32_t step = 0; step < 4; ++step) {
+            traced.tracer.trace(step, 16'000, batch);
+            field.consume(batch, traced.pool);
+            field.step();
+        }
+        flows.push_back(field.particles());
+    }
+    ASSERT_EQ(flows[0].size(), flows[1].size());
+    ASSERT_GT(flows[0].size(), 200u);
+    for (size_t i = 0; i < flows[0].size(); ++i) {
+        const Particle &a = flows[0][i], &b = flows[1][i];
+        ASSERT_EQ(a.id, b.id);
+        ASSERT_TRUE(a.position.x == b.position.x && a.position.y == b.position.y &&
+                    a.position.z == b.position.z)
+            << "particle " << a.id;
+    }
 }
 
 } // namespace

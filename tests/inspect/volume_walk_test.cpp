@@ -1,6 +1,7 @@
-// The volume's four-lane walk and per-thread partial grids: consume() over 1, 2 and 3 threads
-// holds what one deposit() per selected segment holds (counts exactly, deposits to rounding), and
-// is bit for bit the same on every run with the same thread count.
+// The volume's four-lane walk, cut into slabs of z layers where the threads' shares of the work
+// meet: consume() over 1, 2 and 3 threads holds what one deposit() per selected segment holds
+// (counts exactly, deposits to the rounding of their order), and is bit for bit the same on every
+// run with the same thread count.
 #include "inspect/volume.h"
 #include "scene/demo_scenes.h"
 #include "support/trace_fixture.h"
