@@ -3,7 +3,8 @@
 #   1. a short fuzzing run of the glTF loader (clang + libFuzzer, ASan, UBSan),
 #   2. the tracer, renderer and thread-pool tests under ThreadSanitizer (build-tsan),
 #   3. a short fuzzing run of the server's request handling (libFuzzer, ASan, UBSan),
-#   4. the server tests under AddressSanitizer and LeakSanitizer (build-fuzz): clients killed
+#   4. the server tests under AddressSanitizer and LeakSanitizer (build-fuzz; a small quarantine
+#      so that the memory-bound test measures the server, not ASan): clients killed
 #      mid-stream, bad input and shutdown must leave no leak and no memory error,
 #   5. the whole ctest suite (build-test): unit, physics, loader, server, client and CLI tests.
 # Usage: scripts/test.sh                     everything
@@ -23,7 +24,7 @@ if [ "${LIGHTSCOPE_QUICK:-0}" != "1" ]; then
   echo "== server tests under AddressSanitizer (build-fuzz: the same clang ASan build)"
   asan_tests=(lightscope-server scene_upload_test request_validation_test stream_test)
   cmake --build "$root/build-fuzz" --parallel "$(nproc)" --target "${asan_tests[@]}"
-  ASAN_OPTIONS="detect_leaks=1:abort_on_error=0" \
+  ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:quarantine_size_mb=16" \
     LSAN_OPTIONS="suppressions=$root/tests/server/lsan.supp:print_suppressions=0" \
     ctest --test-dir "$root/build-fuzz" --output-on-failure --timeout 900 \
     -R 'SceneUpload|RequestValidation|Stream\.'
