@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Every test: installs what is missing, then
 #   1. a short fuzzing run of the glTF loader (clang + libFuzzer, ASan, UBSan),
-#   2. the tracer, renderer and thread-pool tests under ThreadSanitizer (build-tsan),
-#   3. a short fuzzing run of the server's request handling (libFuzzer, ASan, UBSan),
-#   4. the server tests under AddressSanitizer and LeakSanitizer (build-fuzz; a small quarantine
+#   2. a short fuzzing run of the server's request handling (libFuzzer, ASan, UBSan),
+#   3. the server tests under AddressSanitizer and LeakSanitizer (build-fuzz; a small quarantine
 #      so that the memory-bound test measures the server, not ASan): clients killed
 #      mid-stream, bad input and shutdown must leave no leak and no memory error,
+#   4. the tracer, renderer and thread-pool tests under ThreadSanitizer (build-tsan),
 #   5. the whole ctest suite (build-test): unit, physics, loader, server, client and CLI tests.
 # Usage: scripts/test.sh                     everything
 #        LIGHTSCOPE_QUICK=1 scripts/test.sh  the main suite only
