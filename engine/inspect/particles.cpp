@@ -2,6 +2,7 @@
 #include "inspect/particles.h"
 
 #include "core/grid_walk.h"
+#include "core/lanes.h"
 #include "core/rng.h"
 #include "core/sampling.h"
 #include "core/thread_pool.h"
@@ -13,16 +14,11 @@ namespace ls {
 
 namespace {
 
-// Segments are tested against kLanes particles at once, with GCC's (and Clang's) vector types.
-constexpr uint32_t kLanes = 4;
-using Floats = float __attribute__((vector_size(kLanes * sizeof(float))));
-using Ints = int32_t __attribute__((vector_size(kLanes * sizeof(int32_t))));
-
-Floats load(const float* v) {
-    Floats f;
-    std::memcpy(&f, v, sizeof f);
-    return f;
-}
+// Segments are tested against kLanes particles at once (core/lanes.h).
+constexpr uint32_t kLanes = lanes::kLanes;
+using lanes::Floats;
+using lanes::Ints;
+using lanes::load;
 
 // A segment a + ab t, t in [0, 1], |ab| > 0, and a radius, in all lanes.
 struct SegmentLanes {

@@ -2,6 +2,7 @@
 #include "inspect/volume.h"
 
 #include "core/grid_walk.h"
+#include "core/lanes.h"
 #include "core/thread_pool.h"
 #include "core/units.h"
 
@@ -12,16 +13,11 @@ namespace ls {
 
 namespace {
 
-// walkLanes walks kLanes segments at once, with GCC's (and Clang's) vector types.
-constexpr int kLanes = 4;
-using Ints = int32_t __attribute__((vector_size(kLanes * sizeof(int32_t))));
-using Floats = float __attribute__((vector_size(kLanes * sizeof(float))));
-
-bool any(Ints mask) {
-    uint64_t halves[2];
-    std::memcpy(halves, &mask, sizeof halves);
-    return (halves[0] | halves[1]) != 0;
-}
+// walkLanes walks kLanes segments at once (core/lanes.h).
+constexpr int kLanes = int(lanes::kLanes);
+using lanes::any;
+using lanes::Floats;
+using lanes::Ints;
 
 } // namespace
 

@@ -1,6 +1,7 @@
 // SPPM iterations and the gather; see sppm_renderer.h.
 #include "sppm/sppm_renderer.h"
 
+#include "core/lanes.h"
 #include "core/thread_pool.h"
 #include "core/units.h"
 
@@ -10,15 +11,14 @@ namespace ls {
 
 namespace {
 
-// The gather works on kLanes photons at once, with GCC's (and Clang's) vector types.
+// The gather works on kLanes photons at once (core/lanes.h).
 constexpr size_t kLanes = PhotonGrid::kLanes;
-using Lanes = float __attribute__((vector_size(kLanes * sizeof(float))));
-using Mask = int32_t __attribute__((vector_size(kLanes * sizeof(int32_t))));
+static_assert(kLanes == lanes::kLanes, "the photon columns are padded for the lane width");
+using Lanes = lanes::Floats;
+using Mask = lanes::Ints;
 
 Lanes load(const float* v, size_t i) {
-    Lanes lanes;
-    std::memcpy(&lanes, v + i, sizeof lanes);
-    return lanes;
+    return lanes::load(v + i);
 }
 
 float sum(Lanes lanes) {
