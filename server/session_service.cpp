@@ -16,6 +16,13 @@ template <class Request> std::shared_ptr<Session> sessionOf(SessionManager& m, c
     return m.get(r.session_id());
 }
 
+const Probe& probeOf(const LiveSession& live, uint32_t id) {
+    if (const Probe* probe = live.probe(id)) {
+        return *probe;
+    }
+    throw notFound("probe " + std::to_string(id));
+}
+
 void toolInfo(uint32_t id, const char* kind, pb::ToolInfo& out) {
     out.set_tool_id(id);
     out.set_kind(kind);
@@ -188,11 +195,7 @@ grpc::ServerUnaryReactor* SessionServiceImpl::QueryLightPaths(grpc::CallbackServ
                                                               pb::LightPaths* out) {
     return guardUnary(env_, "QueryLightPaths", c, [&] {
         sessionOf(sessions_, *r)->read([&](const LiveSession& live) {
-            const Probe* probe = live.probe(r->tool_id());
-            if (!probe) {
-                throw notFound("probe " + std::to_string(r->tool_id()));
-            }
-            *out = buildLightPaths(live, r->tool_id(), *probe,
+            *out = buildLightPaths(live, r->tool_id(), probeOf(live, r->tool_id()),
                                    r->has_epsilon() ? std::optional(r->epsilon()) : std::nullopt,
                                    r->cluster_by());
         });
@@ -204,11 +207,8 @@ grpc::ServerUnaryReactor* SessionServiceImpl::ExportProbe(grpc::CallbackServerCo
                                                           pb::ProbeUpdate* out) {
     return guardUnary(env_, "ExportProbe", c, [&] {
         sessionOf(sessions_, *r)->read([&](const LiveSession& live) {
-            const Probe* probe = live.probe(r->tool_id());
-            if (!probe) {
-                throw notFound("probe " + std::to_string(r->tool_id()));
-            }
-            *out = buildProbeUpdate(live, r->tool_id(), *probe, {}, Precision::Export);
+            *out = buildProbeUpdate(live, r->tool_id(), probeOf(live, r->tool_id()), {},
+                                    Precision::Export);
         });
     });
 }
