@@ -53,12 +53,20 @@ std::string quoted(char c) {
     return std::string("byte 0x") + hex[byte >> 4] + hex[byte & 0xF];
 }
 
+// At most the first `shown` characters of `text`, with "..." when it is longer.
+std::string shortened(std::string_view text, size_t shown) {
+    std::string s(text.substr(0, shown));
+    if (text.size() > shown) {
+        s.append("...");
+    }
+    return s;
+}
+
+constexpr size_t kShownName = 40; // characters of a name that a message quotes at most
+
 std::string quoted(std::string_view name) {
-    std::string s;
-    s.reserve(name.size() + 2);
-    s += '\'';
-    s += name;
-    s += '\'';
+    std::string s(1, '\'');
+    s.append(shortened(name, kShownName)).push_back('\'');
     return s;
 }
 
@@ -88,6 +96,11 @@ public:
 
     // Reads the whole expression; afterwards `atoms` and `follow` describe the automaton.
     Fragment parse() {
+        if (text_.size() > PathExpression::kMaxLength) {
+            fail("too long: " + counted(text_.size(), "character") + ", at most " +
+                     std::to_string(PathExpression::kMaxLength),
+                 PathExpression::kMaxLength);
+        }
         skipSpace();
         if (atEnd()) {
             fail("empty expression", 0);
@@ -104,8 +117,11 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string& message, size_t at) const {
+        const bool cut = text_.size() > PathExpression::kMaxQuoted;
         throw SelectionError("light-path expression: " + message + " at position " +
-                                 std::to_string(at) + " in \"" + std::string(text_) + "\"",
+                                 std::to_string(at) + " in \"" +
+                                 shortened(text_, PathExpression::kMaxQuoted) + "\"" +
+                                 (cut ? " (" + counted(text_.size(), "character") + ")" : ""),
                              at);
     }
     bool atEnd() const { return pos_ >= text_.size(); }
@@ -173,9 +189,16 @@ private:
         const size_t at = pos_;
         const char c = peek();
         if (c == '(') {
+            if (depth_ == PathExpression::kMaxDepth) {
+                fail("brackets nested too deep: at most " +
+                         std::to_string(PathExpression::kMaxDepth) + " levels",
+                     at);
+            }
+            ++depth_;
             ++pos_;
             skipSpace();
             const Fragment group = alternation('(', at);
+            --depth_;
             if (atEnd()) {
                 fail("unclosed '('", at);
             }
@@ -314,14 +337,14 @@ private:
         const auto [end, error] = std::from_chars(name.data(), name.data() + name.size(), id);
         if (error == std::errc() && end == name.data() + name.size()) {
             if (id >= items.size()) {
-                fail(kind + " id " + std::string(name) + " is out of range (the scene has " +
+                fail(kind + " id " + shortened(name, kShownName) + " is out of range (the scene has " +
                          counted(items.size(), kind) + ")",
                      at);
             }
             return static_cast<uint32_t>(id);
         }
         if (error == std::errc::result_out_of_range) {
-            fail(kind + " id " + std::string(name) + " is out of range", at);
+            fail(kind + " id " + shortened(name, kShownName) + " is out of range", at);
         }
         fail("no " + kind + " named " + shown + hint, at);
     }
@@ -346,6 +369,7 @@ private:
     std::string_view text_;
     const Scene& scene_;
     size_t pos_ = 0;
+    int depth_ = 0; // '(' open around the current position
 };
 
 } // namespace

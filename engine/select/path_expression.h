@@ -19,6 +19,12 @@ class PathExpression {
 public:
     // Event atoms an expression may hold: every atom is one automaton state, plus the start.
     static constexpr int kMaxAtoms = 63;
+    // Characters an expression may have (a longer one is refused before it is read) and levels
+    // of brackets '(' it may nest: bounds on the work and the stack a request can ask for.
+    static constexpr size_t kMaxLength = 4096;
+    static constexpr int kMaxDepth = 32;
+    // Characters of the expression that an error message quotes at most.
+    static constexpr size_t kMaxQuoted = 80;
 
     // Parses `text` and resolves the names in <...> against the scene. Throws SelectionError.
     PathExpression(std::string_view text, const Scene& scene);

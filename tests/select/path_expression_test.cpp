@@ -43,6 +43,35 @@ TEST_F(PathExpressionTest, AtMostSixtyThreeAtoms) {
     EXPECT_NE(std::string(e.what()).find("at most 63"), std::string::npos) << e.what();
 }
 
+TEST_F(PathExpressionTest, NestingDepthAndLengthAreBoundedAndErrorsQuoteAShortPrefix) {
+    const auto nested = [](int depth) {
+        return std::string(size_t(depth), '(') + "L" + std::string(size_t(depth), ')');
+    };
+    EXPECT_EQ(PathExpression(nested(PathExpression::kMaxDepth), scene).atoms(), 1);
+    const SelectionError deep = errorOf(nested(PathExpression::kMaxDepth + 1));
+    EXPECT_EQ(deep.position(), size_t(PathExpression::kMaxDepth));
+    EXPECT_NE(std::string(deep.what()).find("nested too deep"), std::string::npos) << deep.what();
+
+    // 200,000 brackets: refused by length before the parser recurses at all.
+    const std::string huge = nested(200000);
+    const SelectionError e = errorOf(huge);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("too long: 400001 characters, at most 4096"), std::string::npos) << what;
+    EXPECT_LT(what.size(), 300u) << what;
+
+    // Under the length limit but far too deep: the depth check stops it.
+    const SelectionError tooDeep = errorOf(nested(2000));
+    EXPECT_NE(std::string(tooDeep.what()).find("nested too deep"), std::string::npos);
+    EXPECT_LT(std::string(tooDeep.what()).size(), 300u);
+
+    const std::string longName(3000, 'x');
+    const std::string named = errorOf("L .* <" + longName + ">").what();
+    EXPECT_NE(named.find("no object named 'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx...'"),
+              std::string::npos)
+        << named;
+    EXPECT_LT(named.size(), 300u);
+}
+
 TEST_F(PathExpressionTest, BadExpressionsNameTheProblemAndItsPosition) {
     struct Case {
         const char* text;
