@@ -12,6 +12,9 @@ find_package(Protobuf REQUIRED)
 find_package(gRPC CONFIG REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(ZLIB REQUIRED)
+# cpp-httplib (the HTTP port): Debian ships it as a shared library with a pkg-config file.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(httplib REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # Debian's OpenImageIO config lists /usr/include/opencv4 among its include directories even when
 # OpenCV is not installed, which breaks the generate step; drop include directories that do not exist.

@@ -10,7 +10,7 @@ packages=(
   libtinygltf-dev
   libopenimageio-dev openimageio-tools
   libopenvdb-dev libboost-iostreams-dev
-  libspdlog-dev libcli11-dev
+  libspdlog-dev libcli11-dev libcpp-httplib-dev
   ocl-icd-opencl-dev opencl-headers pocl-opencl-icd
   libgtest-dev nlohmann-json3-dev python3 python3-grpcio python3-protobuf
 )

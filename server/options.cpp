@@ -9,8 +9,23 @@ namespace ls::server {
 void addServerOptions(CLI::App& app, ServerOptions& o) {
     app.add_option("--listen", o.listen, "gRPC address host:port")->capture_default_str();
     app.add_option("--http", o.http,
-                   "HTTP address host:port for /metrics (Prometheus) and /healthz; '' = off")
+                   "HTTP address host:port for /metrics (Prometheus), /healthz, the gRPC-Web "
+                   "bridge and the page; '' = off")
         ->capture_default_str();
+    app.add_option("--web-root", o.webRoot,
+                   "Folder of the built web page (web/dist) served on --http; '' = no page");
+    app.add_option("--cors-origin", o.corsOrigin,
+                   "Origin (scheme://host:port) allowed to call gRPC-Web from another site; "
+                   "'*' = any; '' = the page's own origin only")
+        ->capture_default_str();
+    app.add_option("--http-threads", o.httpThreads,
+                   "HTTP connections served at once (each open gRPC-Web stream holds one)")
+        ->capture_default_str()
+        ->check(CLI::Range(4u, 4096u));
+    app.add_option("--http-request-timeout", o.httpRequestSeconds,
+                   "Seconds in which a whole HTTP request (line, headers, body) must arrive")
+        ->capture_default_str()
+        ->check(CLI::Range(0.1, 3600.0));
     app.add_option("--data-dir", o.dataDir,
                    "Folder for uploaded scenes (content-addressed; kept across restarts)")
         ->capture_default_str();
@@ -72,6 +87,14 @@ void validate(const ServerOptions& o) {
             "refusing to listen on " + o.listen +
             " without --token-file or --tls-cert/--tls-key: anyone who reaches it could run "
             "sessions. Add a token file or TLS, or pass --insecure to accept the risk.");
+    }
+    if (!o.http.empty() && !isLoopback(o.http) && (o.tokenFile.empty() || !o.insecure)) {
+        throw std::invalid_argument(
+            "refusing to serve HTTP on " + o.http +
+            " without --token-file and --insecure: the HTTP port (gRPC-Web, the page) is "
+            "plaintext, so tokens would cross the network in clear. Put a TLS proxy in front "
+            "(deploy/envoy.yaml) and keep --http on loopback, or pass --token-file and "
+            "--insecure to accept the risk.");
     }
 }
 

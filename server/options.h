@@ -26,7 +26,11 @@ struct Limits {
 
 struct ServerOptions {
     std::string listen = "127.0.0.1:50051"; // gRPC
-    std::string http = "127.0.0.1:8080";    // metrics and health; empty = off
+    std::string http = "127.0.0.1:8080";    // metrics, health, gRPC-Web and the page; empty = off
+    std::string webRoot;                    // the built page's files (web/dist); empty = none
+    std::string corsOrigin;                 // a cross origin allowed on gRPC-Web; '*' = any
+    unsigned httpThreads = 64;              // HTTP connections served at once
+    double httpRequestSeconds = 30;         // whole-request deadline on the HTTP port
     std::string dataDir = "lightscope-data";
     std::string tokenFile; // one bearer token per line
     std::string tlsCert, tlsKey;
@@ -45,7 +49,9 @@ void addServerOptions(CLI::App& app, ServerOptions& options);
 bool isLoopback(const std::string& address);
 
 // Throws std::invalid_argument when the options are unsafe or inconsistent: a non-loopback
-// listen address without a token file or TLS (unless --insecure), half a TLS pair.
+// listen address without a token file or TLS (unless --insecure), a non-loopback --http
+// address without a token file and --insecure (the HTTP port is plaintext: put a TLS proxy such
+// as deploy/envoy.yaml in front), half a TLS pair.
 void validate(const ServerOptions& options);
 
 } // namespace ls::server

@@ -31,6 +31,10 @@ std::string readFile(const std::string& path, const char* option) {
     return s.str();
 }
 
+// Message limits of the gRPC port; the bridge's in-process channel mirrors them.
+constexpr int kMaxReceiveBytes = int(SceneStore::kMaxPartBytes) + (64 << 10);
+constexpr int kMaxSendBytes = 256 << 20;
+
 std::shared_ptr<grpc::ServerCredentials> credentials(const ServerOptions& o) {
     if (o.tlsCert.empty()) {
         return grpc::InsecureServerCredentials();
@@ -63,6 +67,7 @@ struct ServerApp::State {
     std::unique_ptr<SceneServiceImpl> sceneService;
     std::unique_ptr<SessionServiceImpl> sessionService;
     std::unique_ptr<grpc::Server> server;
+    std::shared_ptr<GrpcWebBridge> bridge;
     std::unique_ptr<HttpServer> http;
 };
 
@@ -97,24 +102,44 @@ int ServerApp::run() {
     builder.AddListeningPort(o.listen, credentials(o), &port);
     builder.RegisterService(s.sceneService.get());
     builder.RegisterService(s.sessionService.get());
-    builder.SetMaxReceiveMessageSize(int(SceneStore::kMaxPartBytes) + (64 << 10));
-    builder.SetMaxSendMessageSize(256 << 20);
+    builder.SetMaxReceiveMessageSize(kMaxReceiveBytes);
+    builder.SetMaxSendMessageSize(kMaxSendBytes);
     s.server = builder.BuildAndStart();
     if (!s.server || port == 0) {
         throw std::runtime_error("--listen " + o.listen + ": cannot listen there (in use?)");
     }
     if (!o.http.empty()) {
-        s.http = std::make_unique<HttpServer>(o.http, [&s] {
-            return s.metrics.prometheusText(s.sessions->count(), s.sessions->photonsPerSecond());
-        });
+        grpc::ChannelArguments channelArgs;
+        channelArgs.SetMaxReceiveMessageSize(kMaxSendBytes);
+        channelArgs.SetMaxSendMessageSize(kMaxReceiveBytes);
+        // Leave 8 workers for /healthz, /metrics, the page and unary calls.
+        const size_t maxStreams = o.httpThreads - std::min(o.httpThreads / 2, 8u);
+        s.bridge = std::make_shared<GrpcWebBridge>(
+            s.server->InProcessChannel(channelArgs),
+            GrpcWebOptions{size_t(kMaxReceiveBytes), maxStreams, o.corsOrigin});
+        HttpConnectionLimits limits;
+        limits.workers = o.httpThreads;
+        limits.requestDeadline = std::chrono::milliseconds(int64_t(o.httpRequestSeconds * 1000.0));
+        s.http = std::make_unique<HttpServer>(
+            HttpServerOptions{o.http, limits, o.webRoot},
+            [&s] {
+                return s.metrics.prometheusText(s.sessions->count(),
+                                                s.sessions->photonsPerSecond());
+            },
+            s.bridge);
     }
     const std::string host = o.listen.substr(0, o.listen.rfind(':'));
     std::printf("lightscope-server: gRPC on %s:%d (%s%s)\n", host.c_str(), port,
                 o.tlsCert.empty() ? "plaintext" : "TLS", s.auth.enabled() ? ", bearer tokens" : "");
     if (s.http) {
         const std::string httpHost = o.http.substr(0, o.http.rfind(':'));
-        std::printf("lightscope-server: metrics on http://%s:%d/metrics\n", httpHost.c_str(),
-                    s.http->port());
+        std::printf("lightscope-server: metrics on http://%s:%d/metrics, gRPC-Web on "
+                    "http://%s:%d/\n",
+                    httpHost.c_str(), s.http->port(), httpHost.c_str(), s.http->port());
+        if (!o.webRoot.empty()) {
+            std::printf("lightscope-server: open http://%s:%d/ in a browser\n", httpHost.c_str(),
+                        s.http->port());
+        }
     }
     if (o.demo) {
         const std::vector<uint8_t> glb = makeCornellBox(CornellLight::Area).toGlb();
@@ -132,11 +157,11 @@ int ServerApp::run() {
     const int signal = waitForSignal();
     spdlog::info("received signal {}: shutting down", signal);
     s.sessions->shutdown(); // streams end with UNAVAILABLE
+    if (s.http) {
+        s.http->stop(); // bridged calls cancelled, HTTP workers joined
+    }
     s.server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(5));
     s.store->discardUploads();
-    if (s.http) {
-        s.http->stop();
-    }
     spdlog::info("stopped");
     return 0;
 }

@@ -337,8 +337,8 @@ private:
         const auto [end, error] = std::from_chars(name.data(), name.data() + name.size(), id);
         if (error == std::errc() && end == name.data() + name.size()) {
             if (id >= items.size()) {
-                fail(kind + " id " + shortened(name, kShownName) + " is out of range (the scene has " +
-                         counted(items.size(), kind) + ")",
+                fail(kind + " id " + shortened(name, kShownName) +
+                         " is out of range (the scene has " + counted(items.size(), kind) + ")",
                      at);
             }
             return static_cast<uint32_t>(id);

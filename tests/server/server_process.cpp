@@ -44,7 +44,7 @@ ServerProcess::ServerProcess(std::vector<std::string> flags, fs::path dataDir) {
     log_ = scratch / "server.log";
     const auto has = [&](const std::string& flag) {
         for (const auto& f : flags) {
-            if (f.rfind(flag, 0) == 0) {
+            if (f == flag || f.rfind(flag + "=", 0) == 0) { // not --http-threads for --http
                 return true;
             }
         }
@@ -163,17 +163,26 @@ std::unique_ptr<pb::SessionService::Stub> ServerProcess::sessions() const {
     return pb::SessionService::NewStub(channel());
 }
 
-std::string httpGet(int port, const std::string& path) {
-    const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+int connectLoopback(int port) {
+    const int s = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
     sockaddr_in a{};
     a.sin_family = AF_INET;
     a.sin_port = htons(uint16_t(port));
     a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
     if (::connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
         ::close(s);
+        return -1;
+    }
+    return s;
+}
+
+std::string httpGet(int port, const std::string& path) {
+    const int s = connectLoopback(port);
+    if (s < 0) {
         return "";
     }
-    const std::string request = "GET " + path + " HTTP/1.1\r\nHost: localhost\r\n\r\n";
+    const std::string request =
+        "GET " + path + " HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n";
     ::send(s, request.data(), request.size(), 0);
     std::string reply;
     char buffer[4096];

@@ -46,6 +46,9 @@ private:
 // A loopback TCP port nobody listens on right now.
 int freePort();
 
+// A TCP connection to 127.0.0.1:port (a blocking socket; the caller closes it), or -1.
+int connectLoopback(int port);
+
 // GET http://127.0.0.1:port/path; returns the body ("" on failure).
 std::string httpGet(int port, const std::string& path);
 

@@ -1,0 +1,147 @@
+// Connection handling of the HTTP port; see http_connection.h.
+#include "server/http_connection.h"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+namespace ls::server {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr std::chrono::milliseconds kSlice{100}; // how often a waiting worker checks for stop
+
+void addressOf(const sockaddr_storage& a, std::string& ip, int& port) {
+    char text[INET6_ADDRSTRLEN] = {};
+    if (a.ss_family == AF_INET6) {
+        const auto& v6 = reinterpret_cast<const sockaddr_in6&>(a);
+        inet_ntop(AF_INET6, &v6.sin6_addr, text, sizeof text);
+        port = ntohs(v6.sin6_port);
+    } else {
+        const auto& v4 = reinterpret_cast<const sockaddr_in&>(a);
+        inet_ntop(AF_INET, &v4.sin_addr, text, sizeof text);
+        port = ntohs(v4.sin_port);
+    }
+    ip = text;
+}
+
+// A socket as httplib's Stream, with the deadline of the request being read.
+class DeadlineStream final : public httplib::Stream {
+public:
+    DeadlineStream(int fd, const BoundedHttpServer& server) : fd_(fd), server_(server) {}
+
+    // A new request starts: all of it must be read by now + the request deadline.
+    void beginRequest() { deadline_ = Clock::now() + server_.limits().requestDeadline; }
+
+    // Waits up to `limit` (in slices, so that a stopping server is noticed) for `events`.
+    bool waitFor(short events, Clock::time_point limit) const {
+        while (!server_.stopping()) {
+            const auto left = limit - Clock::now();
+            if (left <= Clock::duration::zero()) {
+                return false;
+            }
+            const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(left);
+            pollfd p{fd_, events, 0};
+            const int n = ::poll(&p, 1, int(std::min(ms, kSlice).count()) + 1);
+            if (n > 0) {
+                return true;
+            }
+            if (n < 0 && errno != EINTR) {
+                return false;
+            }
+        }
+        return false;
+    }
+
+    bool is_readable() const override {
+        if (waitFor(POLLIN, std::min(deadline_, Clock::now() + server_.limits().ioTimeout))) {
+            return true;
+        }
+        expired_ = expired_ || Clock::now() >= deadline_;
+        return false;
+    }
+
+    // Whether a read failed because the request's deadline had passed.
+    bool expired() const { return expired_; }
+
+    // Writable and the peer still there: a closed peer makes the socket readable with EOF.
+    bool is_writable() const override {
+        if (!waitFor(POLLOUT, Clock::now() + server_.limits().ioTimeout)) {
+            return false;
+        }
+        char byte;
+        const ssize_t n = ::recv(fd_, &byte, 1, MSG_PEEK | MSG_DONTWAIT);
+        return n > 0 || (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK));
+    }
+
+    ssize_t read(char* ptr, size_t size) override {
+        if (!is_readable()) {
+            return -1;
+        }
+        return ::recv(fd_, ptr, size, 0);
+    }
+
+    ssize_t write(const char* ptr, size_t size) override {
+        if (!waitFor(POLLOUT, Clock::now() + server_.limits().ioTimeout)) {
+            return -1;
+        }
+        return ::send(fd_, ptr, size, MSG_NOSIGNAL);
+    }
+
+    void get_remote_ip_and_port(std::string& ip, int& port) const override {
+        sockaddr_storage a{};
+        socklen_t n = sizeof a;
+        ::getpeername(fd_, reinterpret_cast<sockaddr*>(&a), &n);
+        addressOf(a, ip, port);
+    }
+
+    void get_local_ip_and_port(std::string& ip, int& port) const override {
+        sockaddr_storage a{};
+        socklen_t n = sizeof a;
+        ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &n);
+        addressOf(a, ip, port);
+    }
+
+    socket_t socket() const override { return fd_; }
+
+private:
+    int fd_;
+    const BoundedHttpServer& server_;
+    Clock::time_point deadline_ = Clock::now();
+    mutable bool expired_ = false;
+};
+
+} // namespace
+
+BoundedHttpServer::BoundedHttpServer(HttpConnectionLimits limits) : limits_(limits) {
+    const size_t workers = limits_.workers;
+    new_task_queue = [workers] { return new httplib::ThreadPool(workers); };
+    // What the Keep-Alive response header announces; process_and_close_socket enforces it.
+    set_keep_alive_max_count(limits_.keepAliveRequests);
+    set_keep_alive_timeout(std::max<time_t>(1, limits_.keepAliveIdle.count() / 1000));
+}
+
+bool BoundedHttpServer::process_and_close_socket(socket_t sock) {
+    DeadlineStream stream(sock, *this);
+    bool ok = false;
+    for (size_t served = 0; served < limits_.keepAliveRequests; ++served) {
+        if (!stream.waitFor(POLLIN, Clock::now() + limits_.keepAliveIdle)) {
+            break; // idle too long, or stopping
+        }
+        stream.beginRequest();
+        bool closed = false;
+        const bool last = served + 1 == limits_.keepAliveRequests;
+        ok = process_request(stream, last, closed, [](httplib::Request&) {});
+        if (!ok || closed || stream.expired()) {
+            break; // a client that missed a deadline gets its 400 and loses the connection
+        }
+    }
+    ::shutdown(sock, SHUT_RDWR);
+    ::close(sock);
+    return ok;
+}
+
+} // namespace ls::server
