@@ -16,6 +16,7 @@ enum class ApiCode : uint8_t {
     DataLoss,
     Unauthenticated,
     Unavailable,
+    Internal, // the server's fault; the message names no server path
 };
 
 class ApiError : public std::runtime_error {

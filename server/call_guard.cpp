@@ -3,7 +3,9 @@
 
 #include "scene/gltf_loader.h"
 #include "select/selection.h"
+#include "server/storage_error.h"
 
+#include <filesystem>
 #include <spdlog/spdlog.h>
 
 namespace ls::server {
@@ -26,6 +28,8 @@ grpc::StatusCode codeOf(ApiCode code) {
         return grpc::StatusCode::UNAUTHENTICATED;
     case ApiCode::Unavailable:
         return grpc::StatusCode::UNAVAILABLE;
+    case ApiCode::Internal:
+        return grpc::StatusCode::INTERNAL;
     }
     return grpc::StatusCode::INTERNAL;
 }
@@ -63,13 +67,14 @@ grpc::Status statusOf(std::exception_ptr error) {
         return {grpc::StatusCode::INVALID_ARGUMENT, e.what()};
     } catch (const std::invalid_argument& e) { // SelectionError and engine validation
         return {grpc::StatusCode::INVALID_ARGUMENT, e.what()};
-    } catch (const std::out_of_range& e) {
-        return {grpc::StatusCode::NOT_FOUND, e.what()};
+    } catch (const std::filesystem::filesystem_error& e) {
+        const ApiError mapped = storageError(e.code(), "use its data directory", e.what());
+        return {codeOf(mapped.code()), mapped.what()};
     } catch (const std::bad_alloc&) {
         return {grpc::StatusCode::RESOURCE_EXHAUSTED, "the server ran out of memory for this call"};
-    } catch (const std::exception& e) {
+    } catch (const std::exception& e) { // a server defect: the detail may name server paths
         spdlog::error("internal error: {}", e.what());
-        return {grpc::StatusCode::INTERNAL, e.what()};
+        return {grpc::StatusCode::INTERNAL, "internal server error (see the server's log)"};
     } catch (...) {
         return {grpc::StatusCode::INTERNAL, "unknown error"};
     }

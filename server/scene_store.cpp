@@ -4,13 +4,17 @@
 #include "core/sha256.h"
 #include "scene/gltf_loader.h"
 #include "server/api_error.h"
+#include "server/storage_error.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <fcntl.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 namespace ls::server {
 
@@ -21,6 +25,7 @@ struct SceneStore::Upload {
     std::vector<StoredFile> files;
     std::vector<std::vector<std::pair<uint64_t, uint64_t>>> received;
     uint64_t receivedBytes = 0;
+    bool committing = false; // a CommitUpload is checking it: no parts, no second commit
 };
 
 namespace {
@@ -45,10 +50,55 @@ void checkPath(const std::string& path, size_t index) {
                                   "may hold only letters, digits, '.', '_', '-', ' ' and '/'");
         }
     }
+    if (path.back() == '/' || path.find("//") != std::string::npos) {
+        throw invalidArgument(field, "must not contain empty components ('//' or a trailing '/')");
+    }
     for (const auto& part : fs::path(path)) {
         if (part == ".." || part == ".") {
             throw invalidArgument(field, "must not contain '.' or '..' components");
         }
+    }
+}
+
+// Two paths of one upload must name two different files: neither the same path nor a file that
+// another path would need as a folder ('a' and 'a/b').
+void checkDistinct(const std::string& earlier, const std::string& path, size_t index) {
+    const std::string field = "files[" + std::to_string(index) + "].path";
+    if (earlier == path) {
+        throw invalidArgument(field, "'" + path + "' is listed twice");
+    }
+    const auto inside = [](const std::string& folder, const std::string& p) {
+        return p.size() > folder.size() && p.compare(0, folder.size(), folder) == 0 &&
+               p[folder.size()] == '/';
+    };
+    if (inside(earlier, path) || inside(path, earlier)) {
+        throw invalidArgument(field, "'" + path + "' and '" + earlier +
+                                         "' cannot both be files: one is the other's folder");
+    }
+}
+
+// Writes `data` at `offset` of an existing file; throws storageError (disk full:
+// RESOURCE_EXHAUSTED).
+void writeAt(const fs::path& path, uint64_t offset, std::string_view data) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    std::error_code error;
+    size_t done = 0;
+    while (fd >= 0 && done < data.size()) {
+        const ssize_t n =
+            ::pwrite(fd, data.data() + done, data.size() - done, off_t(offset + done));
+        if (n < 0 && errno != EINTR) {
+            break;
+        }
+        done += n > 0 ? size_t(n) : 0;
+    }
+    if (fd < 0 || done < data.size()) {
+        error = std::error_code(errno, std::generic_category());
+    }
+    if (fd >= 0 && ::close(fd) != 0 && !error) {
+        error = std::error_code(errno, std::generic_category());
+    }
+    if (error) {
+        throw storageError(error, "store the part", path.string());
     }
 }
 
@@ -80,6 +130,20 @@ uint64_t addRange(std::vector<std::pair<uint64_t, uint64_t>>& ranges, uint64_t s
 std::string readAll(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Loads an uploaded scene; the loader's errors name the file as uploaded, not the server's folder.
+Scene loadUploaded(const fs::path& folder, const std::string& name) {
+    try {
+        return loadGltfFile((folder / name).string());
+    } catch (const SceneError& e) {
+        std::string message = e.what();
+        const std::string prefix = (folder / "").string();
+        for (auto at = message.find(prefix); at != std::string::npos; at = message.find(prefix)) {
+            message.erase(at, prefix.size());
+        }
+        throw SceneError(message);
+    }
 }
 
 std::string contentAddress(const std::vector<StoredFile>& files) {
@@ -149,10 +213,7 @@ std::string SceneStore::begin(std::vector<StoredFile> files) {
     for (size_t i = 0; i < files.size(); ++i) {
         checkPath(files[i].path, i);
         for (size_t j = 0; j < i; ++j) {
-            if (files[j].path == files[i].path) {
-                throw invalidArgument("files[" + std::to_string(i) + "].path",
-                                      "'" + files[i].path + "' is listed twice");
-            }
+            checkDistinct(files[j].path, files[i].path, i);
         }
         const std::string& h = files[i].sha256;
         if (h.size() != 64 || h.find_first_not_of("0123456789abcdef") != std::string::npos) {
@@ -172,14 +233,20 @@ std::string SceneStore::begin(std::vector<StoredFile> files) {
     std::lock_guard lock(mutex_);
     std::random_device random;
     const std::string id = std::to_string(nextUpload_++) + "-" + std::to_string(random());
-    auto upload = std::make_unique<Upload>();
+    auto upload = std::make_shared<Upload>();
     upload->folder = root_ / "uploads" / id;
     upload->received.resize(files.size());
-    for (const StoredFile& f : files) {
-        const fs::path p = upload->folder / f.path;
-        fs::create_directories(p.parent_path());
-        std::ofstream(p, std::ios::binary).flush();
-        fs::resize_file(p, f.size);
+    try {
+        for (const StoredFile& f : files) {
+            const fs::path p = upload->folder / f.path;
+            fs::create_directories(p.parent_path());
+            std::ofstream(p, std::ios::binary).flush();
+            fs::resize_file(p, f.size);
+        }
+    } catch (...) { // e.g. a full disk: leave nothing behind
+        std::error_code ignored;
+        fs::remove_all(upload->folder, ignored);
+        throw;
     }
     upload->files = std::move(files);
     uploads_.emplace(id, std::move(upload));
@@ -195,6 +262,9 @@ uint64_t SceneStore::part(const std::string& uploadId, uint32_t file, uint64_t o
         throw notFound("upload '" + uploadId + "'");
     }
     Upload& u = *it->second;
+    if (u.committing) {
+        throw ApiError(ApiCode::FailedPrecondition, "upload '" + uploadId + "' is being committed");
+    }
     if (file >= u.files.size()) {
         throw invalidArgument("file_index", std::to_string(file) + " is not a file of the upload");
     }
@@ -208,13 +278,7 @@ uint64_t SceneStore::part(const std::string& uploadId, uint32_t file, uint64_t o
                                             ") lies outside the file's " +
                                             std::to_string(u.files[file].size) + " bytes");
     }
-    std::fstream out(u.folder / u.files[file].path,
-                     std::ios::binary | std::ios::in | std::ios::out);
-    out.seekp(std::streamoff(offset));
-    out.write(data.data(), std::streamsize(data.size()));
-    if (!out) {
-        throw ApiError(ApiCode::Unavailable, "the server could not store the part (disk full?)");
-    }
+    writeAt(u.folder / u.files[file].path, offset, data);
     u.receivedBytes += addRange(u.received[file], offset, offset + data.size());
     return u.receivedBytes;
 }
@@ -229,27 +293,58 @@ UploadProgress SceneStore::progress(const std::string& uploadId) const {
 }
 
 StoredScene SceneStore::commit(const std::string& uploadId) {
-    std::unique_ptr<Upload> upload;
-    {
+    const std::shared_ptr<Upload> upload = claim(uploadId);
+    StoredScene s;
+    try {
+        verify(*upload);
+        s = load(*upload);
+    } catch (const SceneError&) {
+        discard(uploadId); // complete and intact but no scene: the same bytes would fail again
+        throw;
+    } catch (...) {
+        // Incomplete, corrupt or over a limit: the upload stays, so the client can send what is
+        // missing (GetUpload lists what arrived) and commit again.
         std::lock_guard lock(mutex_);
-        const auto it = uploads_.find(uploadId);
-        if (it == uploads_.end()) {
-            throw notFound("upload '" + uploadId + "'");
-        }
-        upload = std::move(it->second);
-        uploads_.erase(it);
-        --metrics_.uploadsOpen;
+        upload->committing = false;
+        throw;
     }
-    struct Cleanup {
-        fs::path folder;
-        ~Cleanup() {
-            std::error_code ignored;
-            fs::remove_all(folder, ignored);
-        }
-    } cleanup{upload->folder};
-    for (size_t i = 0; i < upload->files.size(); ++i) {
-        const StoredFile& f = upload->files[i];
-        const auto& r = upload->received[i];
+    struct Discard {
+        SceneStore& store;
+        const std::string& id;
+        ~Discard() { store.discard(id); }
+    } discardAfterwards{*this, uploadId}; // stored (its files moved) or failed half-way
+    return persist(uploadId, *upload, std::move(s));
+}
+
+std::shared_ptr<SceneStore::Upload> SceneStore::claim(const std::string& uploadId) {
+    std::lock_guard lock(mutex_);
+    const auto it = uploads_.find(uploadId);
+    if (it == uploads_.end()) {
+        throw notFound("upload '" + uploadId + "'");
+    }
+    if (it->second->committing) {
+        throw ApiError(ApiCode::FailedPrecondition, "upload '" + uploadId + "' is being committed");
+    }
+    it->second->committing = true;
+    return it->second;
+}
+
+void SceneStore::discard(const std::string& uploadId) {
+    std::lock_guard lock(mutex_);
+    const auto it = uploads_.find(uploadId);
+    if (it == uploads_.end()) {
+        return; // discarded meanwhile (shutdown)
+    }
+    std::error_code ignored;
+    fs::remove_all(it->second->folder, ignored);
+    uploads_.erase(it);
+    --metrics_.uploadsOpen;
+}
+
+void SceneStore::verify(const Upload& upload) const {
+    for (size_t i = 0; i < upload.files.size(); ++i) {
+        const StoredFile& f = upload.files[i];
+        const auto& r = upload.received[i];
         const bool complete =
             f.size == 0 || (r.size() == 1 && r[0].first == 0 && r[0].second == f.size);
         if (!complete) {
@@ -257,22 +352,22 @@ StoredScene SceneStore::commit(const std::string& uploadId) {
                            "upload incomplete: " + f.path + " has not received all its " +
                                std::to_string(f.size) + " bytes (GetUpload lists what arrived)");
         }
-        if (sha256Hex(readAll(upload->folder / f.path)) != f.sha256) {
-            throw ApiError(ApiCode::DataLoss, f.path + ": SHA-256 of the received bytes does not "
-                                                       "match the checksum given at BeginUpload");
+        if (sha256Hex(readAll(upload.folder / f.path)) != f.sha256) {
+            throw ApiError(ApiCode::DataLoss,
+                           f.path + ": SHA-256 of the received bytes does not match the checksum "
+                                    "given at BeginUpload; send the file's parts again");
         }
     }
-    return store(uploadId, *upload);
 }
 
-StoredScene SceneStore::store(const std::string& uploadId, Upload& upload) {
+StoredScene SceneStore::load(const Upload& upload) const {
     StoredScene s;
     s.files = upload.files;
     s.id = contentAddress(s.files);
     s.name = std::find_if(s.files.begin(), s.files.end(), [](const StoredFile& f) {
                  return isSceneFile(f.path);
              })->path;
-    auto scene = std::make_shared<Scene>(loadGltfFile((upload.folder / s.name).string()));
+    auto scene = std::make_shared<Scene>(loadUploaded(upload.folder, s.name));
     scene->source = s.name;
     if (scene->triangleCount() > limits_.maxTriangles) {
         throw limitExceeded("--max-triangles", limits_.maxTriangles,
@@ -282,16 +377,32 @@ StoredScene SceneStore::store(const std::string& uploadId, Upload& upload) {
     s.uploadedUnixSeconds = std::chrono::duration_cast<std::chrono::seconds>(
                                 std::chrono::system_clock::now().time_since_epoch())
                                 .count();
+    return s;
+}
+
+StoredScene SceneStore::persist(const std::string& uploadId, const Upload& upload, StoredScene s) {
     std::lock_guard lock(mutex_);
     if (const auto it = scenes_.find(s.id); it != scenes_.end()) {
         return it->second; // the same files again
     }
     const fs::path folder = root_ / "scenes" / s.id;
     const fs::path staging = root_ / "uploads" / (uploadId + ".staging");
-    fs::create_directories(staging);
-    fs::rename(upload.folder, staging / "files");
-    std::ofstream(staging / "scene.json") << toJson(s).dump(2) << '\n';
-    fs::rename(staging, folder); // atomic: a crash leaves no half-stored scene
+    try {
+        fs::create_directories(staging);
+        fs::rename(upload.folder, staging / "files");
+        std::ofstream meta(staging / "scene.json");
+        meta << toJson(s).dump(2) << '\n';
+        meta.close();
+        if (!meta) {
+            throw fs::filesystem_error("cannot write scene.json", staging,
+                                       std::error_code(errno, std::generic_category()));
+        }
+        fs::rename(staging, folder); // atomic: a crash leaves no half-stored scene
+    } catch (...) {
+        std::error_code ignored;
+        fs::remove_all(staging, ignored);
+        throw;
+    }
     scenes_.emplace(s.id, s);
     spdlog::info("stored scene {} ({}, {} triangles)", s.id, s.name, s.scene->triangleCount());
     return s;

@@ -58,7 +58,9 @@ public:
                   std::string_view data);
     UploadProgress progress(const std::string& uploadId) const;
     // Checks completeness and checksums, loads the scene with the engine's loader, stores it.
-    // The upload is gone afterwards, whatever the outcome.
+    // The upload is gone afterwards if it was stored or is no scene (INVALID_ARGUMENT); it stays
+    // after FAILED_PRECONDITION (incomplete), DATA_LOSS (checksum) and RESOURCE_EXHAUSTED, so the
+    // client can resume it.
     StoredScene commit(const std::string& uploadId);
     // Stores a scene from one in-memory file (the built-in demo scene).
     StoredScene importFile(const std::string& path, std::string_view bytes);
@@ -73,14 +75,18 @@ public:
 
 private:
     struct Upload;
-    StoredScene store(const std::string& uploadId, Upload& upload);
+    std::shared_ptr<Upload> claim(const std::string& uploadId); // marks it committing
+    void discard(const std::string& uploadId);
+    void verify(const Upload& upload) const; // complete, checksums match
+    StoredScene load(const Upload& upload) const;
+    StoredScene persist(const std::string& uploadId, const Upload& upload, StoredScene s);
     StoredScene readStored(const std::filesystem::path& folder) const;
 
     std::filesystem::path root_;
     const Limits& limits_;
     Metrics& metrics_;
     mutable std::mutex mutex_;
-    std::map<std::string, std::unique_ptr<Upload>> uploads_;
+    std::map<std::string, std::shared_ptr<Upload>> uploads_;
     std::map<std::string, StoredScene> scenes_;
     uint64_t nextUpload_ = 1;
 };

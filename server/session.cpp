@@ -99,6 +99,9 @@ uint32_t Session::addTool(const std::function<uint32_t(LiveSession&)>& add) {
 
 void Session::updateProbe(uint32_t id, ProbeDefinition definition) {
     std::lock_guard lock(mutex_);
+    if (!live_->probe(id)) {
+        throw notFound("probe " + std::to_string(id) + " in session " + id_);
+    }
     live_->updateProbe(id, std::move(definition));
     ++version_;
 }
@@ -106,7 +109,7 @@ void Session::updateProbe(uint32_t id, ProbeDefinition definition) {
 void Session::removeTool(uint32_t id) {
     std::lock_guard lock(mutex_);
     if (!live_->removeTool(id)) {
-        throw std::out_of_range("tool " + std::to_string(id) + " not found in session " + id_);
+        throw notFound("tool " + std::to_string(id) + " in session " + id_);
     }
     ++version_;
 }

@@ -72,8 +72,8 @@ public:
     void resume();
     void close(bool shuttingDown = false);
     uint32_t addTool(const std::function<uint32_t(LiveSession&)>& add);
-    void updateProbe(uint32_t id, ProbeDefinition definition);
-    void removeTool(uint32_t id); // throws std::out_of_range for an unknown id
+    void updateProbe(uint32_t id, ProbeDefinition definition); // NOT_FOUND for an unknown probe
+    void removeTool(uint32_t id);                              // NOT_FOUND for an unknown tool
 
     // Reads the live state under the session's lock.
     template <class F> auto read(F&& f) const {

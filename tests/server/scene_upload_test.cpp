@@ -37,6 +37,34 @@ grpc::Status commit(pb::SceneService::Stub& stub, const std::string& id, pb::Sce
     return stub.CommitUpload(&c, r, info);
 }
 
+// Sends `bytes` as file 0 of the upload in 1 MiB parts.
+void sendAll(pb::SceneService::Stub& stub, const std::string& id, const std::string& bytes) {
+    for (size_t o = 0; o < bytes.size(); o += 1 << 20) {
+        ASSERT_TRUE(part(stub, id, o, bytes.substr(o, 1 << 20)).ok());
+    }
+}
+
+grpc::Status getUpload(pb::SceneService::Stub& stub, const std::string& id) {
+    pb::GetUploadRequest g;
+    g.set_upload_id(id);
+    pb::UploadStatus status;
+    grpc::ClientContext c;
+    return stub.GetUpload(&c, g, &status);
+}
+
+grpc::Status beginFiles(pb::SceneService::Stub& stub, const std::vector<std::string>& paths) {
+    pb::BeginUploadRequest r;
+    for (const std::string& path : paths) {
+        auto* f = r.add_files();
+        f->set_path(path);
+        f->set_size(1);
+        f->set_sha256(std::string(64, 'a'));
+    }
+    pb::BeginUploadResponse out;
+    grpc::ClientContext c;
+    return stub.BeginUpload(&c, r, &out);
+}
+
 TEST(SceneUpload, ChunkedOutOfOrderUploadStoresTheDemoSceneWithItsNames) {
     ServerProcess server;
     auto stub = server.scenes();
@@ -98,11 +126,53 @@ TEST(SceneUpload, ProgressListsReceivedRangesSoAnUploadCanResume) {
     EXPECT_EQ(status.files(0).received_ranges(1), 1000u);
     EXPECT_EQ(status.files(0).received_ranges(2), half);
     EXPECT_EQ(status.files(0).received_ranges(3), half + 1000);
-    // Committing now: incomplete. The upload is then gone.
+    // Committing now: incomplete. The upload stays, as the message says, and can be resumed.
     pb::SceneInfo info;
+    const grpc::Status incomplete = commit(*stub, begun.upload_id(), &info);
+    EXPECT_EQ(incomplete.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
+    EXPECT_NE(incomplete.error_message().find("GetUpload"), std::string::npos);
     EXPECT_EQ(commit(*stub, begun.upload_id(), &info).error_code(),
               grpc::StatusCode::FAILED_PRECONDITION);
+    EXPECT_TRUE(getUpload(*stub, begun.upload_id()).ok());
+    sendAll(*stub, begun.upload_id(), glb);
+    const grpc::Status done = commit(*stub, begun.upload_id(), &info);
+    ASSERT_TRUE(done.ok()) << done.error_message();
+    EXPECT_EQ(info.triangles(), 16166u);
+    // Stored: now the upload is gone.
+    EXPECT_EQ(getUpload(*stub, begun.upload_id()).error_code(), grpc::StatusCode::NOT_FOUND);
     EXPECT_EQ(commit(*stub, begun.upload_id(), &info).error_code(), grpc::StatusCode::NOT_FOUND);
+}
+
+TEST(SceneUpload, ACorruptPartCanBeSentAgainAfterDataLoss) {
+    ServerProcess server;
+    auto stub = server.scenes();
+    const std::string glb = demoSceneGlb();
+    std::string corrupt = glb;
+    corrupt[corrupt.size() / 2] ^= 0x5a;
+    pb::BeginUploadResponse begun;
+    ASSERT_TRUE(beginUpload(*stub, "cornell.glb", glb.size(), sha256Hex(glb), &begun).ok());
+    sendAll(*stub, begun.upload_id(), corrupt);
+    pb::SceneInfo info;
+    EXPECT_EQ(commit(*stub, begun.upload_id(), &info).error_code(), grpc::StatusCode::DATA_LOSS);
+    EXPECT_TRUE(getUpload(*stub, begun.upload_id()).ok());
+    sendAll(*stub, begun.upload_id(), glb);
+    const grpc::Status s = commit(*stub, begun.upload_id(), &info);
+    EXPECT_TRUE(s.ok()) << s.error_message();
+}
+
+TEST(SceneUpload, AnUploadOverALimitStaysForGetUpload) {
+    ServerProcess server({"--max-triangles=100"});
+    auto stub = server.scenes();
+    const std::string glb = demoSceneGlb();
+    pb::BeginUploadResponse begun;
+    ASSERT_TRUE(beginUpload(*stub, "cornell.glb", glb.size(), sha256Hex(glb), &begun).ok());
+    sendAll(*stub, begun.upload_id(), glb);
+    pb::SceneInfo info;
+    const grpc::Status s = commit(*stub, begun.upload_id(), &info);
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+    EXPECT_NE(s.error_message().find("--max-triangles = 100"), std::string::npos)
+        << s.error_message();
+    EXPECT_TRUE(getUpload(*stub, begun.upload_id()).ok());
 }
 
 TEST(SceneUpload, BadUploadsGetTheirStatusAndTheServerKeepsServing) {
@@ -127,6 +197,8 @@ TEST(SceneUpload, BadUploadsGetTheirStatusAndTheServerKeepsServing) {
     EXPECT_EQ(malformed.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
     EXPECT_NE(malformed.error_message().find("bad.gltf"), std::string::npos)
         << malformed.error_message();
+    EXPECT_EQ(malformed.error_message().find(server.dataDir().string()), std::string::npos)
+        << malformed.error_message();
 
     // Oversize: RESOURCE_EXHAUSTED naming the limit.
     const grpc::Status big = beginUpload(*stub, "big.glb", 3000000, std::string(64, 'a'), &begun);
@@ -142,6 +214,19 @@ TEST(SceneUpload, BadUploadsGetTheirStatusAndTheServerKeepsServing) {
         beginUpload(*stub, "../../etc/passwd.glb", 10, std::string(64, 'a'), &begun).error_code(),
         grpc::StatusCode::INVALID_ARGUMENT);
     EXPECT_EQ(part(*stub, "no-such-upload", 0, "x").error_code(), grpc::StatusCode::NOT_FOUND);
+
+    // A file and a folder of the same name, either way round, or an empty path component: the
+    // paths are refused by name, and no message names a path on the server.
+    for (const std::vector<std::string>& paths : {std::vector<std::string>{"x.glb", "a", "a/b"},
+                                                  {"x.glb", "a/b", "a"},
+                                                  {"x.glb", "a//b"},
+                                                  {"x.glb", "a/"}}) {
+        const grpc::Status clash = beginFiles(*stub, paths);
+        EXPECT_EQ(clash.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << clash.error_message();
+        EXPECT_NE(clash.error_message().find("].path"), std::string::npos) << clash.error_message();
+        EXPECT_EQ(clash.error_message().find(server.dataDir().string()), std::string::npos)
+            << clash.error_message();
+    }
 
     // Still serving: a good upload goes through.
     EXPECT_TRUE(upload(*stub, {{"cornell.glb", glb}}, &info).ok());
