@@ -2,8 +2,8 @@
 # server tests and the request fuzzer) and the `lightscope-server` executable.
 add_library(lightscope_server_core STATIC
   options.cpp auth.cpp metrics.cpp call_guard.cpp storage_error.cpp scene_store.cpp convert.cpp
-  session.cpp session_manager.cpp event_builder.cpp watch_reactor.cpp scene_service.cpp
-  session_service.cpp http_server.cpp server_app.cpp)
+  session.cpp session_manager.cpp event_builder.cpp event_cache_key.cpp watch_reactor.cpp
+  scene_service.cpp session_service.cpp http_server.cpp server_app.cpp)
 target_include_directories(lightscope_server_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lightscope_server_core PUBLIC lightscope_engine lightscope_proto
   gRPC::grpc++_reflection CLI11::CLI11 spdlog::spdlog ZLIB::ZLIB)

@@ -20,10 +20,6 @@ namespace {
 
 constexpr float kLog8Stops = 16; // the stream's volume encoding spans 2^-16 .. 1 of the maximum
 
-bool falseColour(const pb::FrameSubscription& f) {
-    return f.kind() == "false_colour";
-}
-
 std::string compress(const std::string& raw) {
     uLongf size = compressBound(uLong(raw.size()));
     std::string out(size, '\0');
@@ -65,6 +61,10 @@ const char* eventName(Event e) {
 
 } // namespace
 
+bool isFalseColour(const pb::FrameSubscription& f) {
+    return f.kind() == "false_colour";
+}
+
 void validateFrameSubscription(const pb::FrameSubscription& f) {
     if (!f.kind().empty() && f.kind() != "beauty" && f.kind() != "false_colour") {
         throw invalidArgument("frames.kind", "must be beauty or false_colour");
@@ -80,7 +80,7 @@ void validateFrameSubscription(const pb::FrameSubscription& f) {
     if (!std::isfinite(f.exposure_ev())) {
         throw invalidArgument("frames.exposure_ev", "must be a finite number");
     }
-    if (falseColour(f)) {
+    if (isFalseColour(f)) {
         try {
             parseFalseColourQuantity(f.quantity().empty() ? "illuminance" : f.quantity());
             parseColourMap(f.colour_map().empty() ? "viridis" : f.colour_map());
@@ -100,7 +100,7 @@ void validateFrameSubscription(const pb::FrameSubscription& f) {
 
 FrameSource frameSource(const LiveSession& live, const pb::FrameSubscription& f) {
     const bool illuminance =
-        falseColour(f) &&
+        isFalseColour(f) &&
         parseFalseColourQuantity(f.quantity().empty() ? "illuminance" : f.quantity()) ==
             FalseColourQuantity::Illuminance;
     return {illuminance ? live.renderer().irradiance() : live.renderer().image(),
@@ -112,10 +112,10 @@ pb::Frame buildFrame(const FrameSource& source, const pb::FrameSubscription& f) 
     pb::Frame frame;
     frame.set_iteration(source.iteration);
     frame.set_encoding(f.encoding().empty() ? "png" : f.encoding());
-    frame.set_kind(falseColour(f) ? "false_colour" : "beauty");
+    frame.set_kind(isFalseColour(f) ? "false_colour" : "beauty");
     Image image;
     ToneMap toneMap;
-    if (falseColour(f)) {
+    if (isFalseColour(f)) {
         const FalseColourQuantity q =
             parseFalseColourQuantity(f.quantity().empty() ? "illuminance" : f.quantity());
         const Image small = resizeToFit(source.image, int(f.max_width()), int(f.max_height()));

@@ -17,6 +17,8 @@ namespace pb = ::lightscope::v1;
 // Throws std::invalid_argument (named fields) for bad subscription parameters; call once when a
 // Watch starts so that the stream fails early.
 void validateFrameSubscription(const pb::FrameSubscription& frames);
+// Whether the frames are false colour (otherwise beauty).
+bool isFalseColour(const pb::FrameSubscription& frames);
 
 // What a frame needs from the live state, copied so that encoding runs off the session's lock:
 // the radiance image, or the irradiance image for an illuminance false-colour frame.

@@ -280,8 +280,23 @@ Session::cachedEvent(const std::string& key, const std::function<pb::Event()>& b
         }
     }
     auto event = std::make_shared<const pb::Event>(build());
+    const size_t bytes = event->ByteSizeLong();
     std::lock_guard lock(cacheMutex_);
-    cache_[key] = {v, event};
+    // Only the current state's events are worth keeping: an older one is never asked for again.
+    std::erase_if(cache_, [&](const auto& entry) {
+        if (entry.second.version >= v) {
+            return false;
+        }
+        cacheBytes_ -= entry.second.bytes;
+        return true;
+    });
+    const auto it = cache_.find(key);
+    if (it != cache_.end() || cache_.size() >= kMaxCachedEvents ||
+        cacheBytes_ + bytes > kMaxCachedBytes) {
+        return event; // built meanwhile (perhaps for a newer state), or the cache is full
+    }
+    cache_.emplace(key, CachedEvent{v, event, bytes});
+    cacheBytes_ += bytes;
     return event;
 }
 

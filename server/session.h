@@ -102,7 +102,8 @@ public:
     double idleSeconds() const;
     void touch();
 
-    // An event for `key` at the current version, built at most once per version.
+    // An event for `key` (event_cache_key.h) at the current version, built once per version for
+    // all watchers while the cache has room.
     std::shared_ptr<const pb::Event> cachedEvent(const std::string& key,
                                                  const std::function<pb::Event()>& build) const;
 
@@ -129,12 +130,18 @@ private:
     mutable std::mutex watchersMutex_;
     std::set<SessionWatcher*> watchers_;
 
+    // The event cache holds events of the current version only, at most kMaxCachedEvents of them
+    // and kMaxCachedBytes together; past that, events are built for each watcher.
+    static constexpr size_t kMaxCachedEvents = 64;
+    static constexpr size_t kMaxCachedBytes = 256u << 20;
     struct CachedEvent {
         uint64_t version = 0;
         std::shared_ptr<const pb::Event> event;
+        size_t bytes = 0;
     };
     mutable std::mutex cacheMutex_;
     mutable std::map<std::string, CachedEvent> cache_;
+    mutable size_t cacheBytes_ = 0;
 };
 
 } // namespace ls::server

@@ -5,6 +5,7 @@
 #include "server/call_guard.h"
 #include "server/convert.h"
 #include "server/event_builder.h"
+#include "server/event_cache_key.h"
 
 #include <cmath>
 
@@ -61,7 +62,9 @@ void validateWatchRequest(const pb::WatchRequest& r, const Limits&) {
 WatchReactor::WatchReactor(std::shared_ptr<Session> session, pb::WatchRequest request,
                            const Limits& limits, Metrics& metrics)
     : session_(std::move(session)), request_(std::move(request)), limits_(limits),
-      metrics_(metrics) {
+      metrics_(metrics), frameKey_(frameCacheKey(request_.frames())),
+      probeKey_(probeCacheKey(request_.probes())),
+      pathsKey_(lightPathCacheKey(request_.light_paths())) {
     ++metrics_.streamClients;
 }
 
@@ -270,11 +273,11 @@ std::shared_ptr<const pb::Event> WatchReactor::nextEvent() {
         // built once per state for every watcher with the same parameters.
         std::string cacheKey = key;
         if (key == "frame") {
-            cacheKey += request_.frames().SerializeAsString();
+            cacheKey += frameKey_;
         } else if (key.rfind("probe:", 0) == 0) {
-            cacheKey += request_.probes().SerializeAsString();
+            cacheKey += probeKey_;
         } else if (key.rfind("paths:", 0) == 0) {
-            cacheKey += request_.light_paths().SerializeAsString();
+            cacheKey += pathsKey_;
         }
         auto event = session_->cachedEvent(cacheKey, [&] { return build(key); });
         if (event->event_case() == pb::Event::EVENT_NOT_SET) {

@@ -51,6 +51,7 @@ private:
     const pb::WatchRequest request_;
     const Limits& limits_;
     Metrics& metrics_;
+    const std::string frameKey_, probeKey_, pathsKey_; // event cache keys (event_cache_key.h)
     std::mutex mutex_;
     std::atomic<bool> pending_{false}, writing_{false};
     bool finished_ = false;
