@@ -3,6 +3,7 @@
 
 #include <pthread.h>
 #include <sched.h>
+#include <string>
 
 namespace ls {
 
@@ -47,11 +48,6 @@ ThreadPool::ThreadPool(unsigned threads) {
         threads = std::max(1u, std::thread::hardware_concurrency());
     }
     processCores();
-    callerAffinity_ = std::make_unique<cpu_set_t>();
-    if (pthread_getaffinity_np(pthread_self(), sizeof(cpu_set_t), callerAffinity_.get()) != 0) {
-        callerAffinity_.reset();
-    }
-    pinCurrentThread(0);
     for (unsigned i = 1; i < threads; ++i) {
         workers_.emplace_back([this, i] { workerLoop(i); });
     }
@@ -65,9 +61,6 @@ ThreadPool::~ThreadPool() {
     wake_.notify_all();
     for (auto& worker : workers_) {
         worker.join();
-    }
-    if (callerAffinity_) {
-        pthread_setaffinity_np(pthread_self(), sizeof(cpu_set_t), callerAffinity_.get());
     }
 }
 
@@ -83,6 +76,8 @@ void ThreadPool::runItems(unsigned threadIndex) {
 
 void ThreadPool::workerLoop(unsigned index) {
     pinCurrentThread(index);
+    const std::string name = "ls-pool-" + std::to_string(index);
+    pthread_setname_np(pthread_self(), name.substr(0, 15).c_str());
     unsigned long seen = 0;
     std::unique_lock lock(mutex_);
     for (;;) {

@@ -1,5 +1,7 @@
-// A fixed pool of worker threads, each pinned to one core, running indexed work items. The
-// creating thread takes part as thread 0, pinned to the first core while the pool lives.
+// A fixed pool of worker threads, each pinned to one core and named "ls-pool-N", running indexed
+// work items. The thread that calls parallelFor takes part as thread 0, on the core left free by
+// the workers; the pool never changes the affinity of a thread it did not start (a server builds
+// its pool on `main`, and every thread started there later would inherit a one-core mask).
 // Work is handed out dynamically, but every item writes only its own output slot, so results do
 // not depend on which thread ran what.
 #pragma once
@@ -7,9 +9,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
-#include <memory>
 #include <mutex>
-#include <sched.h>
 #include <thread>
 #include <vector>
 
@@ -43,7 +43,6 @@ private:
     unsigned busy_ = 0;
     unsigned long generation_ = 0;
     bool stop_ = false;
-    std::unique_ptr<cpu_set_t> callerAffinity_; // restored when the pool goes
 };
 
 // Pins the calling thread to one core (index modulo the cores the process started with).

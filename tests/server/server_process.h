@@ -26,6 +26,7 @@ public:
     // SIGTERM and wait (SIGKILL after 30 s); returns the exit status (or -signal).
     int stop();
     bool running();
+    pid_t pid() const { return pid_; }
     const std::string& address() const { return address_; }
     int httpPort() const { return httpPort_; }
     const std::filesystem::path& dataDir() const { return dataDir_; }
