@@ -132,12 +132,7 @@ grpc::ServerUnaryReactor* SceneServiceImpl::DeleteScene(grpc::CallbackServerCont
                                                         const pb::DeleteSceneRequest* r,
                                                         pb::DeleteSceneResponse*) {
     return guardUnary(env_, "DeleteScene", c, [&] {
-        if (sessions_.sceneInUse(r->scene_id())) {
-            throw ApiError(ApiCode::FailedPrecondition,
-                           "scene '" + r->scene_id() +
-                               "' is rendered by an open session; close it first");
-        }
-        store_.remove(r->scene_id());
+        sessions_.removeScene(r->scene_id(), [&] { store_.remove(r->scene_id()); });
     });
 }
 

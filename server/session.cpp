@@ -227,8 +227,8 @@ void Session::step() {
     }
     const bool changed = version_ != before;
     lock.unlock();
-    computeSeconds_ +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    computeSeconds_.fetch_add(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     if (changed) {
         wakeWatchers();
     }

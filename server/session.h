@@ -90,7 +90,7 @@ public:
     // The scheduler: whether a pass is due, and running one (changes, trace, consume, wake).
     bool runnable() const;
     void step();
-    double computeSeconds() const { return computeSeconds_; }
+    double computeSeconds() const { return computeSeconds_.load(); }
     void creditComputeSeconds(double s) { computeSeconds_ = s; }
 
     // Watchers.
@@ -124,7 +124,7 @@ private:
     std::atomic<uint64_t> version_{1}, sceneVersion_{1};
     std::deque<std::pair<uint64_t, double>> recentPasses_; // photons and seconds of recent passes
     std::chrono::steady_clock::time_point resetTime_;
-    double computeSeconds_ = 0; // scheduler only
+    std::atomic<double> computeSeconds_{0}; // written by the scheduler, read by create() too
     std::atomic<int64_t> lastActivity_;
 
     mutable std::mutex watchersMutex_;

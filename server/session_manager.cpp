@@ -3,6 +3,7 @@
 
 #include "server/api_error.h"
 
+#include <algorithm>
 #include <random>
 #include <spdlog/spdlog.h>
 
@@ -31,22 +32,42 @@ SessionManager::~SessionManager() {
     shutdown();
 }
 
-std::shared_ptr<Session> SessionManager::create(const std::string& sceneId, const Scene& scene,
+SessionManager::Reservation::Reservation(SessionManager* manager, std::string sceneId)
+    : manager_(manager), sceneId_(std::move(sceneId)) {}
+
+SessionManager::Reservation::Reservation(Reservation&& other) noexcept
+    : manager_(std::exchange(other.manager_, nullptr)), sceneId_(std::move(other.sceneId_)) {}
+
+SessionManager::Reservation::~Reservation() {
+    if (manager_) {
+        std::lock_guard lock(manager_->mutex_);
+        manager_->reserved_.erase(manager_->reserved_.find(sceneId_));
+    }
+}
+
+SessionManager::Reservation SessionManager::reserve(const std::string& sceneId) {
+    std::lock_guard lock(mutex_);
+    if (sessions_.size() + reserved_.size() >= options_.limits.maxSessions) {
+        throw limitExceeded("--max-sessions", options_.limits.maxSessions,
+                            "the number of open sessions");
+    }
+    reserved_.insert(sceneId);
+    return {this, sceneId};
+}
+
+std::shared_ptr<Session> SessionManager::create(Reservation place, const Scene& scene,
                                                 const RenderSettings& engine,
                                                 pb::RenderSettings settings,
                                                 std::optional<Camera> camera, bool paused) {
     std::string id;
     {
         std::lock_guard lock(mutex_);
-        if (sessions_.size() >= options_.limits.maxSessions) {
-            throw limitExceeded("--max-sessions", options_.limits.maxSessions,
-                                "the number of open sessions");
-        }
         id = newSessionId(nextId_++);
     }
     // The accelerator builds here, outside the lock, on the caller's thread.
-    auto session = std::make_shared<Session>(id, sceneId, scene, engine, std::move(settings),
-                                             camera, paused, pool_, options_.limits);
+    auto session =
+        std::make_shared<Session>(id, place.sceneId(), scene, engine, std::move(settings), camera,
+                                  paused, pool_, options_.limits);
     {
         std::lock_guard lock(mutex_);
         if (stopping_) {
@@ -59,8 +80,10 @@ std::shared_ptr<Session> SessionManager::create(const std::string& sceneId, cons
         }
         session->creditComputeSeconds(std::max(0.0, least));
         sessions_.emplace(id, session);
+        reserved_.erase(reserved_.find(place.sceneId())); // the session holds the place now
+        place.manager_ = nullptr;
     }
-    spdlog::info("session {} opened on scene {}", id, sceneId);
+    spdlog::info("session {} opened on scene {}", id, session->sceneId());
     notify();
     return session;
 }
@@ -99,14 +122,16 @@ void SessionManager::close(const std::string& id) {
     spdlog::info("session {} closed", id);
 }
 
-bool SessionManager::sceneInUse(const std::string& sceneId) const {
+void SessionManager::removeScene(const std::string& sceneId, const std::function<void()>& remove) {
     std::lock_guard lock(mutex_);
-    for (const auto& [id, s] : sessions_) {
-        if (s->sceneId() == sceneId) {
-            return true;
-        }
+    const bool inUse = reserved_.count(sceneId) > 0 ||
+                       std::any_of(sessions_.begin(), sessions_.end(),
+                                   [&](const auto& s) { return s.second->sceneId() == sceneId; });
+    if (inUse) {
+        throw ApiError(ApiCode::FailedPrecondition,
+                       "scene '" + sceneId + "' is rendered by an open session; close it first");
     }
-    return false;
+    remove();
 }
 
 void SessionManager::notify() {
@@ -181,17 +206,29 @@ void SessionManager::tickerLoop() {
         const auto now = std::chrono::steady_clock::now();
         if (now - lastIdleCheck > std::chrono::seconds(1)) {
             lastIdleCheck = now;
-            for (const auto& s : list()) {
-                if (s->idleSeconds() > options_.sessionIdleSeconds) {
-                    spdlog::info("session {} idle for {:.0f} s: closing it", s->id(),
-                                 s->idleSeconds());
-                    try {
-                        close(s->id());
-                    } catch (const ApiError&) { // closed meanwhile
-                    }
-                }
+            closeIdle();
+        }
+    }
+}
+
+void SessionManager::closeIdle() {
+    std::vector<std::shared_ptr<Session>> idle;
+    {
+        // Under the lock that get() holds while it touches a session, so a call that arrives
+        // now either finds the session closed or keeps it open.
+        std::lock_guard lock(mutex_);
+        for (auto it = sessions_.begin(); it != sessions_.end();) {
+            if (it->second->idleSeconds() > options_.sessionIdleSeconds) {
+                idle.push_back(it->second);
+                it = sessions_.erase(it);
+            } else {
+                ++it;
             }
         }
+    }
+    for (const auto& s : idle) {
+        spdlog::info("session {} idle for {:.0f} s: closing it", s->id(), s->idleSeconds());
+        s->close();
     }
 }
 

@@ -10,9 +10,11 @@
 #include "server/session.h"
 
 #include <condition_variable>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <thread>
 
 namespace ls::server {
@@ -22,16 +24,40 @@ public:
     SessionManager(const ServerOptions& options, Metrics& metrics);
     ~SessionManager(); // stops (see shutdown)
 
-    // Throws RESOURCE_EXHAUSTED at --max-sessions.
-    std::shared_ptr<Session> create(const std::string& sceneId, const Scene& scene,
+    // A place for a session being created: it counts towards --max-sessions and keeps its scene in
+    // use (removeScene refuses it) from reserve() until create() or until it is dropped.
+    class Reservation {
+    public:
+        Reservation(Reservation&& other) noexcept;
+        Reservation& operator=(Reservation&&) = delete;
+        ~Reservation();
+        const std::string& sceneId() const { return sceneId_; }
+
+    private:
+        friend class SessionManager;
+        Reservation(SessionManager* manager, std::string sceneId);
+        SessionManager* manager_;
+        std::string sceneId_;
+    };
+    // Throws RESOURCE_EXHAUSTED at --max-sessions (open and reserved sessions together).
+    Reservation reserve(const std::string& sceneId);
+    // Builds the session (the accelerator, on the caller's thread) in its reserved place.
+    std::shared_ptr<Session> create(Reservation place, const Scene& scene,
                                     const RenderSettings& engine, pb::RenderSettings settings,
                                     std::optional<Camera> camera, bool paused);
+    // reserve() and create() in one, for a scene that cannot go meanwhile (the --demo session).
+    std::shared_ptr<Session> create(const std::string& sceneId, const Scene& scene,
+                                    const RenderSettings& engine, pb::RenderSettings settings,
+                                    std::optional<Camera> camera, bool paused) {
+        return create(reserve(sceneId), scene, engine, std::move(settings), camera, paused);
+    }
     // Throws NOT_FOUND for an unknown or closed session.
     std::shared_ptr<Session> get(const std::string& id) const;
     std::vector<std::shared_ptr<Session>> list() const;
     void close(const std::string& id);
-    // Whether any open session renders the scene (it cannot be deleted then).
-    bool sceneInUse(const std::string& sceneId) const;
+    // Calls `remove` unless an open or reserved session renders the scene (FAILED_PRECONDITION),
+    // atomically with reserve(): no session can start on a scene while it is being removed.
+    void removeScene(const std::string& sceneId, const std::function<void()>& remove);
     // Wakes the scheduler after a change (resume, new camera, ...).
     void notify();
 
@@ -45,6 +71,7 @@ public:
 private:
     void schedulerLoop();
     void tickerLoop();
+    void closeIdle(); // sessions idle for --session-idle-timeout
     std::shared_ptr<Session> nextRunnable();
 
     const ServerOptions& options_;
@@ -53,6 +80,7 @@ private:
     mutable std::mutex mutex_;
     std::condition_variable wake_;
     std::map<std::string, std::shared_ptr<Session>> sessions_;
+    std::multiset<std::string> reserved_; // scene ids of the sessions being created
     uint64_t nextId_ = 1;
     bool stopping_ = false;
     std::thread scheduler_, ticker_;

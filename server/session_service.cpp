@@ -37,14 +37,17 @@ grpc::ServerUnaryReactor* SessionServiceImpl::CreateSession(grpc::CallbackServer
         if (r->scene_id().empty()) {
             throw invalidArgument("scene_id", "is required");
         }
+        // The place first: DeleteScene cannot remove the scene between the look-up and the
+        // session's start, and parallel calls cannot all pass --max-sessions.
+        auto place = sessions_.reserve(r->scene_id());
         const StoredScene scene = store_.get(r->scene_id());
         auto [engine, filled] = settingsFromProto(r->settings(), *scene.scene, limits_);
         std::optional<Camera> camera;
         if (r->has_camera()) {
             camera = cameraFromProto(r->camera(), "camera");
         }
-        auto session = sessions_.create(scene.id, *scene.scene, engine, std::move(filled), camera,
-                                        r->start_paused());
+        auto session = sessions_.create(std::move(place), *scene.scene, engine, std::move(filled),
+                                        camera, r->start_paused());
         *out = session->info();
     });
 }
@@ -235,12 +238,8 @@ grpc::ServerWriteReactor<pb::Event>* SessionServiceImpl::Watch(grpc::CallbackSer
         try {
             auto session = sessionOf(sessions_, *r);
             validateWatchRequest(*r, limits_);
-            if (env_.metrics.streamClients.load() >= int64_t(limits_.maxWatchers)) {
-                throw limitExceeded("--max-watchers", limits_.maxWatchers,
-                                    "the number of open Watch streams");
-            }
-            logCall(env_.metrics, "Watch", *c, status, start);
             auto* reactor = new WatchReactor(std::move(session), *r, limits_, env_.metrics);
+            logCall(env_.metrics, "Watch", *c, status, start);
             reactor->start();
             return reactor;
         } catch (...) {

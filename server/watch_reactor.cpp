@@ -65,7 +65,14 @@ WatchReactor::WatchReactor(std::shared_ptr<Session> session, pb::WatchRequest re
       metrics_(metrics), frameKey_(frameCacheKey(request_.frames())),
       probeKey_(probeCacheKey(request_.probes())),
       pathsKey_(lightPathCacheKey(request_.light_paths())) {
-    ++metrics_.streamClients;
+    // Check and count in one step, so that parallel Watch calls cannot all pass the limit.
+    int64_t open = metrics_.streamClients.load();
+    do {
+        if (open >= int64_t(limits_.maxWatchers)) {
+            throw limitExceeded("--max-watchers", limits_.maxWatchers,
+                                "the number of open Watch streams");
+        }
+    } while (!metrics_.streamClients.compare_exchange_weak(open, open + 1));
 }
 
 void WatchReactor::start() {

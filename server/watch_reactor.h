@@ -22,7 +22,8 @@ namespace ls::server {
 
 class WatchReactor final : public grpc::ServerWriteReactor<pb::Event>, public SessionWatcher {
 public:
-    // The request must be validated (validateWatchRequest).
+    // The request must be validated (validateWatchRequest). Throws RESOURCE_EXHAUSTED at
+    // --max-watchers.
     WatchReactor(std::shared_ptr<Session> session, pb::WatchRequest request, const Limits& limits,
                  Metrics& metrics);
     // Registers with the session and sends the current state.
