@@ -211,9 +211,13 @@ pb::Event WatchReactor::build(const std::string& key) const {
         return event;
     }
     if (kind == "frame") {
-        const uint64_t sceneVersion = session_->sceneVersion();
-        const FrameSource source = session_->read(
-            [&](const LiveSession& live) { return frameSource(live, request_.frames()); });
+        // The scene version changes under the session's lock, so reading it there tags the image
+        // with the view it shows.
+        uint64_t sceneVersion = 0;
+        const FrameSource source = session_->read([&](const LiveSession& live) {
+            sceneVersion = session_->sceneVersion();
+            return frameSource(live, request_.frames());
+        });
         *event.mutable_frame() = buildFrame(source, request_.frames());
         event.mutable_frame()->set_scene_version(sceneVersion);
         return event;
@@ -246,17 +250,22 @@ pb::Event WatchReactor::build(const std::string& key) const {
     return event;
 }
 
+std::shared_ptr<const pb::Event> WatchReactor::announce(uint64_t sceneVersion) {
+    const bool first = sceneVersionSent_ == 0;
+    sceneVersionSent_ = sceneVersion;
+    if (first) {
+        return nullptr;
+    }
+    auto event = std::make_shared<pb::Event>();
+    event->mutable_scene_changed()->set_scene_version(sceneVersion);
+    event->mutable_scene_changed()->set_reason("the view, the settings or the scene changed");
+    return event;
+}
+
 std::shared_ptr<const pb::Event> WatchReactor::nextEvent() {
-    const uint64_t sceneVersion = session_->sceneVersion();
-    if (sceneVersion != sceneVersionSent_) {
-        const bool first = sceneVersionSent_ == 0;
-        sceneVersionSent_ = sceneVersion;
-        if (!first) {
-            auto event = std::make_shared<pb::Event>();
-            event->mutable_scene_changed()->set_scene_version(sceneVersion);
-            event->mutable_scene_changed()->set_reason(
-                "the view, the settings or the scene changed");
-            return event;
+    if (const uint64_t sceneVersion = session_->sceneVersion(); sceneVersion != sceneVersionSent_) {
+        if (auto changed = announce(sceneVersion)) {
+            return changed;
         }
     }
     const uint64_t version = session_->version();
@@ -289,6 +298,14 @@ std::shared_ptr<const pb::Event> WatchReactor::nextEvent() {
         auto event = session_->cachedEvent(cacheKey, [&] { return build(key); });
         if (event->event_case() == pb::Event::EVENT_NOT_SET) {
             continue; // the tool is gone
+        }
+        if (event->has_frame() && event->frame().scene_version() != sceneVersionSent_) {
+            // The view changed while the frame was built: its announcement goes first, the frame
+            // (again, at the next wake) after it.
+            ch.version = 0;
+            if (auto changed = announce(event->frame().scene_version())) {
+                return changed;
+            }
         }
         return event;
     }

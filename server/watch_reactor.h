@@ -44,6 +44,8 @@ private:
     void schedule();
     void sendNext(); // with mutex_ held
     std::shared_ptr<const pb::Event> nextEvent();
+    // Records the scene version sent; the SceneChanged event for it (none for the first).
+    std::shared_ptr<const pb::Event> announce(uint64_t sceneVersion);
     std::vector<std::pair<std::string, double>> channels() const; // key, min interval (s)
     pb::Event build(const std::string& key) const;
     void finish(grpc::Status status);

@@ -149,7 +149,27 @@ TEST(SessionParity, ProbeEqualsTheEngineRunDirectlyAndEditsChangeItsPaths) {
     EXPECT_EQ(pathsThroughMirror(), 0);
 }
 
-TEST(SessionParity, CameraChangeAnnouncesTheChangeAndRestartsTheImage) {
+pb::SetCameraRequest newView(const std::string& session) {
+    pb::SetCameraRequest r;
+    r.set_session_id(session);
+    auto* cam = r.mutable_camera();
+    cam->mutable_position()->set_y(1);
+    cam->mutable_position()->set_z(3);
+    cam->mutable_forward()->set_z(-1);
+    cam->mutable_up()->set_y(1);
+    return r;
+}
+
+void setCamera(const ServerProcess& server, const pb::SetCameraRequest& r) {
+    pb::SessionInfo info;
+    grpc::ClientContext c;
+    EXPECT_TRUE(server.sessions()->SetCamera(&c, r, &info).ok());
+}
+
+// What a running session guarantees whatever the load: the change is announced before any frame
+// of the new view, and after the announcement no frame of the old view arrives. (How many passes
+// the new view has when its first frame is encoded depends on the load: latest wins.)
+TEST(SessionParity, CameraChangeIsAnnouncedBeforeTheNewViewsFrames) {
     ServerProcess server;
     pb::RenderSettings settings = smallSettings();
     settings.set_max_iterations(0);
@@ -157,31 +177,57 @@ TEST(SessionParity, CameraChangeAnnouncesTheChangeAndRestartsTheImage) {
     pb::WatchRequest w;
     w.set_session_id(demo.sessionId);
     w.mutable_frames()->set_encoding("png");
-    bool changed = false, sawOldFrame = false;
-    uint64_t newVersion = 0;
+    uint64_t oldVersion = 0, newVersion = 0;
     ASSERT_TRUE(watchUntil(server, w, [&](const pb::Event& e) {
-        if (e.has_frame() && !sawOldFrame) {
-            sawOldFrame = true;
-            pb::SetCameraRequest r;
-            r.set_session_id(demo.sessionId);
-            auto* cam = r.mutable_camera();
-            cam->mutable_position()->set_y(1);
-            cam->mutable_position()->set_z(3);
-            cam->mutable_forward()->set_z(-1);
-            cam->mutable_up()->set_y(1);
-            pb::SessionInfo info;
-            grpc::ClientContext c;
-            EXPECT_TRUE(server.sessions()->SetCamera(&c, r, &info).ok());
-        }
         if (e.has_scene_changed()) {
-            changed = true;
+            EXPECT_GT(e.scene_changed().scene_version(), oldVersion);
             newVersion = e.scene_changed().scene_version();
         }
-        // The first frame of the new view comes from the pass gathered again at once.
-        return changed && e.has_frame() && e.frame().scene_version() == newVersion &&
-               e.frame().iteration() <= 2;
+        if (!e.has_frame()) {
+            return false;
+        }
+        if (oldVersion == 0) {
+            oldVersion = e.frame().scene_version();
+            setCamera(server, newView(demo.sessionId));
+        }
+        EXPECT_EQ(e.frame().scene_version(), newVersion == 0 ? oldVersion : newVersion);
+        return newVersion != 0;
     }));
     const pb::SessionInfo info = sessionInfo(server, demo.sessionId);
+    EXPECT_NEAR(info.camera().position().z(), 3.0f, 1e-6f);
+}
+
+// On a paused session nothing else runs, so the restart is exact: the new view's first frame is
+// the last pass gathered again at once, iteration 1.
+TEST(SessionParity, CameraChangeRestartsThePausedImageAtOnePass) {
+    ServerProcess server;
+    pb::RenderSettings settings = smallSettings();
+    settings.set_max_iterations(0);
+    const DemoSession demo = openDemoSession(server, settings);
+    pb::WatchRequest w;
+    w.set_session_id(demo.sessionId);
+    w.mutable_frames()->set_encoding("png");
+    ASSERT_TRUE(watchUntil(
+        server, w, [](const pb::Event& e) { return e.has_frame() && e.frame().iteration() >= 3; }));
+    pb::SessionRef ref;
+    ref.set_session_id(demo.sessionId);
+    pb::SessionInfo paused;
+    grpc::ClientContext pc;
+    ASSERT_TRUE(server.sessions()->PauseSession(&pc, ref, &paused).ok());
+    setCamera(server, newView(demo.sessionId));
+    uint64_t newVersion = 0, iteration = 0;
+    ASSERT_TRUE(watchUntil(server, w, [&](const pb::Event& e) {
+        if (e.has_frame() && e.frame().scene_version() > paused.scene_version()) {
+            newVersion = e.frame().scene_version();
+            iteration = e.frame().iteration();
+            return true;
+        }
+        return false;
+    }));
+    EXPECT_EQ(iteration, 1u);
+    const pb::SessionInfo info = sessionInfo(server, demo.sessionId);
+    EXPECT_EQ(info.scene_version(), newVersion);
+    EXPECT_EQ(info.state(), pb::SESSION_STATE_PAUSED);
     EXPECT_NEAR(info.camera().position().z(), 3.0f, 1e-6f);
 }
 
