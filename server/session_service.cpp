@@ -37,8 +37,9 @@ grpc::ServerUnaryReactor* SessionServiceImpl::CreateSession(grpc::CallbackServer
         if (r->scene_id().empty()) {
             throw invalidArgument("scene_id", "is required");
         }
-        // The place first: DeleteScene cannot remove the scene between the look-up and the
-        // session's start, and parallel calls cannot all pass --max-sessions.
+        store_.get(r->scene_id()); // an unknown scene is NOT_FOUND whatever the limits
+        // Then the place: parallel calls cannot all pass --max-sessions, and DeleteScene cannot
+        // remove the scene between the look-up below and the session's start.
         auto place = sessions_.reserve(r->scene_id());
         const StoredScene scene = store_.get(r->scene_id());
         auto [engine, filled] = settingsFromProto(r->settings(), *scene.scene, limits_);
