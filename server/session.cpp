@@ -99,6 +99,9 @@ uint32_t Session::addTool(const std::function<uint32_t(LiveSession&)>& add) {
 
 void Session::updateProbe(uint32_t id, ProbeDefinition definition) {
     std::lock_guard lock(mutex_);
+    if (!live_->probe(id)) {
+        throw notFound("probe " + std::to_string(id) + " in session " + id_);
+    }
     live_->updateProbe(id, std::move(definition));
     ++version_;
 }
@@ -106,7 +109,7 @@ void Session::updateProbe(uint32_t id, ProbeDefinition definition) {
 void Session::removeTool(uint32_t id) {
     std::lock_guard lock(mutex_);
     if (!live_->removeTool(id)) {
-        throw std::out_of_range("tool " + std::to_string(id) + " not found in session " + id_);
+        throw notFound("tool " + std::to_string(id) + " in session " + id_);
     }
     ++version_;
 }
@@ -224,8 +227,8 @@ void Session::step() {
     }
     const bool changed = version_ != before;
     lock.unlock();
-    computeSeconds_ +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    computeSeconds_.fetch_add(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     if (changed) {
         wakeWatchers();
     }
@@ -277,8 +280,23 @@ Session::cachedEvent(const std::string& key, const std::function<pb::Event()>& b
         }
     }
     auto event = std::make_shared<const pb::Event>(build());
+    const size_t bytes = event->ByteSizeLong();
     std::lock_guard lock(cacheMutex_);
-    cache_[key] = {v, event};
+    // Only the current state's events are worth keeping: an older one is never asked for again.
+    std::erase_if(cache_, [&](const auto& entry) {
+        if (entry.second.version >= v) {
+            return false;
+        }
+        cacheBytes_ -= entry.second.bytes;
+        return true;
+    });
+    const auto it = cache_.find(key);
+    if (it != cache_.end() || cache_.size() >= kMaxCachedEvents ||
+        cacheBytes_ + bytes > kMaxCachedBytes) {
+        return event; // built meanwhile (perhaps for a newer state), or the cache is full
+    }
+    cache_.emplace(key, CachedEvent{v, event, bytes});
+    cacheBytes_ += bytes;
     return event;
 }
 

@@ -72,8 +72,8 @@ public:
     void resume();
     void close(bool shuttingDown = false);
     uint32_t addTool(const std::function<uint32_t(LiveSession&)>& add);
-    void updateProbe(uint32_t id, ProbeDefinition definition);
-    void removeTool(uint32_t id); // throws std::out_of_range for an unknown id
+    void updateProbe(uint32_t id, ProbeDefinition definition); // NOT_FOUND for an unknown probe
+    void removeTool(uint32_t id);                              // NOT_FOUND for an unknown tool
 
     // Reads the live state under the session's lock.
     template <class F> auto read(F&& f) const {
@@ -90,7 +90,7 @@ public:
     // The scheduler: whether a pass is due, and running one (changes, trace, consume, wake).
     bool runnable() const;
     void step();
-    double computeSeconds() const { return computeSeconds_; }
+    double computeSeconds() const { return computeSeconds_.load(); }
     void creditComputeSeconds(double s) { computeSeconds_ = s; }
 
     // Watchers.
@@ -102,7 +102,8 @@ public:
     double idleSeconds() const;
     void touch();
 
-    // An event for `key` at the current version, built at most once per version.
+    // An event for `key` (event_cache_key.h) at the current version, built once per version for
+    // all watchers while the cache has room.
     std::shared_ptr<const pb::Event> cachedEvent(const std::string& key,
                                                  const std::function<pb::Event()>& build) const;
 
@@ -123,18 +124,24 @@ private:
     std::atomic<uint64_t> version_{1}, sceneVersion_{1};
     std::deque<std::pair<uint64_t, double>> recentPasses_; // photons and seconds of recent passes
     std::chrono::steady_clock::time_point resetTime_;
-    double computeSeconds_ = 0; // scheduler only
+    std::atomic<double> computeSeconds_{0}; // written by the scheduler, read by create() too
     std::atomic<int64_t> lastActivity_;
 
     mutable std::mutex watchersMutex_;
     std::set<SessionWatcher*> watchers_;
 
+    // The event cache holds events of the current version only, at most kMaxCachedEvents of them
+    // and kMaxCachedBytes together; past that, events are built for each watcher.
+    static constexpr size_t kMaxCachedEvents = 64;
+    static constexpr size_t kMaxCachedBytes = 256u << 20;
     struct CachedEvent {
         uint64_t version = 0;
         std::shared_ptr<const pb::Event> event;
+        size_t bytes = 0;
     };
     mutable std::mutex cacheMutex_;
     mutable std::map<std::string, CachedEvent> cache_;
+    mutable size_t cacheBytes_ = 0;
 };
 
 } // namespace ls::server

@@ -22,7 +22,8 @@ namespace ls::server {
 
 class WatchReactor final : public grpc::ServerWriteReactor<pb::Event>, public SessionWatcher {
 public:
-    // The request must be validated (validateWatchRequest).
+    // The request must be validated (validateWatchRequest). Throws RESOURCE_EXHAUSTED at
+    // --max-watchers.
     WatchReactor(std::shared_ptr<Session> session, pb::WatchRequest request, const Limits& limits,
                  Metrics& metrics);
     // Registers with the session and sends the current state.
@@ -43,6 +44,8 @@ private:
     void schedule();
     void sendNext(); // with mutex_ held
     std::shared_ptr<const pb::Event> nextEvent();
+    // Records the scene version sent; the SceneChanged event for it (none for the first).
+    std::shared_ptr<const pb::Event> announce(uint64_t sceneVersion);
     std::vector<std::pair<std::string, double>> channels() const; // key, min interval (s)
     pb::Event build(const std::string& key) const;
     void finish(grpc::Status status);
@@ -51,6 +54,7 @@ private:
     const pb::WatchRequest request_;
     const Limits& limits_;
     Metrics& metrics_;
+    const std::string frameKey_, probeKey_, pathsKey_; // event cache keys (event_cache_key.h)
     std::mutex mutex_;
     std::atomic<bool> pending_{false}, writing_{false};
     bool finished_ = false;
