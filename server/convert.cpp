@@ -39,19 +39,103 @@ template <class T> T defaulted(T v, T fallback, T lo, T hi, const std::string& f
     return v;
 }
 
-const char* lightTypeName(LightType t) {
-    switch (t) {
-    case LightType::Point:
-        return "point";
-    case LightType::Spot:
-        return "spot";
-    case LightType::Directional:
-        return "directional";
-    case LightType::Emissive:
-        return "emissive";
+// One row per API enum value but UNSPECIFIED: each table serves both directions.
+template <class Api, class Engine> struct EnumPair {
+    Api api;
+    Engine engine;
+};
+
+template <class Api, class Engine, size_t N>
+Engine fromProto(const EnumPair<Api, Engine> (&table)[N], Api value, Engine unspecified,
+                 const std::string& field) {
+    if (int(value) == 0) {
+        return unspecified;
     }
-    return "unknown";
+    for (const auto& row : table) {
+        if (row.api == value) {
+            return row.engine;
+        }
+    }
+    throw invalidArgument(field, "unknown value " + std::to_string(int(value)));
 }
+
+template <class Api, class Engine, size_t N>
+Api toProto(const EnumPair<Api, Engine> (&table)[N], Engine value) {
+    for (const auto& row : table) {
+        if (row.engine == value) {
+            return row.api;
+        }
+    }
+    throw std::logic_error("an engine enum value without an API value");
+}
+
+constexpr EnumPair<pb::FrameKind, bool> kFrameKinds[] = {
+    {pb::FRAME_KIND_BEAUTY, false},
+    {pb::FRAME_KIND_FALSE_COLOUR, true},
+};
+
+constexpr EnumPair<pb::FrameEncoding, ImageEncoding> kEncodings[] = {
+    {pb::FRAME_ENCODING_PNG, ImageEncoding::Png},
+    {pb::FRAME_ENCODING_JPEG, ImageEncoding::Jpeg},
+    {pb::FRAME_ENCODING_HALF, ImageEncoding::Half},
+};
+
+constexpr EnumPair<pb::FalseColourQuantity, FalseColourQuantity> kQuantities[] = {
+    {pb::FALSE_COLOUR_QUANTITY_ILLUMINANCE, FalseColourQuantity::Illuminance},
+    {pb::FALSE_COLOUR_QUANTITY_LUMINANCE, FalseColourQuantity::Luminance},
+    {pb::FALSE_COLOUR_QUANTITY_RGB_MEAN, FalseColourQuantity::RgbMean},
+};
+
+constexpr EnumPair<pb::ColourMap, ColourMapId> kColourMaps[] = {
+    {pb::COLOUR_MAP_RAINBOW, ColourMapId::Rainbow},
+    {pb::COLOUR_MAP_HEATED_BODY, ColourMapId::HeatedBody},
+    {pb::COLOUR_MAP_LOCS, ColourMapId::Locs},
+    {pb::COLOUR_MAP_HUE, ColourMapId::Hue},
+    {pb::COLOUR_MAP_VIRIDIS, ColourMapId::Viridis},
+    {pb::COLOUR_MAP_TURBO, ColourMapId::Turbo},
+};
+
+constexpr EnumPair<pb::ClusterBy, ClusterBy> kClusterBy[] = {
+    {pb::CLUSTER_BY_INTERACTION, ClusterBy::Interaction},
+    {pb::CLUSTER_BY_OBJECT, ClusterBy::Object},
+};
+
+constexpr EnumPair<pb::SelectionPreset, SelectionPreset> kPresets[] = {
+    {pb::SELECTION_PRESET_ALL, SelectionPreset::All},
+    {pb::SELECTION_PRESET_DIRECT, SelectionPreset::Direct},
+    {pb::SELECTION_PRESET_INDIRECT, SelectionPreset::Indirect},
+    {pb::SELECTION_PRESET_DIFFUSE, SelectionPreset::Diffuse},
+    {pb::SELECTION_PRESET_SPECULAR, SelectionPreset::Specular},
+    {pb::SELECTION_PRESET_CAUSTIC, SelectionPreset::Caustic},
+};
+
+constexpr EnumPair<pb::DiscSide, DiscSide> kDiscSides[] = {
+    {pb::DISC_SIDE_FRONT, DiscSide::Front},
+    {pb::DISC_SIDE_BACK, DiscSide::Back},
+    {pb::DISC_SIDE_BOTH, DiscSide::Both},
+};
+
+constexpr EnumPair<pb::LightType, LightType> kLightTypes[] = {
+    {pb::LIGHT_TYPE_POINT, LightType::Point},
+    {pb::LIGHT_TYPE_SPOT, LightType::Spot},
+    {pb::LIGHT_TYPE_DIRECTIONAL, LightType::Directional},
+    {pb::LIGHT_TYPE_EMISSIVE, LightType::Emissive},
+};
+
+constexpr EnumPair<pb::InteractionEvent, Event> kEvents[] = {
+    {pb::INTERACTION_EVENT_EMISSION, Event::Emission},
+    {pb::INTERACTION_EVENT_DIFFUSE, Event::Diffuse},
+    {pb::INTERACTION_EVENT_GLOSSY, Event::Glossy},
+    {pb::INTERACTION_EVENT_SPECULAR, Event::Specular},
+    {pb::INTERACTION_EVENT_TRANSMISSION, Event::Transmission},
+    {pb::INTERACTION_EVENT_PROBE, Event::None},
+};
+
+constexpr EnumPair<pb::ToolKind, ToolKind> kToolKinds[] = {
+    {pb::TOOL_KIND_PROBE, ToolKind::Probe},
+    {pb::TOOL_KIND_VOLUME, ToolKind::Volume},
+    {pb::TOOL_KIND_EMITTER, ToolKind::Emitter},
+};
 
 } // namespace
 
@@ -129,14 +213,15 @@ settingsFromProto(const pb::RenderSettings& s, const Scene& scene, const Limits&
 }
 
 Selection selectionFromProto(const pb::Selection& s, const Scene& scene, const std::string& field) {
-    if (!s.preset().empty() && !s.expression().empty()) {
+    if (s.preset() != pb::SELECTION_PRESET_UNSPECIFIED && !s.expression().empty()) {
         throw invalidArgument(field, "give a preset or an expression, not both");
     }
+    if (s.expression().empty()) {
+        return Selection::preset(
+            fromProto(kPresets, s.preset(), SelectionPreset::All, field + ".preset"));
+    }
     try {
-        if (!s.expression().empty()) {
-            return Selection::expression(s.expression(), scene);
-        }
-        return s.preset().empty() ? Selection() : Selection::preset(s.preset());
+        return Selection::expression(s.expression(), scene);
     } catch (const std::invalid_argument& e) {
         throw invalidArgument(field, e.what());
     }
@@ -158,16 +243,7 @@ ProbeDefinition probeFromProto(const pb::ProbeDefinition& p, const Scene& scene)
         }
         disc.normal = normalize(n);
         disc.radius = positive(p.disc().radius(), "probe.disc.radius");
-        const std::string& side = p.disc().side();
-        if (side.empty() || side == "front") {
-            disc.side = DiscSide::Front;
-        } else if (side == "back") {
-            disc.side = DiscSide::Back;
-        } else if (side == "both") {
-            disc.side = DiscSide::Both;
-        } else {
-            throw invalidArgument("probe.disc.side", "must be front, back or both");
-        }
+        disc.side = fromProto(kDiscSides, p.disc().side(), DiscSide::Front, "probe.disc.side");
         d.shape = disc;
     } else {
         throw invalidArgument("probe.shape", "give a sphere or a disc");
@@ -287,6 +363,42 @@ SceneEdits editsFromProto(const pb::EditSceneRequest& r) {
     return edits;
 }
 
+bool falseColourFromProto(pb::FrameKind kind, const std::string& field) {
+    return fromProto(kFrameKinds, kind, false, field);
+}
+
+ImageEncoding encodingFromProto(pb::FrameEncoding encoding, const std::string& field) {
+    return fromProto(kEncodings, encoding, ImageEncoding::Png, field);
+}
+
+FalseColourQuantity quantityFromProto(pb::FalseColourQuantity quantity, const std::string& field) {
+    return fromProto(kQuantities, quantity, FalseColourQuantity::Illuminance, field);
+}
+
+ColourMapId colourMapFromProto(pb::ColourMap map, const std::string& field) {
+    return fromProto(kColourMaps, map, ColourMapId::Viridis, field);
+}
+
+ClusterBy clusterByFromProto(pb::ClusterBy by, const std::string& field) {
+    return fromProto(kClusterBy, by, ClusterBy::Interaction, field);
+}
+
+pb::FrameEncoding toProto(ImageEncoding encoding) {
+    return toProto(kEncodings, encoding);
+}
+
+pb::LightType toProto(LightType type) {
+    return toProto(kLightTypes, type);
+}
+
+pb::InteractionEvent toProto(Event event) {
+    return toProto(kEvents, event);
+}
+
+pb::ToolKind toProto(ToolKind kind) {
+    return toProto(kToolKinds, kind);
+}
+
 void toProto(const StoredScene& s, pb::SceneInfo& out) {
     const Scene& scene = *s.scene;
     out.set_scene_id(s.id);
@@ -323,7 +435,7 @@ void toProto(const StoredScene& s, pb::SceneInfo& out) {
         pb::SceneLight* light = out.add_lights();
         light->set_id(uint32_t(i));
         light->set_name(l.name);
-        light->set_type(lightTypeName(l.type));
+        light->set_type(toProto(l.type));
         if (l.type != LightType::Emissive) {
             toProto(l.intensity, *light->mutable_intensity());
         }

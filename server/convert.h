@@ -1,9 +1,12 @@
-// Conversions between the API's messages and the engine's types. Requests are validated here:
-// NaN, out-of-range or inconsistent fields raise INVALID_ARGUMENT naming the field, and what the
-// server's limits forbid raises RESOURCE_EXHAUSTED naming the limit. The engine never sees a
-// gRPC type.
+// Conversions between the API's messages and enums and the engine's types. Requests are validated
+// here: NaN, out-of-range or inconsistent fields and enum numbers the API does not define raise
+// INVALID_ARGUMENT naming the field, and what the server's limits forbid raises
+// RESOURCE_EXHAUSTED naming the limit. The engine never sees a gRPC type.
 #pragma once
 
+#include "falsecolour/false_colour.h"
+#include "image/image_codec.h"
+#include "inspect/light_paths.h"
 #include "lightscope/v1/scenes.pb.h"
 #include "lightscope/v1/sessions.pb.h"
 #include "server/options.h"
@@ -33,6 +36,20 @@ VolumeDefinition volumeFromProto(const pb::VolumeDefinition& volume, const Scene
 EmitterDefinition emitterFromProto(const pb::EmitterDefinition& emitter, const Scene& scene,
                                    const Limits& limits);
 SceneEdits editsFromProto(const pb::EditSceneRequest& request);
+
+// The API's enums as the engine's: UNSPECIFIED gives the default the .proto documents, a number
+// the API does not define throws INVALID_ARGUMENT "<field>: unknown value <n>".
+bool falseColourFromProto(pb::FrameKind kind, const std::string& field); // else beauty
+ImageEncoding encodingFromProto(pb::FrameEncoding encoding, const std::string& field);
+FalseColourQuantity quantityFromProto(pb::FalseColourQuantity quantity, const std::string& field);
+ColourMapId colourMapFromProto(pb::ColourMap map, const std::string& field);
+ClusterBy clusterByFromProto(pb::ClusterBy by, const std::string& field);
+
+// The engine's enums as the API's.
+pb::FrameEncoding toProto(ImageEncoding encoding);
+pb::LightType toProto(LightType type);
+pb::InteractionEvent toProto(Event event); // Event::None: the probe a light path ends at
+pb::ToolKind toProto(ToolKind kind);
 
 void toProto(const StoredScene& scene, pb::SceneInfo& out);
 void toProto(const SessionProgress& progress, uint64_t sceneVersion, pb::Progress& out);

@@ -20,8 +20,19 @@ namespace {
 
 constexpr float kLog8Stops = 16; // the stream's volume encoding spans 2^-16 .. 1 of the maximum
 
-bool falseColour(const pb::FrameSubscription& f) {
-    return f.kind() == "false_colour";
+// The subscription's enums as the engine's, defaults filled in; throws for unknown values.
+struct FrameChoice {
+    bool falseColour;
+    ImageEncoding encoding;
+    FalseColourQuantity quantity;
+    ColourMapId map;
+};
+
+FrameChoice frameChoice(const pb::FrameSubscription& f) {
+    return {falseColourFromProto(f.kind(), "frames.kind"),
+            encodingFromProto(f.encoding(), "frames.encoding"),
+            quantityFromProto(f.quantity(), "frames.quantity"),
+            colourMapFromProto(f.colour_map(), "frames.colour_map")};
 }
 
 std::string compress(const std::string& raw) {
@@ -35,101 +46,54 @@ std::string compress(const std::string& raw) {
     return out;
 }
 
-ClusterBy clusterByOf(const std::string& name) {
-    if (name.empty() || name == "interaction") {
-        return ClusterBy::Interaction;
-    }
-    if (name == "object") {
-        return ClusterBy::Object;
-    }
-    throw invalidArgument("cluster_by", "must be interaction or object");
-}
-
-const char* eventName(Event e) {
-    switch (e) {
-    case Event::None:
-        return "probe";
-    case Event::Emission:
-        return "emission";
-    case Event::Diffuse:
-        return "diffuse";
-    case Event::Glossy:
-        return "glossy";
-    case Event::Specular:
-        return "specular";
-    case Event::Transmission:
-        return "transmission";
-    }
-    return "unknown";
-}
-
 } // namespace
 
 void validateFrameSubscription(const pb::FrameSubscription& f) {
-    if (!f.kind().empty() && f.kind() != "beauty" && f.kind() != "false_colour") {
-        throw invalidArgument("frames.kind", "must be beauty or false_colour");
-    }
-    try {
-        parseImageEncoding(f.encoding().empty() ? "png" : f.encoding());
-    } catch (const std::invalid_argument& e) {
-        throw invalidArgument("frames.encoding", e.what());
-    }
+    const FrameChoice choice = frameChoice(f);
     if (!std::isfinite(f.max_rate_hz()) || f.max_rate_hz() < 0) {
         throw invalidArgument("frames.max_rate_hz", "must be a finite number >= 0");
     }
     if (!std::isfinite(f.exposure_ev())) {
         throw invalidArgument("frames.exposure_ev", "must be a finite number");
     }
-    if (falseColour(f)) {
+    if (choice.falseColour && (f.range_min() != 0 || f.range_max() != 0)) {
+        FalseColourScale s{f.logarithmic(), f.range_min(), f.range_max(), int(f.bands())};
         try {
-            parseFalseColourQuantity(f.quantity().empty() ? "illuminance" : f.quantity());
-            parseColourMap(f.colour_map().empty() ? "viridis" : f.colour_map());
+            s.validate();
         } catch (const std::invalid_argument& e) {
-            throw invalidArgument("frames", e.what());
-        }
-        if (f.range_min() != 0 || f.range_max() != 0) {
-            FalseColourScale s{f.logarithmic(), f.range_min(), f.range_max(), int(f.bands())};
-            try {
-                s.validate();
-            } catch (const std::invalid_argument& e) {
-                throw invalidArgument("frames.range_min", e.what());
-            }
+            throw invalidArgument("frames.range_min", e.what());
         }
     }
 }
 
 FrameSource frameSource(const LiveSession& live, const pb::FrameSubscription& f) {
+    const FrameChoice choice = frameChoice(f);
     const bool illuminance =
-        falseColour(f) &&
-        parseFalseColourQuantity(f.quantity().empty() ? "illuminance" : f.quantity()) ==
-            FalseColourQuantity::Illuminance;
+        choice.falseColour && choice.quantity == FalseColourQuantity::Illuminance;
     return {illuminance ? live.renderer().irradiance() : live.renderer().image(),
             uint64_t(live.renderer().iterations())};
 }
 
 pb::Frame buildFrame(const FrameSource& source, const pb::FrameSubscription& f) {
-    const ImageEncoding encoding = parseImageEncoding(f.encoding().empty() ? "png" : f.encoding());
+    const FrameChoice choice = frameChoice(f);
     pb::Frame frame;
     frame.set_iteration(source.iteration);
-    frame.set_encoding(f.encoding().empty() ? "png" : f.encoding());
-    frame.set_kind(falseColour(f) ? "false_colour" : "beauty");
+    frame.set_encoding(toProto(choice.encoding));
+    frame.set_kind(choice.falseColour ? pb::FRAME_KIND_FALSE_COLOUR : pb::FRAME_KIND_BEAUTY);
     Image image;
     ToneMap toneMap;
-    if (falseColour(f)) {
-        const FalseColourQuantity q =
-            parseFalseColourQuantity(f.quantity().empty() ? "illuminance" : f.quantity());
+    if (choice.falseColour) {
         const Image small = resizeToFit(source.image, int(f.max_width()), int(f.max_height()));
-        const std::vector<float> values = falseColourValues(small, q);
+        const std::vector<float> values = falseColourValues(small, choice.quantity);
         FalseColourScale scale{f.logarithmic(), f.range_min(), f.range_max(), int(f.bands())};
         if (f.range_min() == 0 && f.range_max() == 0) {
             scale = automaticScale(values, f.logarithmic(), int(f.bands()));
         }
-        const ColourMapId map = parseColourMap(f.colour_map().empty() ? "viridis" : f.colour_map());
-        FalseColourImage fc =
-            applyFalseColour(values, small.width, small.height, map, scale, unitOf(q));
+        FalseColourImage fc = applyFalseColour(values, small.width, small.height, choice.map, scale,
+                                               unitOf(choice.quantity));
         image = std::move(fc.image);
         toneMap.exposure = kFalseColourPngExposure;
-        frame.set_unit(unitOf(q));
+        frame.set_unit(unitOf(choice.quantity));
         frame.set_range_min(fc.legend.scale.min);
         frame.set_range_max(fc.legend.scale.max);
         // 256 colours from range_min to range_max, 8-bit sRGB, encoded as the frame's PNG is.
@@ -139,7 +103,7 @@ pb::Frame buildFrame(const FrameSource& source, const pb::FrameSubscription& f) 
         }
         FalseColourScale continuous = fc.legend.scale;
         continuous.contourBands = 0;
-        const Image bar = applyFalseColour(stops, 256, 1, map, continuous).image;
+        const Image bar = applyFalseColour(stops, 256, 1, choice.map, continuous).image;
         const std::vector<float> display = displayEncode(bar.data, toneMap);
         std::string rgb(display.size(), '\0');
         for (size_t i = 0; i < display.size(); ++i) {
@@ -155,7 +119,7 @@ pb::Frame buildFrame(const FrameSource& source, const pb::FrameSubscription& f) 
     }
     frame.set_width(uint32_t(image.width));
     frame.set_height(uint32_t(image.height));
-    frame.set_data(encodeImage(image, encoding, toneMap));
+    frame.set_data(encodeImage(image, choice.encoding, toneMap));
     return frame;
 }
 
@@ -178,11 +142,11 @@ pb::ProbeUpdate buildProbeUpdate(const LiveSession& live, uint32_t id, const Pro
         }
         if (stream) {
             u.set_radiance(encodeHalf(radiance));
-            u.set_radiance_encoding("half");
+            u.set_radiance_encoding(pb::RADIANCE_ENCODING_HALF);
         } else {
             u.set_radiance(std::string(reinterpret_cast<const char*>(radiance.data()),
                                        radiance.size() * sizeof(float)));
-            u.set_radiance_encoding("float");
+            u.set_radiance_encoding(pb::RADIANCE_ENCODING_FLOAT32);
             for (uint32_t t = 0; t < probe.layout().texelCount(); ++t) {
                 u.add_counts(uint32_t(std::min<uint64_t>(probe.texelCount(t), UINT32_MAX)));
             }
@@ -212,9 +176,9 @@ pb::ProbeUpdate buildProbeUpdate(const LiveSession& live, uint32_t id, const Pro
 }
 
 pb::LightPaths buildLightPaths(const LiveSession& live, uint32_t id, const Probe& probe,
-                               std::optional<float> epsilon, const std::string& clusterBy) {
+                               std::optional<float> epsilon, ClusterBy by) {
     LightPathSettings settings;
-    settings.by = clusterByOf(clusterBy);
+    settings.by = by;
     if (epsilon) {
         if (!(*epsilon >= 0 && *epsilon < 1)) {
             throw invalidArgument("epsilon", "must be in [0, 1)");
@@ -234,7 +198,7 @@ pb::LightPaths buildLightPaths(const LiveSession& live, uint32_t id, const Probe
         for (const LightPathPoint& point : path.points) {
             pb::LightPathPoint* q = p->add_points();
             toProto(point.position, *q->mutable_position());
-            q->set_event(eventName(point.event));
+            q->set_event(toProto(point.event));
             if (point.object != kNoId) {
                 q->set_object_id(point.object);
             }
@@ -270,7 +234,7 @@ pb::VolumeUpdate buildVolumeUpdate(const LiveSession& live, uint32_t id, const V
     }
     u.set_max_radiance(max);
     if (precision == Precision::Export) {
-        u.set_encoding("float32");
+        u.set_encoding(pb::VOLUME_ENCODING_FLOAT32);
         u.set_radiance(std::string(reinterpret_cast<const char*>(radiance.data()),
                                    radiance.size() * sizeof(float)));
         u.set_raw_bytes(radiance.size() * sizeof(float));
@@ -286,7 +250,7 @@ pb::VolumeUpdate buildVolumeUpdate(const LiveSession& live, uint32_t id, const V
             l > std::exp2(-kLog8Stops) ? 255.0f * (1.0f + std::log2(l) / kLog8Stops) : 0;
         raw[i] = char(uint8_t(std::clamp(std::lround(code), 0L, 255L)));
     }
-    u.set_encoding("log8-zlib");
+    u.set_encoding(pb::VOLUME_ENCODING_LOG8_ZLIB);
     u.set_raw_bytes(raw.size());
     u.set_radiance(compress(raw));
     return u;

@@ -4,6 +4,7 @@
 // same functions serve the unary export calls at full precision.
 #pragma once
 
+#include "inspect/light_paths.h"
 #include "lightscope/v1/events.pb.h"
 #include "lightscope/v1/sessions.pb.h"
 #include "session/live_session.h"
@@ -35,7 +36,7 @@ enum class Precision : uint8_t {
 pb::ProbeUpdate buildProbeUpdate(const LiveSession& live, uint32_t id, const Probe& probe,
                                  const pb::ProbeSubscription& options, Precision precision);
 pb::LightPaths buildLightPaths(const LiveSession& live, uint32_t id, const Probe& probe,
-                               std::optional<float> epsilon, const std::string& clusterBy);
+                               std::optional<float> epsilon, ClusterBy by);
 pb::VolumeUpdate buildVolumeUpdate(const LiveSession& live, uint32_t id, const Volume& volume,
                                    Precision precision);
 pb::ParticleStates buildParticleStates(const LiveSession& live, uint32_t id,

@@ -126,9 +126,7 @@ pb::SessionInfo Session::info() const {
     for (const auto& [toolId, kind] : live_->tools()) {
         pb::ToolInfo* t = out.add_tools();
         t->set_tool_id(toolId);
-        t->set_kind(kind == ToolKind::Probe    ? "probe"
-                    : kind == ToolKind::Volume ? "volume"
-                                               : "emitter");
+        t->set_kind(toProto(kind));
     }
     return out;
 }
@@ -179,15 +177,25 @@ void Session::applyPending(std::unique_lock<std::mutex>& lock) {
         pendingCamera_.reset();
         recentPasses_.clear();
         resetTime_ = std::chrono::steady_clock::now();
-        ++sceneVersion_;
+        sceneChanged(edits ? pb::SCENE_CHANGE_REASON_EDIT : pb::SCENE_CHANGE_REASON_SETTINGS);
         ++version_;
     }
     if (pendingCamera_) {
         live_->setCamera(*pendingCamera_, true);
         pendingCamera_.reset();
-        ++sceneVersion_;
+        sceneChanged(pb::SCENE_CHANGE_REASON_CAMERA);
         ++version_;
     }
+}
+
+void Session::sceneChanged(pb::SceneChangeReason reason) {
+    sceneChangeReason_ = reason;
+    ++sceneVersion_;
+}
+
+SceneChange Session::sceneChange() const {
+    std::lock_guard lock(mutex_);
+    return {sceneVersion_.load(), sceneChangeReason_};
 }
 
 void Session::step() {
@@ -208,7 +216,7 @@ void Session::step() {
         if (pendingCamera_) { // arrived during the trace: this pass is the new view's first
             live_->setCamera(*pendingCamera_, false);
             pendingCamera_.reset();
-            ++sceneVersion_;
+            sceneChanged(pb::SCENE_CHANGE_REASON_CAMERA);
         }
         const IterationStats stats = live_->consume();
         recentPasses_.emplace_back(stats.photons, stats.traceSeconds + stats.gatherSeconds);

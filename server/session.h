@@ -45,6 +45,12 @@ private:
     std::atomic<int> refs_{1};
 };
 
+// The scene version and why it last changed, read together.
+struct SceneChange {
+    uint64_t version = 0;
+    pb::SceneChangeReason reason = pb::SCENE_CHANGE_REASON_UNSPECIFIED;
+};
+
 struct SessionProgress {
     uint64_t iteration = 0;
     uint64_t photons = 0;
@@ -85,6 +91,7 @@ public:
     pb::SessionState state() const { return state_.load(); }
     uint64_t version() const { return version_.load(); } // increases with every new state
     uint64_t sceneVersion() const { return sceneVersion_.load(); }
+    SceneChange sceneChange() const;
     bool closed() const { return state() == pb::SESSION_STATE_CLOSED; }
 
     // The scheduler: whether a pass is due, and running one (changes, trace, consume, wake).
@@ -108,6 +115,7 @@ public:
 
 private:
     void applyPending(std::unique_lock<std::mutex>& lock);
+    void sceneChanged(pb::SceneChangeReason reason); // with mutex_ held
     void forEachWatcher(const std::function<void(SessionWatcher*)>& f);
 
     const std::string id_, sceneId_;
@@ -121,6 +129,7 @@ private:
     std::optional<std::pair<RenderSettings, pb::RenderSettings>> pendingSettings_;
     std::optional<SceneEdits> pendingEdits_;
     std::atomic<uint64_t> version_{1}, sceneVersion_{1};
+    pb::SceneChangeReason sceneChangeReason_ = pb::SCENE_CHANGE_REASON_UNSPECIFIED;
     std::deque<std::pair<uint64_t, double>> recentPasses_; // photons and seconds of recent passes
     std::chrono::steady_clock::time_point resetTime_;
     double computeSeconds_ = 0; // scheduler only

@@ -23,9 +23,9 @@ const Probe& probeOf(const LiveSession& live, uint32_t id) {
     throw notFound("probe " + std::to_string(id));
 }
 
-void toolInfo(uint32_t id, const char* kind, pb::ToolInfo& out) {
+void toolInfo(uint32_t id, ToolKind kind, pb::ToolInfo& out) {
     out.set_tool_id(id);
-    out.set_kind(kind);
+    out.set_kind(toProto(kind));
 }
 
 } // namespace
@@ -143,7 +143,7 @@ grpc::ServerUnaryReactor* SessionServiceImpl::AddProbe(grpc::CallbackServerConte
         const uint32_t id = session->addTool([&](LiveSession& live) {
             return live.addProbe(probeFromProto(r->probe(), live.scene()));
         });
-        toolInfo(id, "probe", *out);
+        toolInfo(id, ToolKind::Probe, *out);
     });
 }
 
@@ -155,7 +155,7 @@ grpc::ServerUnaryReactor* SessionServiceImpl::AddVolume(grpc::CallbackServerCont
         const uint32_t id = session->addTool([&](LiveSession& live) {
             return live.addVolume(volumeFromProto(r->volume(), live.scene(), limits_));
         });
-        toolInfo(id, "volume", *out);
+        toolInfo(id, ToolKind::Volume, *out);
     });
 }
 
@@ -167,7 +167,7 @@ grpc::ServerUnaryReactor* SessionServiceImpl::AddEmitter(grpc::CallbackServerCon
         const uint32_t id = session->addTool([&](LiveSession& live) {
             return live.addEmitter(emitterFromProto(r->emitter(), live.scene(), limits_));
         });
-        toolInfo(id, "emitter", *out);
+        toolInfo(id, ToolKind::Emitter, *out);
     });
 }
 
@@ -179,7 +179,7 @@ grpc::ServerUnaryReactor* SessionServiceImpl::UpdateProbe(grpc::CallbackServerCo
         const ProbeDefinition probe = session->read(
             [&](const LiveSession& live) { return probeFromProto(r->probe(), live.scene()); });
         session->updateProbe(r->tool_id(), probe);
-        toolInfo(r->tool_id(), "probe", *out);
+        toolInfo(r->tool_id(), ToolKind::Probe, *out);
     });
 }
 
@@ -197,7 +197,7 @@ grpc::ServerUnaryReactor* SessionServiceImpl::QueryLightPaths(grpc::CallbackServ
         sessionOf(sessions_, *r)->read([&](const LiveSession& live) {
             *out = buildLightPaths(live, r->tool_id(), probeOf(live, r->tool_id()),
                                    r->has_epsilon() ? std::optional(r->epsilon()) : std::nullopt,
-                                   r->cluster_by());
+                                   clusterByFromProto(r->cluster_by(), "cluster_by"));
         });
     });
 }

@@ -45,10 +45,7 @@ void validateWatchRequest(const pb::WatchRequest& r, const Limits&) {
         if (lp.has_epsilon() && !(lp.epsilon() >= 0 && lp.epsilon() < 1)) {
             throw invalidArgument("light_paths.epsilon", "must be in [0, 1)");
         }
-        if (!lp.cluster_by().empty() && lp.cluster_by() != "interaction" &&
-            lp.cluster_by() != "object") {
-            throw invalidArgument("light_paths.cluster_by", "must be interaction or object");
-        }
+        clusterByFromProto(lp.cluster_by(), "light_paths.cluster_by");
     }
     if (r.has_volumes()) {
         checkRate(r.volumes().max_rate_hz(), "volumes.max_rate_hz");
@@ -221,7 +218,7 @@ pb::Event WatchReactor::build(const std::string& key) const {
                 const auto& lp = request_.light_paths();
                 *event.mutable_light_paths() = buildLightPaths(
                     live, id, *probe, lp.has_epsilon() ? std::optional(lp.epsilon()) : std::nullopt,
-                    lp.cluster_by());
+                    clusterByFromProto(lp.cluster_by(), "light_paths.cluster_by"));
             }
         } else if (kind == "volume") {
             if (const Volume* v = live.volume(id)) {
@@ -237,15 +234,14 @@ pb::Event WatchReactor::build(const std::string& key) const {
 }
 
 std::shared_ptr<const pb::Event> WatchReactor::nextEvent() {
-    const uint64_t sceneVersion = session_->sceneVersion();
-    if (sceneVersion != sceneVersionSent_) {
+    const SceneChange change = session_->sceneChange();
+    if (change.version != sceneVersionSent_) {
         const bool first = sceneVersionSent_ == 0;
-        sceneVersionSent_ = sceneVersion;
+        sceneVersionSent_ = change.version;
         if (!first) {
             auto event = std::make_shared<pb::Event>();
-            event->mutable_scene_changed()->set_scene_version(sceneVersion);
-            event->mutable_scene_changed()->set_reason(
-                "the view, the settings or the scene changed");
+            event->mutable_scene_changed()->set_scene_version(change.version);
+            event->mutable_scene_changed()->set_reason(change.reason);
             return event;
         }
     }

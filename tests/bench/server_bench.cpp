@@ -51,7 +51,7 @@ std::string cameraLatency(const ServerProcess& server, uint64_t photons, int rep
     const DemoSession demo = openDemoSession(server, settingsOf(512, photons));
     pb::WatchRequest w;
     w.set_session_id(demo.sessionId);
-    w.mutable_frames()->set_encoding("png");
+    w.mutable_frames()->set_encoding(pb::FRAME_ENCODING_PNG);
     std::vector<double> latencies;
     Clock::time_point sent;
     uint64_t waitingFor = 0; // scene version that follows the change; 0 = none pending
@@ -202,7 +202,8 @@ std::string load(const ServerProcess& server, int watchers, int sessions, double
             pb::WatchRequest w;
             w.set_session_id(open[0].sessionId);
             w.set_progress(true);
-            w.mutable_frames()->set_encoding(i % 2 ? "png" : "half");
+            w.mutable_frames()->set_encoding(i % 2 ? pb::FRAME_ENCODING_PNG
+                                                   : pb::FRAME_ENCODING_HALF);
             w.mutable_probes()->set_cube_map(true);
             // Every fourth watcher stalls (reads nothing) to hold flow control shut.
             watchUntil(

@@ -99,19 +99,71 @@ TEST(RequestValidation, BadFieldsAreNamedAndUnknownIdsAreNotFound) {
     expectStatus(call<pb::CreateSessionRequest, pb::SessionInfo>(server, &S::CreateSession, second),
                  grpc::StatusCode::NOT_FOUND, "no-such-scene");
 
-    pb::WatchRequest watch;
-    watch.set_session_id(demo.sessionId);
-    watch.mutable_frames()->set_encoding("gif");
-    grpc::ClientContext wc;
-    auto reader = server.sessions()->Watch(&wc, watch);
-    pb::Event event;
-    EXPECT_FALSE(reader->Read(&event));
-    expectStatus(reader->Finish(), grpc::StatusCode::INVALID_ARGUMENT, "frames.encoding");
-
     // After all that, the server still serves.
     EXPECT_TRUE(server.running());
     EXPECT_EQ(sessionInfo(server, demo.sessionId).session_id(), demo.sessionId);
     EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+grpc::Status watchStatus(const ServerProcess& server, const pb::WatchRequest& request) {
+    grpc::ClientContext c;
+    auto reader = server.sessions()->Watch(&c, request);
+    pb::Event event;
+    EXPECT_FALSE(reader->Read(&event)) << "a stream with a bad subscription sent an event";
+    return reader->Finish();
+}
+
+// proto3 enums are open: a client may send any number. One the API does not define is refused,
+// naming the field and the number, wherever an enum is read.
+TEST(RequestValidation, UnknownEnumValuesAreNamed) {
+    ServerProcess server;
+    const DemoSession demo = openDemoSession(server, tiny());
+    using S = pb::SessionService::Stub;
+    const auto invalid = grpc::StatusCode::INVALID_ARGUMENT;
+
+    pb::WatchRequest watch;
+    watch.set_session_id(demo.sessionId);
+    watch.mutable_frames()->set_encoding(pb::FrameEncoding(17));
+    expectStatus(watchStatus(server, watch), invalid, "frames.encoding: unknown value 17");
+    watch.mutable_frames()->set_encoding(pb::FRAME_ENCODING_HALF);
+    watch.mutable_frames()->set_kind(pb::FrameKind(3));
+    expectStatus(watchStatus(server, watch), invalid, "frames.kind: unknown value 3");
+    watch.mutable_frames()->set_kind(pb::FRAME_KIND_FALSE_COLOUR);
+    watch.mutable_frames()->set_colour_map(pb::ColourMap(-1));
+    expectStatus(watchStatus(server, watch), invalid, "frames.colour_map: unknown value -1");
+    watch.clear_frames();
+    watch.mutable_light_paths()->set_cluster_by(pb::ClusterBy(9));
+    expectStatus(watchStatus(server, watch), invalid, "light_paths.cluster_by: unknown value 9");
+
+    pb::AddProbeRequest probe;
+    probe.set_session_id(demo.sessionId);
+    auto* disc = probe.mutable_probe()->mutable_disc();
+    disc->mutable_normal()->set_y(1);
+    disc->set_radius(0.1f);
+    disc->set_side(pb::DiscSide(4));
+    expectStatus(call<pb::AddProbeRequest, pb::ToolInfo>(server, &S::AddProbe, probe), invalid,
+                 "probe.disc.side: unknown value 4");
+    disc->set_side(pb::DISC_SIDE_BOTH);
+    probe.mutable_probe()->mutable_selection()->set_preset(pb::SelectionPreset(42));
+    expectStatus(call<pb::AddProbeRequest, pb::ToolInfo>(server, &S::AddProbe, probe), invalid,
+                 "probe.selection.preset: unknown value 42");
+    probe.mutable_probe()->mutable_selection()->set_preset(pb::SELECTION_PRESET_CAUSTIC);
+    pb::ToolInfo tool;
+    grpc::ClientContext added;
+    ASSERT_TRUE(server.sessions()->AddProbe(&added, probe, &tool).ok());
+    EXPECT_EQ(tool.kind(), pb::TOOL_KIND_PROBE);
+
+    pb::QueryLightPathsRequest paths;
+    paths.set_session_id(demo.sessionId);
+    paths.set_tool_id(tool.tool_id());
+    paths.set_cluster_by(pb::ClusterBy(5));
+    expectStatus(
+        call<pb::QueryLightPathsRequest, pb::LightPaths>(server, &S::QueryLightPaths, paths),
+        invalid, "cluster_by: unknown value 5");
+
+    // The named values still work after all that.
+    watch.mutable_light_paths()->set_cluster_by(pb::CLUSTER_BY_OBJECT);
+    EXPECT_TRUE(watchUntil(server, watch, [](const pb::Event& e) { return e.has_light_paths(); }));
 }
 
 TEST(RequestValidation, TokensAreCheckedAndNeverLogged) {

@@ -49,7 +49,7 @@ TEST(SceneUpload, ChunkedOutOfOrderUploadStoresTheDemoSceneWithItsNames) {
     EXPECT_EQ(info.objects_size(), 8);
     ASSERT_EQ(info.lights_size(), 1);
     EXPECT_EQ(info.lights(0).name(), "area_light");
-    EXPECT_EQ(info.lights(0).type(), "emissive");
+    EXPECT_EQ(info.lights(0).type(), pb::LIGHT_TYPE_EMISSIVE);
     // pi x 17 cd/m^2 x 0.25 m^2 = 13.35 lm, i.e. 13.35 / 683 W
     EXPECT_NEAR(info.lights(0).power_watts() * 683.0, 13.35, 0.01);
     EXPECT_EQ(info.cameras_size(), 1);

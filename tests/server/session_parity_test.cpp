@@ -37,7 +37,7 @@ TEST(SessionParity, HalfFloatFrameEqualsTheEngineRunDirectly) {
     const DemoSession demo = openDemoSession(server, smallSettings());
     pb::WatchRequest w;
     w.set_session_id(demo.sessionId);
-    w.mutable_frames()->set_encoding("half");
+    w.mutable_frames()->set_encoding(pb::FRAME_ENCODING_HALF);
     pb::Frame last;
     ASSERT_TRUE(watchUntil(server, w, [&](const pb::Event& e) {
         if (e.has_frame()) {
@@ -117,13 +117,14 @@ TEST(SessionParity, ProbeEqualsTheEngineRunDirectlyAndEditsChangeItsPaths) {
         q.set_session_id(demo.sessionId);
         q.set_tool_id(probe);
         q.set_epsilon(0.0f);
-        q.set_cluster_by("object");
+        q.set_cluster_by(pb::CLUSTER_BY_OBJECT);
         pb::LightPaths paths;
         grpc::ClientContext c;
         EXPECT_TRUE(server.sessions()->QueryLightPaths(&c, q, &paths).ok());
         EXPECT_GT(paths.paths_size(), 0);
         int through = 0;
         for (const auto& p : paths.paths()) {
+            EXPECT_EQ(p.points(p.points_size() - 1).event(), pb::INTERACTION_EVENT_PROBE);
             for (const auto& point : p.points()) {
                 through += point.has_object_id() && point.object_id() == mirror;
             }
@@ -156,7 +157,7 @@ TEST(SessionParity, CameraChangeAnnouncesTheChangeAndRestartsTheImage) {
     const DemoSession demo = openDemoSession(server, settings);
     pb::WatchRequest w;
     w.set_session_id(demo.sessionId);
-    w.mutable_frames()->set_encoding("png");
+    w.mutable_frames()->set_encoding(pb::FRAME_ENCODING_PNG);
     bool changed = false, sawOldFrame = false;
     uint64_t newVersion = 0;
     ASSERT_TRUE(watchUntil(server, w, [&](const pb::Event& e) {
@@ -174,6 +175,7 @@ TEST(SessionParity, CameraChangeAnnouncesTheChangeAndRestartsTheImage) {
             EXPECT_TRUE(server.sessions()->SetCamera(&c, r, &info).ok());
         }
         if (e.has_scene_changed()) {
+            EXPECT_EQ(e.scene_changed().reason(), pb::SCENE_CHANGE_REASON_CAMERA);
             changed = true;
             newVersion = e.scene_changed().scene_version();
         }

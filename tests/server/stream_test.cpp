@@ -22,7 +22,7 @@ pb::WatchRequest everything(const std::string& session) {
     pb::WatchRequest w;
     w.set_session_id(session);
     w.set_progress(true);
-    w.mutable_frames()->set_encoding("half");
+    w.mutable_frames()->set_encoding(pb::FRAME_ENCODING_HALF);
     w.mutable_probes()->set_cube_map(true);
     w.mutable_probes()->set_plot(true);
     w.mutable_volumes();
@@ -90,7 +90,7 @@ TEST(Stream, ManyWatchersShareOneSessionAndMetricsCountThem) {
         threads.emplace_back([&] {
             pb::WatchRequest w;
             w.set_session_id(demo.sessionId);
-            w.mutable_frames()->set_encoding("png");
+            w.mutable_frames()->set_encoding(pb::FRAME_ENCODING_PNG);
             w.mutable_frames()->set_max_width(128);
             w.mutable_frames()->set_max_height(128);
             int frames = 0;
