@@ -4,6 +4,7 @@ target_link_libraries(lightscope PRIVATE lightscope_engine lightscope_volume_vdb
 # The subcommands that talk to a lightscope-server over gRPC. They include generated protobuf
 # code, so they must not include OpenImageIO headers (image_io.h), which #undef bswap_32.
 target_sources(lightscope PRIVATE remote/remote_connection.cpp remote/remote_format.cpp
+  remote/enum_words.cpp
   remote/upload_command.cpp remote/scenes_command.cpp remote/sessions_command.cpp
   remote/tools_commands.cpp remote/watch_command.cpp)
 target_include_directories(lightscope PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

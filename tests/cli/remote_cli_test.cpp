@@ -2,8 +2,9 @@
 // content-addressed (the same file twice is the same 64-hex scene id) and a .gltf carries its
 // external buffer by its path relative to the scene; a session of 3 iterations watched to its end
 // writes valid 32 x 32 PNG frames and tool results; a probe's light paths have shares in
-// (0, 100] %; exports have the promised sizes; errors give exit 1 with the gRPC status name; a
-// server with a token file refuses calls without the right token.
+// (0, 100] %; exports have the promised sizes; the API's enums are typed and printed as the same
+// words as before; errors give exit 1 with the gRPC status name; a server with a token file
+// refuses calls without the right token.
 #include "cli/cli_process.h"
 #include "core/sha256.h"
 #include "server/server_process.h"
@@ -188,6 +189,38 @@ TEST_F(RemoteCli, WatchedSessionWritesPngFramesAndToolResults) {
     const CommandResult closed = remote("sessions close " + session);
     EXPECT_EQ(closed.status, 0) << closed.output;
     EXPECT_NE(closed.output.find("closed"), std::string::npos) << closed.output;
+}
+
+TEST_F(RemoteCli, EnumOptionsTakeAndPrintTheApiWords) {
+    const std::string scene = uploadDemo();
+    const CommandResult show = remote("scenes show " + scene);
+    EXPECT_NE(show.output.find("emissive, "), std::string::npos) << show.output;
+    const CommandResult create = remote("sessions create " + scene +
+                                        " --size 16x16 --photons 2000 --paused --select caustic");
+    ASSERT_EQ(create.status, 0) << create.output;
+    const std::string session = capture(create, "session (\\S+) created");
+
+    const std::string disc = "probes add " + session + " --disc 0,0.5,0,0,1,0,0.2";
+    const CommandResult back = remote(disc + ",back --select direct");
+    ASSERT_EQ(back.status, 0) << back.output;
+    const std::string probe = capture(back, "probe (\\d+) added");
+    const CommandResult sideways = remote(disc + ",sideways");
+    EXPECT_EQ(sideways.status, 1);
+    EXPECT_NE(sideways.output.find("--disc side: 'sideways' is not one of front, back, both"),
+              std::string::npos)
+        << sideways.output;
+    const CommandResult gif = remote("watch " + session + " --frames " + (dir_ / "gif").string() +
+                                     " --encoding gif --count 1");
+    EXPECT_NE(gif.status, 0);
+    EXPECT_NE(gif.output.find("png"), std::string::npos) << "the choices are listed";
+
+    const CommandResult listed = remote("sessions show " + session);
+    ASSERT_EQ(listed.status, 0) << listed.output;
+    EXPECT_NE(listed.output.find("paused"), std::string::npos) << listed.output;
+    EXPECT_NE(listed.output.find("caustic"), std::string::npos) << listed.output;
+    EXPECT_NE(listed.output.find("probe " + probe), std::string::npos) << listed.output;
+    EXPECT_EQ(remote("probes paths " + session + " " + probe + " --by object").status, 0);
+    EXPECT_EQ(remote("sessions close " + session).status, 0);
 }
 
 TEST_F(RemoteCli, UnknownSessionFailsWithNotFound) {

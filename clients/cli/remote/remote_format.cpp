@@ -1,6 +1,8 @@
 // Showing and saving remote answers; see remote_format.h.
 #include "remote_format.h"
 
+#include "enum_words.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -60,25 +62,11 @@ lightscope::v1::Vec3 vec3(const std::vector<float>& values, size_t first) {
     return v;
 }
 
-std::string stateName(lightscope::v1::SessionState state) {
-    switch (state) {
-    case lightscope::v1::SESSION_STATE_RUNNING:
-        return "running";
-    case lightscope::v1::SESSION_STATE_PAUSED:
-        return "paused";
-    case lightscope::v1::SESSION_STATE_FINISHED:
-        return "finished";
-    case lightscope::v1::SESSION_STATE_CLOSED:
-        return "closed";
-    default:
-        return "unknown";
-    }
-}
-
 lightscope::v1::Selection selectionProto(const SelectionOptions& options) {
     lightscope::v1::Selection selection;
     if (options.expression.empty()) {
-        selection.set_preset(options.preset);
+        selection.set_preset(
+            enumValue<lightscope::v1::SelectionPreset>(options.preset, "--select"));
     } else {
         selection.set_expression(options.expression);
     }

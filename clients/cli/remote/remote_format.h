@@ -1,6 +1,6 @@
 // What the remote subcommands share for showing and saving answers: numbers with units (bytes,
-// counts, vectors in metres), the session state's name, the --select / --lpe options as an API
-// Selection, messages as JSON, and binary output files.
+// counts, vectors in metres), the --select / --lpe options as an API Selection, messages as JSON,
+// and binary output files.
 #pragma once
 
 #include "lightscope/v1/common.pb.h"
@@ -27,9 +27,6 @@ std::string formatRgb(const lightscope::v1::Rgb& c);
 
 // values[first .. first + 2] as a Vec3 (from numberList).
 lightscope::v1::Vec3 vec3(const std::vector<float>& values, size_t first);
-
-// "running", "paused", "finished", "closed".
-std::string stateName(lightscope::v1::SessionState state);
 
 // The preset, or the expression when one is given (the server compiles and checks it).
 lightscope::v1::Selection selectionProto(const SelectionOptions& options);

@@ -1,6 +1,7 @@
 // `lightscope scenes`; see scenes_command.h.
 #include "scenes_command.h"
 
+#include "enum_words.h"
 #include "remote_connection.h"
 #include "remote_format.h"
 
@@ -31,11 +32,11 @@ uint64_t totalBytes(const pb::SceneInfo& scene) {
 
 std::string lightLine(const pb::SceneLight& l) {
     char text[256];
-    const std::string unit = l.type() == "directional" ? "lx" : "cd";
-    if (l.type() == "emissive") {
+    const std::string unit = l.type() == pb::LIGHT_TYPE_DIRECTIONAL ? "lx" : "cd";
+    if (l.type() == pb::LIGHT_TYPE_EMISSIVE) {
         std::snprintf(text, sizeof text, "emissive, %.4g W", l.power_watts());
     } else {
-        std::snprintf(text, sizeof text, "%s, intensity %s %s, %.4g W", l.type().c_str(),
+        std::snprintf(text, sizeof text, "%s, intensity %s %s, %.4g W", enumWord(l.type()).c_str(),
                       formatRgb(l.intensity()).c_str(), unit.c_str(), l.power_watts());
     }
     return text;

@@ -1,6 +1,7 @@
 // `lightscope sessions`; see sessions_command.h.
 #include "sessions_command.h"
 
+#include "enum_words.h"
 #include "number_list.h"
 #include "remote_connection.h"
 #include "remote_format.h"
@@ -62,7 +63,7 @@ pb::Camera cameraProto(const CameraOptions& o) {
 std::string toolSummary(const pb::SessionInfo& s) {
     std::map<std::string, std::string> ids; // kind -> "1, 4"
     for (const auto& t : s.tools()) {
-        std::string& list = ids[t.kind()];
+        std::string& list = ids[enumWord(t.kind())];
         list += (list.empty() ? "" : ", ") + std::to_string(t.tool_id());
     }
     std::string text;
@@ -76,7 +77,7 @@ std::string selectionText(const pb::Selection& s) {
     if (!s.expression().empty()) {
         return "expression '" + s.expression() + "'";
     }
-    return s.preset().empty() ? "all" : s.preset();
+    return s.preset() == pb::SELECTION_PRESET_UNSPECIFIED ? "all" : enumWord(s.preset());
 }
 
 int listSessions(Remote& remote) {
@@ -91,7 +92,7 @@ int listSessions(Remote& remote) {
         const std::string size =
             std::to_string(s.settings().width()) + "x" + std::to_string(s.settings().height());
         std::printf("%-20s %-16s %-9s %8s px %10llu %10s %12s %8u\n", s.session_id().c_str(),
-                    s.scene_id().substr(0, 16).c_str(), stateName(s.state()).c_str(), size.c_str(),
+                    s.scene_id().substr(0, 16).c_str(), enumWord(s.state()).c_str(), size.c_str(),
                     static_cast<unsigned long long>(s.progress().iteration()),
                     formatCount(double(s.progress().photons())).c_str(),
                     formatCount(s.progress().photons_per_second()).c_str(), s.watchers());
@@ -139,7 +140,7 @@ void addRefCommand(CLI::App& group, const std::string& name, const std::string& 
             ref.set_session_id(*id);
             const auto session = remote.call(method, ref);
             if (name != "show") {
-                std::printf("session %s: %s\n", id->c_str(), stateName(session.state()).c_str());
+                std::printf("session %s: %s\n", id->c_str(), enumWord(session.state()).c_str());
             }
             printSession(session);
             return 0;
@@ -153,7 +154,7 @@ void printSession(const pb::SessionInfo& s) {
     const pb::RenderSettings& r = s.settings();
     const pb::Progress& p = s.progress();
     const pb::Camera& c = s.camera();
-    std::printf("session %s  %s\n", s.session_id().c_str(), stateName(s.state()).c_str());
+    std::printf("session %s  %s\n", s.session_id().c_str(), enumWord(s.state()).c_str());
     std::printf("  scene: %s (version %llu)\n", s.scene_id().c_str(),
                 static_cast<unsigned long long>(s.scene_version()));
     char radius[32] = "automatic";

@@ -1,6 +1,7 @@
 // `lightscope probes`, `volumes` and `emitters`; see tools_commands.h.
 #include "tools_commands.h"
 
+#include "enum_words.h"
 #include "inspect/volume_export.h"
 #include "number_list.h"
 #include "remote_connection.h"
@@ -46,8 +47,8 @@ CLI::App* addAddCommand(CLI::App& group, const std::string& help, int& exitCode,
     CLI::App* cmd =
         addRemoteCommand(group, "add", help, exitCode, [session, request](Remote& remote) {
             const pb::ToolInfo tool = request(remote, *session);
-            std::printf("%s %u added to session %s\n", tool.kind().c_str(), tool.tool_id(),
-                        session->c_str());
+            std::printf("%s %u added to session %s\n", enumWord(tool.kind()).c_str(),
+                        tool.tool_id(), session->c_str());
             return 0;
         });
     cmd->add_option("session", *session, "Session id")->required();
@@ -105,13 +106,13 @@ pb::ProbeDefinition probeDefinition(const ProbeOptions& o) {
         *probe.mutable_sphere()->mutable_centre() = vec3(v, 0);
         probe.mutable_sphere()->set_radius(v[3]);
     } else if (!o.disc.empty()) {
-        std::string side; // empty: front (the server checks the name)
+        std::string side; // empty: front
         const auto v = numberList(o.disc, "--disc", 7, &side);
         pb::DiscShape& disc = *probe.mutable_disc();
         *disc.mutable_centre() = vec3(v, 0);
         *disc.mutable_normal() = vec3(v, 3);
         disc.set_radius(v[6]);
-        disc.set_side(side);
+        disc.set_side(enumValue<pb::DiscSide>(side, "--disc side"));
     } else {
         throw std::runtime_error("probes add: give --sphere x,y,z,r or --disc "
                                  "x,y,z,nx,ny,nz,r[,side]");
@@ -145,7 +146,7 @@ int printPaths(Remote& remote, const ToolTarget& t, const PathOptions& o) {
     if (o.epsilonGiven) {
         request.set_epsilon(o.epsilon);
     }
-    request.set_cluster_by(o.by);
+    request.set_cluster_by(enumValue<pb::ClusterBy>(o.by, "--by"));
     const auto paths = remote.call(&pb::SessionService::Stub::QueryLightPaths, request);
     std::printf("probe %u at iteration %llu: %d light paths (clustered by %s, each at least "
                 "%.3g %% of the probe's luminous flux)\n",
@@ -241,7 +242,7 @@ void addProbesCommands(CLI::App& app, int& exitCode) {
         ->check(CLI::Range(0.0f, 0.999f));
     paths->add_option("--by", p->by, "Cluster by last 'interaction' type or by 'object'")
         ->capture_default_str()
-        ->check(CLI::IsMember({"interaction", "object"}));
+        ->check(CLI::IsMember(enumWords<pb::ClusterBy>()));
 
     auto prefix = std::make_shared<std::string>("probe");
     CLI::App* exp = addToolCommand(

@@ -7,6 +7,7 @@
 //                                          the latest result of each tool, replaced atomically
 #include "watch_command.h"
 
+#include "enum_words.h"
 #include "number_list.h"
 #include "progress.h"
 #include "remote_connection.h"
@@ -44,8 +45,8 @@ struct WatchOptions {
     double seconds = 0;
 };
 
-const char* extension(const std::string& encoding) {
-    return encoding == "jpeg" ? "jpg" : encoding == "half" ? "half" : "png";
+std::string extension(pb::FrameEncoding encoding) {
+    return encoding == pb::FRAME_ENCODING_JPEG ? "jpg" : enumWord(encoding);
 }
 
 pb::WatchRequest watchRequest(const WatchOptions& o) {
@@ -54,8 +55,8 @@ pb::WatchRequest watchRequest(const WatchOptions& o) {
     r.set_progress(true);
     if (!o.frames.empty()) {
         pb::FrameSubscription& f = *r.mutable_frames();
-        f.set_kind(o.falseColour.empty() ? "beauty" : "false_colour");
-        f.set_encoding(o.encoding);
+        f.set_kind(o.falseColour.empty() ? pb::FRAME_KIND_BEAUTY : pb::FRAME_KIND_FALSE_COLOUR);
+        f.set_encoding(enumValue<pb::FrameEncoding>(o.encoding, "--encoding"));
         if (!o.maxSize.empty()) {
             const ImageSize size = imageSize(o.maxSize, "--max-size");
             f.set_max_width(uint32_t(size.width));
@@ -66,8 +67,8 @@ pb::WatchRequest watchRequest(const WatchOptions& o) {
             f.set_exposure_ev(*o.exposure);
             f.set_fixed_exposure(true);
         }
-        f.set_quantity(o.falseColour);
-        f.set_colour_map(o.map);
+        f.set_quantity(enumValue<pb::FalseColourQuantity>(o.falseColour, "--false-colour"));
+        f.set_colour_map(enumValue<pb::ColourMap>(o.map, "--map"));
         if (!o.range.empty()) {
             const auto v = numberList(o.range, "--range", 2);
             f.set_range_min(v[0]);
@@ -84,7 +85,7 @@ pb::WatchRequest watchRequest(const WatchOptions& o) {
         if (o.epsilon) {
             r.mutable_light_paths()->set_epsilon(*o.epsilon);
         }
-        r.mutable_light_paths()->set_cluster_by(o.by);
+        r.mutable_light_paths()->set_cluster_by(enumValue<pb::ClusterBy>(o.by, "--by"));
     }
     if (o.volumes) {
         r.mutable_volumes()->set_max_rate_hz(o.rate);
@@ -133,16 +134,16 @@ public:
         }
         for (const pb::ToolInfo& t : session.tools()) {
             const std::string id = std::to_string(t.tool_id());
-            if (t.kind() == "probe" && o.probes) {
+            if (t.kind() == pb::TOOL_KIND_PROBE && o.probes) {
                 reached_["probe-" + id] = 0;
             }
-            if (t.kind() == "probe" && o.paths) {
+            if (t.kind() == pb::TOOL_KIND_PROBE && o.paths) {
                 reached_["paths-" + id] = 0;
             }
-            if (t.kind() == "volume" && o.volumes) {
+            if (t.kind() == pb::TOOL_KIND_VOLUME && o.volumes) {
                 reached_["volume-" + id] = 0;
             }
-            if (t.kind() == "emitter" && o.particles) {
+            if (t.kind() == pb::TOOL_KIND_EMITTER && o.particles) {
                 reached_["particles-" + id] = 0;
             }
         }
@@ -201,7 +202,7 @@ public:
             newline();
             std::fprintf(stderr, "watch: scene version %llu: %s (the accumulation restarts)\n",
                          static_cast<unsigned long long>(e.scene_changed().scene_version()),
-                         e.scene_changed().reason().c_str());
+                         enumWord(e.scene_changed().reason()).c_str());
             break;
         case pb::Event::kError:
             newline();
@@ -253,7 +254,7 @@ private:
         const std::string base = "frame-" + std::to_string(f.iteration());
         writeBinaryFile((framesFolder_ / (base + "." + extension(f.encoding()))).string(),
                         f.data());
-        if (f.encoding() == "half" || f.kind() == "false_colour") {
+        if (f.encoding() == pb::FRAME_ENCODING_HALF || f.kind() == pb::FRAME_KIND_FALSE_COLOUR) {
             nlohmann::json meta = messageJson(f);
             meta.erase("data");
             meta.erase("legend_rgb");
@@ -427,7 +428,7 @@ void addWatchCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("--encoding", o->encoding,
                     "png or jpeg (8-bit sRGB) or half (linear RGB binary16, W/(m^2 sr))")
         ->capture_default_str()
-        ->check(CLI::IsMember({"png", "jpeg", "half"}));
+        ->check(CLI::IsMember(enumWords<pb::FrameEncoding>()));
     cmd->add_option("--max-size", o->maxSize,
                     "Largest frame WxH (pixels; default: the render size)");
     cmd->add_option("--rate", o->rate, "Most events per second per subscription (0 = server limit)")
@@ -436,10 +437,11 @@ void addWatchCommand(CLI::App& app, int& exitCode) {
     auto* fc = cmd->add_option("--false-colour", o->falseColour,
                                "False-colour frames of illuminance (lx), luminance (cd/m^2) or "
                                "rgb_mean instead of the picture")
-                   ->check(CLI::IsMember({"illuminance", "luminance", "rgb_mean"}));
+                   ->check(CLI::IsMember(enumWords<pb::FalseColourQuantity>()));
     cmd->add_option("--map", o->map,
-                    "False-colour map: rainbow, heated_body, locs, hue, viridis, turbo")
-        ->needs(fc);
+                    "False-colour map: rainbow, heated_body, locs, hue, viridis (default), turbo")
+        ->needs(fc)
+        ->check(CLI::IsMember(enumWords<pb::ColourMap>()));
     cmd->add_option("--range", o->range, "False-colour range min,max (lx or cd/m^2; default auto)")
         ->needs(fc);
     cmd->add_flag("--log", o->logarithmic, "Logarithmic false-colour scale")->needs(fc);
@@ -454,7 +456,7 @@ void addWatchCommand(CLI::App& app, int& exitCode) {
            "Light paths below this share of the flux are merged away, [0, 1) (default 0.1)")
         ->check(CLI::Range(0.0f, 0.999f));
     cmd->add_option("--by", o->by, "Cluster light paths by 'interaction' (default) or 'object'")
-        ->check(CLI::IsMember({"interaction", "object"}));
+        ->check(CLI::IsMember(enumWords<pb::ClusterBy>()));
     cmd->add_flag("--volumes", o->volumes, "Save volume-<id>.json: each volume's state");
     cmd->add_flag("--particles", o->particles,
                   "Save particles-<id>.json: each emitter's particles");
