@@ -1,5 +1,6 @@
 # Owns the Python client of the Lightscope server: chunked resumable uploads, sessions, probes,
-# the Watch stream, and decoding of half-float frames and probe cube maps (stdlib only).
+# the Watch stream, the API's enums by friendly word, and decoding of half-float frames and probe
+# cube maps (stdlib only).
 """Lightscope Python client (lightscope.v1 over gRPC).
 
 Requirements: ``grpcio`` and ``protobuf`` (Debian: python3-grpcio python3-protobuf). No numpy:
@@ -13,6 +14,12 @@ named by the environment variable ``LIGHTSCOPE_PYTHON_PROTO`` first on ``sys.pat
 variable the modules must already be importable from ``sys.path``. They are reachable as
 ``pb.common``, ``pb.scenes``, ``pb.sessions``, ``pb.events`` (messages) and ``pb.scenes_grpc``,
 ``pb.sessions_grpc`` (stubs).
+
+Enums: wherever this module builds a request, an enum field takes its value's number
+(``pb.events.FRAME_ENCODING_HALF``), its full name (``"FRAME_ENCODING_HALF"``) or the friendly
+word the command line uses: the name without the enum's prefix, in lower case (``"half"``,
+``"false_colour"``, ``"heated_body"``); ``""`` is UNSPECIFIED, the documented default.
+``enum_word(message, field)`` gives the word back (``enum_word(frame, "encoding") == "half"``).
 
 Units are the API's: metres, W, W/m^2, W/(m^2 sr). Frames are linear RGB, row 0 at the top;
 probe cube maps list the faces +X -X +Y -Y +Z -Z, each ``resolution`` x ``resolution`` RGB texels.
@@ -90,6 +97,55 @@ RETRYABLE = frozenset({grpc.StatusCode.UNAVAILABLE, grpc.StatusCode.DEADLINE_EXC
 
 
 # ---------------------------------------------------------------------------------------------
+# Enums by word
+
+
+def _enum_prefix(enum_type):
+    """"FRAME_ENCODING_": the name of value 0 (<ENUM>_UNSPECIFIED) without "UNSPECIFIED"."""
+    return enum_type.values_by_number[0].name[:-len("UNSPECIFIED")]
+
+
+def enum_number(enum_type, value):
+    """A friendly word ("png"), a full value name ("FRAME_ENCODING_PNG") or a number -> the
+    number; "" and None are 0 (UNSPECIFIED). `enum_type` is an EnumDescriptor. Numbers pass
+    unchecked (the server refuses unknown ones); an unknown word raises ValueError."""
+    if value is None or value == "":
+        return 0
+    if not isinstance(value, str):
+        return int(value)
+    prefix = _enum_prefix(enum_type)
+    name = value if value.startswith(prefix) else prefix + value.upper()
+    if name not in enum_type.values_by_name:
+        words = [enum_word_of(enum_type, v.number) for v in enum_type.values if v.number]
+        raise ValueError("%r is not a %s: one of %s" % (value, enum_type.name, ", ".join(words)))
+    return enum_type.values_by_name[name].number
+
+
+def enum_word_of(enum_type, number):
+    """The friendly word of an enum value ("" for UNSPECIFIED, "unknown (17)" for a number the
+    API does not define)."""
+    value = enum_type.values_by_number.get(number)
+    if value is None:
+        return "unknown (%d)" % number
+    return "" if number == 0 else value.name[len(_enum_prefix(enum_type)):].lower()
+
+
+def enum_word(message, field):
+    """The friendly word of a message's enum field: enum_word(frame, "encoding") -> "half"."""
+    descriptor = message.DESCRIPTOR.fields_by_name[field]
+    return enum_word_of(descriptor.enum_type, getattr(message, field))
+
+
+def build(cls, **fields):
+    """cls(**fields) with friendly words accepted for its enum fields (see the module docs)."""
+    for name, value in fields.items():
+        enum_type = cls.DESCRIPTOR.fields_by_name[name].enum_type
+        if enum_type is not None:
+            fields[name] = enum_number(enum_type, value)
+    return cls(**fields)
+
+
+# ---------------------------------------------------------------------------------------------
 # Decoding
 
 
@@ -124,10 +180,11 @@ def to_half_precision(values):
 
 
 def frame_pixels(frame):
-    """A Frame of encoding "half" -> array('f') of width x height x 3 linear RGB values,
-    W/(m^2 sr), row 0 at the top."""
-    if frame.encoding != "half":
-        raise ValueError("frame encoding is %r; subscribe with encoding='half'" % frame.encoding)
+    """A Frame of encoding FRAME_ENCODING_HALF -> array('f') of width x height x 3 linear RGB
+    values, W/(m^2 sr), row 0 at the top."""
+    if frame.encoding != pb.events.FRAME_ENCODING_HALF:
+        raise ValueError("frame encoding is %r; subscribe with encoding='half'"
+                         % enum_word(frame, "encoding"))
     expected = frame.width * frame.height * 3 * 2
     if len(frame.data) != expected:
         raise ValueError("half frame of %dx%d holds %d bytes, expected %d"
@@ -140,12 +197,12 @@ def probe_radiance(update):
     +X -X +Y -Y +Z -Z. Empty when the update carries no cube map (subscribe with cube_map)."""
     if not update.radiance:
         return array.array("f")
-    if update.radiance_encoding == "half":
+    if update.radiance_encoding == pb.events.RADIANCE_ENCODING_HALF:
         values = decode_half(update.radiance)
-    elif update.radiance_encoding == "float":
+    elif update.radiance_encoding == pb.events.RADIANCE_ENCODING_FLOAT32:
         values = decode_float(update.radiance)
     else:
-        raise ValueError("unknown radiance encoding %r" % update.radiance_encoding)
+        raise ValueError("unknown radiance encoding %r" % enum_word(update, "radiance_encoding"))
     expected = 6 * update.resolution * update.resolution * 3
     if len(values) != expected:
         raise ValueError("cube map of resolution %d holds %d values, expected %d"
@@ -298,12 +355,13 @@ def vec3(v):
 
 
 def to_selection(s):
-    """None, a preset name ("direct", ...), {"expression": "L.*S+D"} or a Selection."""
+    """None, a preset ("direct", "SELECTION_PRESET_DIRECT" or the number),
+    {"expression": "L.*S+D"} or a Selection."""
     if s is None or isinstance(s, pb.common.Selection):
         return s
-    if isinstance(s, str):
-        return pb.common.Selection(preset=s)
-    return pb.common.Selection(**s)
+    if isinstance(s, dict):
+        return build(pb.common.Selection, **s)
+    return build(pb.common.Selection, preset=s)
 
 
 class Client:
@@ -468,14 +526,14 @@ class Client:
     def add_probe(self, session_id, centre, radius, normal=None, side="", resolution=0,
                   selection=None):
         """AddProbe: a sphere (centre, radius in m), or a disc when `normal` is given (side:
-        front, back or both). resolution: cube-map texels per face edge (0 = 32). Returns
-        ToolInfo (tool_id)."""
+        front, back or both; "" = front). resolution: cube-map texels per face edge (0 = 32).
+        Returns ToolInfo (tool_id, kind TOOL_KIND_PROBE)."""
         definition = pb.sessions.ProbeDefinition(resolution=resolution)
         if normal is None:
             definition.sphere.CopyFrom(pb.sessions.SphereShape(centre=vec3(centre), radius=radius))
         else:
-            definition.disc.CopyFrom(pb.sessions.DiscShape(centre=vec3(centre), normal=vec3(normal),
-                                                           radius=radius, side=side))
+            definition.disc.CopyFrom(build(pb.sessions.DiscShape, centre=vec3(centre),
+                                           normal=vec3(normal), radius=radius, side=side))
         sel = to_selection(selection)
         if sel is not None:
             definition.selection.CopyFrom(sel)
@@ -494,8 +552,9 @@ class Client:
     def watch(self, session_id, frames=None, probes=None, progress=False, light_paths=None,
               volumes=None, particles=None, timeout=None):
         """Opens Watch and returns a WatchStream of Events. Each subscription is a dict of the
-        fields of its message (e.g. frames={"encoding": "half", "max_rate_hz": 10}), the
-        message itself, or None for none; frames=True means beauty frames in half floats."""
+        fields of its message, enums by word or number (e.g. frames={"encoding": "half",
+        "max_rate_hz": 10}), the message itself, or None for none; frames=True means beauty
+        frames in half floats."""
         req = pb.events.WatchRequest(session_id=session_id, progress=progress)
         subs = (("frames", frames, pb.events.FrameSubscription),
                 ("probes", probes, pb.events.ProbeSubscription),
@@ -507,5 +566,5 @@ class Client:
                 continue
             if value is True:
                 value = {"kind": "beauty", "encoding": "half"} if field == "frames" else {}
-            getattr(req, field).CopyFrom(value if isinstance(value, cls) else cls(**value))
+            getattr(req, field).CopyFrom(value if isinstance(value, cls) else build(cls, **value))
         return WatchStream(self.sessions.Watch(req, metadata=self.metadata, timeout=timeout))

@@ -256,7 +256,7 @@ class PythonClientTest(unittest.TestCase):
         self.assertEqual(session.state, lc.pb.sessions.SESSION_STATE_PAUSED)
         probe = self.client.add_probe(sid, PROBE_CENTRE, PROBE_RADIUS,
                                       resolution=PROBE_RESOLUTION)
-        self.assertEqual(probe.kind, "probe")
+        self.assertEqual(probe.kind, lc.pb.sessions.TOOL_KIND_PROBE)
         self.client.resume_session(sid)
 
         frames, probes, last_frame, last_probe = [], [], None, None
@@ -286,7 +286,8 @@ class PythonClientTest(unittest.TestCase):
         self.assertEqual(info.progress.photons, ITERATIONS * PHOTONS)
 
         self.assertEqual((last_frame.width, last_frame.height), (WIDTH, HEIGHT))
-        self.assertEqual((last_frame.kind, last_frame.encoding), ("beauty", "half"))
+        self.assertEqual((last_frame.kind, last_frame.encoding),
+                         (lc.pb.events.FRAME_KIND_BEAUTY, lc.pb.events.FRAME_ENCODING_HALF))
         got = lc.frame_pixels(last_frame)
         want = exr_half_values(self.render_exr, self.tmp)
         self.assertEqual(len(got), len(want))
@@ -297,11 +298,11 @@ class PythonClientTest(unittest.TestCase):
 
         exported = self.client.export_probe(sid, probe.tool_id)
         self.assertEqual(exported.iteration, ITERATIONS)
-        self.assertEqual(exported.radiance_encoding, "float")
+        self.assertEqual(exported.radiance_encoding, lc.pb.events.RADIANCE_ENCODING_FLOAT32)
         self.assertEqual(len(exported.counts), 6 * PROBE_RESOLUTION ** 2)
         self.assertGreater(sum(exported.counts), 0)
         streamed = lc.probe_radiance(last_probe)
-        self.assertEqual(last_probe.radiance_encoding, "half")
+        self.assertEqual(lc.enum_word(last_probe, "radiance_encoding"), "half")
         self.assertEqual(list(streamed), list(lc.to_half_precision(lc.probe_radiance(exported))))
         self.assertEqual(len(lc.probe_faces(exported)), 6)
         self.client.close_session(sid)
@@ -382,7 +383,37 @@ class PythonClientTest(unittest.TestCase):
         # Still serving: the process lives and answers, and a valid probe is accepted.
         self.assertTrue(self.server.alive(), self.server.log())
         self.assertIn(self.scene.scene_id, [s.scene_id for s in c.list_scenes()])
-        self.assertEqual(c.add_probe(sid, PROBE_CENTRE, PROBE_RADIUS).kind, "probe")
+        probe = c.add_probe(sid, PROBE_CENTRE, PROBE_RADIUS)
+        self.assertEqual(lc.enum_word(probe, "kind"), "probe")
+        c.close_session(sid)
+
+    def test_enums_by_word_name_or_number(self):
+        """Requests take an enum as the CLI's word, the value's name or its number; a word that
+        names no value fails before anything is sent, and a number the API does not define gets
+        INVALID_ARGUMENT naming the field and the number."""
+        c = self.client
+        events = lc.pb.events
+        by_word = lc.build(events.FrameSubscription, kind="false_colour", colour_map="heated_body")
+        by_name = lc.build(events.FrameSubscription, kind="FRAME_KIND_FALSE_COLOUR",
+                           colour_map=events.COLOUR_MAP_HEATED_BODY)
+        self.assertEqual(by_word, by_name)
+        self.assertEqual(lc.enum_word(by_word, "colour_map"), "heated_body")
+        self.assertEqual(lc.enum_word(by_word, "quantity"), "")  # UNSPECIFIED: illuminance
+        self.assertEqual(lc.to_selection("caustic").preset, lc.pb.common.SELECTION_PRESET_CAUSTIC)
+        with self.assertRaisesRegex(ValueError,
+                                    "'gif' is not a FrameEncoding: one of png, jpeg, half"):
+            c.watch("any", frames={"encoding": "gif"})
+
+        sid = self.paused_session(1).session_id
+        details = self.assertStatus(grpc.StatusCode.INVALID_ARGUMENT, c.watch, sid,
+                                    frames={"encoding": 17}, timeout=CALL_TIMEOUT)
+        self.assertIn("frames.encoding: unknown value 17", details)
+        details = self.assertStatus(grpc.StatusCode.INVALID_ARGUMENT, c.add_probe, sid,
+                                    PROBE_CENTRE, PROBE_RADIUS, normal=(0, 1, 0), side=7)
+        self.assertIn("probe.disc.side: unknown value 7", details)
+        disc = c.add_probe(sid, PROBE_CENTRE, PROBE_RADIUS, normal=(0, 1, 0), side="back",
+                           selection="direct")
+        self.assertEqual(disc.kind, lc.pb.sessions.TOOL_KIND_PROBE)
         c.close_session(sid)
 
     def test_event_pump_keeps_the_latest_event(self):
