@@ -176,6 +176,7 @@ test('Watch frames and probe updates from a session match the engine run directl
   assert.equal(scene.name, 'cornell.glb');
   assert.equal(scene.files[0].sha256, sha256);
   assert.match(scene.scene_id, /^[0-9a-f]{64}$/);
+  assert.deepEqual(scene.lights.map((l) => l.type), ['LIGHT_TYPE_EMISSIVE']);
 
   const session = await unary(sessions, 'CreateSession', {
     scene_id: scene.scene_id, start_paused: true,
@@ -188,15 +189,15 @@ test('Watch frames and probe updates from a session match the engine run directl
     session_id: sid,
     probe: { sphere: { centre: PROBE.centre, radius: PROBE.radius }, resolution: PROBE.resolution },
   });
-  assert.equal(tool.kind, 'probe');
+  assert.equal(tool.kind, 'TOOL_KIND_PROBE');
   await unary(sessions, 'ResumeSession', { session_id: sid });
 
   // Read the stream until both the frame and the probe of the last iteration have come.
   const frames = [], probes = [];
   let lastFrame, lastProbe;
   await new Promise((resolve, reject) => {
-    const call = sessions.Watch({ session_id: sid, frames: { kind: 'beauty', encoding: 'half' },
-                                  probes: { cube_map: true } },
+    const beautyHalf = { kind: 'FRAME_KIND_BEAUTY', encoding: 'FRAME_ENCODING_HALF' };
+    const call = sessions.Watch({ session_id: sid, frames: beautyHalf, probes: { cube_map: true } },
                                 { deadline: Date.now() + DEADLINE_S * 1000 });
     let done = false;
     call.on('data', (event) => {
@@ -232,7 +233,8 @@ test('Watch frames and probe updates from a session match the engine run directl
   // so a tolerance of 1e-9 (far below the 2^-24 spacing of halves) means the same half.
   assert.equal(lastFrame.width, WIDTH);
   assert.equal(lastFrame.height, HEIGHT);
-  assert.equal(lastFrame.encoding, 'half');
+  assert.equal(lastFrame.kind, 'FRAME_KIND_BEAUTY');
+  assert.equal(lastFrame.encoding, 'FRAME_ENCODING_HALF');
   const got = decodeHalf(lastFrame.data);
   const want = exrHalfValues(exr, tmp);
   assert.equal(got.length, WIDTH * HEIGHT * 3);
@@ -247,8 +249,8 @@ test('Watch frames and probe updates from a session match the engine run directl
   // (|half - float| <= half an ulp: 2^-11 relative, 2^-25 absolute for subnormals).
   const exported = await unary(sessions, 'ExportProbe', { session_id: sid, tool_id: tool.tool_id });
   assert.equal(exported.iteration, ITERATIONS);
-  assert.equal(exported.radiance_encoding, 'float');
-  assert.equal(lastProbe.radiance_encoding, 'half');
+  assert.equal(exported.radiance_encoding, 'RADIANCE_ENCODING_FLOAT32');
+  assert.equal(lastProbe.radiance_encoding, 'RADIANCE_ENCODING_HALF');
   const texels = 6 * PROBE.resolution ** 2 * 3;
   const streamed = decodeHalf(lastProbe.radiance);
   assert.equal(streamed.length, texels);
@@ -260,6 +262,24 @@ test('Watch frames and probe updates from a session match the engine run directl
   }
   assert.ok(exported.total_flux.r > 0 && exported.irradiance.g > 0);
   await unary(sessions, 'CloseSession', { session_id: sid });
+});
+
+test('an enum number the API does not define is INVALID_ARGUMENT naming the field', async () => {
+  const scenePath = path.join(tmp, 'enums.glb');
+  run(CLI, ['demo-scene', '-o', scenePath]);
+  const { info: scene } = await uploadFile(scenePath);
+  const { session_id } = await unary(sessions, 'CreateSession', {
+    scene_id: scene.scene_id, start_paused: true, settings: { width: 16, height: 16 },
+  });
+  const error = await new Promise((resolve) => {
+    const call = sessions.Watch({ session_id, frames: { encoding: 17 } },
+                                { deadline: Date.now() + DEADLINE_S * 1000 });
+    call.on('data', () => resolve(new Error('a stream with an unknown encoding sent an event')));
+    call.on('error', resolve);
+  });
+  assert.equal(error.code, grpc.status.INVALID_ARGUMENT, error.message);
+  assert.match(error.details, /frames\.encoding: unknown value 17/);
+  await unary(sessions, 'CloseSession', { session_id });
 });
 
 test('unknown sessions are NOT_FOUND and the server goes on', async () => {
