@@ -36,7 +36,7 @@ TEST(StreamEventCache, ThousandsOfDistinctWatchesLeaveTheServersMemoryBounded) {
         pb::WatchRequest w;
         w.set_session_id(demo.sessionId);
         pb::FrameSubscription* f = w.mutable_frames();
-        f->set_encoding("half"); // 384 KiB a frame at 256 x 256
+        f->set_encoding(pb::FRAME_ENCODING_HALF); // 384 KiB a frame at 256 x 256
         f->set_max_rate_hz(1.0f + float(i) * 1e-6f);
         f->GetReflection()->MutableUnknownFields(f)->AddVarint(1000, uint64_t(i));
         if (i % 2 == 1) {
