@@ -90,6 +90,9 @@ public:
                                               pb::LightPaths* out) override;
     grpc::ServerUnaryReactor* ExportProbe(grpc::CallbackServerContext* c, const pb::ToolRef* r,
                                           pb::ProbeUpdate* out) override;
+    grpc::ServerUnaryReactor* ValidateSelection(grpc::CallbackServerContext* c,
+                                                const pb::ValidateSelectionRequest* r,
+                                                pb::ValidateSelectionResponse* out) override;
     grpc::ServerUnaryReactor* ExportVolume(grpc::CallbackServerContext* c, const pb::ToolRef* r,
                                            pb::VolumeUpdate* out) override;
     grpc::ServerWriteReactor<pb::Event>* Watch(grpc::CallbackServerContext* c,

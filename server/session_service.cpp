@@ -1,4 +1,6 @@
 // SessionService: sessions, edits, tools, exports and the Watch stream; see services.h.
+#include "select/path_expression.h"
+#include "select/selection.h"
 #include "server/convert.h"
 #include "server/event_builder.h"
 #include "server/failed_stream.h"
@@ -202,6 +204,32 @@ grpc::ServerUnaryReactor* SessionServiceImpl::QueryLightPaths(grpc::CallbackServ
             *out = buildLightPaths(live, r->tool_id(), probeOf(live, r->tool_id()),
                                    r->has_epsilon() ? std::optional(r->epsilon()) : std::nullopt,
                                    clusterByFromProto(r->cluster_by(), "cluster_by"));
+        });
+    });
+}
+
+grpc::ServerUnaryReactor*
+SessionServiceImpl::ValidateSelection(grpc::CallbackServerContext* c,
+                                      const pb::ValidateSelectionRequest* r,
+                                      pb::ValidateSelectionResponse* out) {
+    return guardUnary(env_, "ValidateSelection", c, [&] {
+        const pb::Selection& selection = r->selection();
+        sessionOf(sessions_, *r)->read([&](const LiveSession& live) {
+            try {
+                if (!selection.expression().empty() &&
+                    selection.preset() == pb::SELECTION_PRESET_UNSPECIFIED) {
+                    const PathExpression expression(selection.expression(), live.scene());
+                    out->set_event_atoms(uint32_t(expression.atoms()));
+                } else { // a preset, or both given: the tools' own check and message
+                    selectionFromProto(selection, live.scene(), "selection");
+                }
+                out->set_valid(true);
+            } catch (const SelectionError& e) {
+                out->set_message(e.what());
+                out->set_position(uint32_t(e.position()));
+            } catch (const ApiError& e) {
+                out->set_message(e.what());
+            }
         });
     });
 }
