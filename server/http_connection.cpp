@@ -3,6 +3,7 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -125,6 +126,10 @@ BoundedHttpServer::BoundedHttpServer(HttpConnectionLimits limits) : limits_(limi
 }
 
 bool BoundedHttpServer::process_and_close_socket(socket_t sock) {
+    // Responses go out in pieces (headers, frames, the trailers): without this, Nagle's algorithm
+    // holds each small piece for the peer's delayed ACK, 40 ms or more per unary call.
+    const int one = 1;
+    ::setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
     DeadlineStream stream(sock, *this);
     bool ok = false;
     for (size_t served = 0; served < limits_.keepAliveRequests; ++served) {

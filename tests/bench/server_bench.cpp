@@ -5,16 +5,22 @@
 //   - stream throughput: a 64^3 volume and 1,000 particles subscribed at 30 updates/s (events/s,
 //     bytes per volume update, MB/s);
 //   - server cost: a session's photons/s against the same passes run in-process (goal < 5 %);
-//   - load: N watchers on one session plus 8 sessions for T seconds, the server's peak RSS.
+//   - load: N watchers on one session plus 8 sessions for T seconds, the server's peak RSS;
+//   - the gRPC-Web bridge: unary round trips through the HTTP port against native gRPC (p50,
+//     p99 of --calls calls, goal < 1 ms added at p50), and the stream of a 64^3 volume and 1,000
+//     particles through the bridge (updates/s against the session's passes/s, bytes/s).
 #include "scene/gltf_loader.h"
+#include "server/grpc_web_frames.h"
 #include "server/session_helpers.h"
 #include "session/live_session.h"
 #include "support/statistics.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <httplib.h>
 #include <thread>
 
 namespace ls::test {
@@ -45,6 +51,14 @@ void setCamera(const ServerProcess& server, const std::string& session, float z)
     pb::SessionInfo info;
     grpc::ClientContext c;
     server.sessions()->SetCamera(&c, r, &info);
+}
+
+void closeSession(const ServerProcess& server, const std::string& sessionId) {
+    pb::SessionRef ref;
+    ref.set_session_id(sessionId);
+    grpc::ClientContext c;
+    pb::SessionInfo closed;
+    server.sessions()->CloseSession(&c, ref, &closed);
 }
 
 std::string cameraLatency(const ServerProcess& server, uint64_t photons, int repeats) {
@@ -82,16 +96,13 @@ std::string cameraLatency(const ServerProcess& server, uint64_t photons, int rep
                   "{\"photons_per_iteration\": %llu, \"image\": 512, \"camera_to_frame_ms\": %.1f, "
                   "\"samples\": %zu, \"goal_ms\": 100}",
                   static_cast<unsigned long long>(photons), median(latencies), latencies.size());
-    pb::SessionRef ref;
-    ref.set_session_id(demo.sessionId);
-    pb::SessionInfo info;
-    grpc::ClientContext c;
-    server.sessions()->CloseSession(&c, ref, &info);
+    closeSession(server, demo.sessionId);
     return json;
 }
 
-std::string throughput(const ServerProcess& server, double seconds) {
-    // A small image: this measures the stream, not the SPPM gather.
+// A session on a small image (this measures the stream, not the SPPM gather) with a 64^3 volume
+// and an emitter of 1,000 particles.
+DemoSession openStreamSession(const ServerProcess& server) {
     const DemoSession demo = openDemoSession(server, settingsOf(64, 16000));
     pb::AddVolumeRequest v;
     v.set_session_id(demo.sessionId);
@@ -107,10 +118,21 @@ std::string throughput(const ServerProcess& server, double seconds) {
     grpc::ClientContext vc, ec;
     server.sessions()->AddVolume(&vc, v, &tool);
     server.sessions()->AddEmitter(&ec, e, &tool);
+    return demo;
+}
+
+// Volumes and particles at 30 updates/s.
+pb::WatchRequest streamRequest(const std::string& sessionId) {
     pb::WatchRequest w;
-    w.set_session_id(demo.sessionId);
+    w.set_session_id(sessionId);
     w.mutable_volumes()->set_max_rate_hz(30);
     w.mutable_particles()->set_max_rate_hz(30);
+    return w;
+}
+
+std::string throughput(const ServerProcess& server, double seconds) {
+    const DemoSession demo = openStreamSession(server);
+    const pb::WatchRequest w = streamRequest(demo.sessionId);
     size_t volumes = 0, particles = 0, bytes = 0, volumeBytes = 0, rawBytes = 0, particleCount = 0;
     const auto start = Clock::now();
     watchUntil(
@@ -140,11 +162,103 @@ std::string throughput(const ServerProcess& server, double seconds) {
                   double(volumes) / s, double(particles) / s,
                   double(info.progress().iteration()) / s, particleCount, volumeBytes, rawBytes,
                   double(bytes) / s / 1e6);
+    closeSession(server, demo.sessionId);
+    return json;
+}
+
+double percentile(std::vector<double> v, double p) {
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, size_t(p * double(v.size())))];
+}
+
+httplib::Headers grpcWebHeaders() {
+    return {{"Content-Type", "application/grpc-web+proto"}, {"X-Grpc-Web", "1"}};
+}
+
+// GetSession `calls` times natively and through the bridge (one keep-alive connection each,
+// alternating so that both see the same load); p50 and p99 in ms.
+std::string bridgeUnary(const ServerProcess& server, int calls) {
+    const DemoSession demo = openDemoSession(server, settingsOf(64, 16000));
     pb::SessionRef ref;
     ref.set_session_id(demo.sessionId);
-    grpc::ClientContext c;
-    pb::SessionInfo closed;
-    server.sessions()->CloseSession(&c, ref, &closed);
+    const std::string body = server::grpcweb::dataFrame(ref.SerializeAsString());
+    httplib::Client http("127.0.0.1", server.httpPort());
+    http.set_keep_alive(true);
+    http.set_tcp_nodelay(true); // as browsers do
+    const auto stub = server.sessions();
+    std::vector<double> native, bridged;
+    int failures = 0;
+    for (int i = 0; i < calls; ++i) {
+        auto start = Clock::now();
+        pb::SessionInfo info;
+        grpc::ClientContext c;
+        failures += stub->GetSession(&c, ref, &info).ok() ? 0 : 1;
+        native.push_back(msSince(start));
+        start = Clock::now();
+        const auto reply = http.Post("/lightscope.v1.SessionService/GetSession", grpcWebHeaders(),
+                                     body, "application/grpc-web+proto");
+        const bool ok =
+            reply && reply->status == 200 && reply->body.find("grpc-status:0") != std::string::npos;
+        failures += ok ? 0 : 1;
+        bridged.push_back(msSince(start));
+    }
+    closeSession(server, demo.sessionId);
+    char json[384];
+    std::snprintf(json, sizeof json,
+                  "{\"calls\": %d, \"native_p50_ms\": %.3f, \"native_p99_ms\": %.3f, "
+                  "\"bridge_p50_ms\": %.3f, \"bridge_p99_ms\": %.3f, \"added_p50_ms\": %.3f, "
+                  "\"failures\": %d, \"goal_added_p50_ms\": 1}",
+                  calls, percentile(native, 0.5), percentile(native, 0.99),
+                  percentile(bridged, 0.5), percentile(bridged, 0.99),
+                  percentile(bridged, 0.5) - percentile(native, 0.5), failures);
+    return json;
+}
+
+// The volume and particle stream through the bridge for `seconds`: frames parsed as they come.
+std::string bridgeStream(const ServerProcess& server, double seconds) {
+    const DemoSession demo = openStreamSession(server);
+    httplib::Client http("127.0.0.1", server.httpPort());
+    http.set_read_timeout(std::chrono::seconds(30));
+    httplib::Request request;
+    request.method = "POST";
+    request.path = "/lightscope.v1.SessionService/Watch";
+    request.headers = grpcWebHeaders();
+    request.body = server::grpcweb::dataFrame(streamRequest(demo.sessionId).SerializeAsString());
+    std::string pending;
+    size_t bytes = 0, volumes = 0, particles = 0;
+    const auto start = Clock::now();
+    request.content_receiver = [&](const char* data, size_t size, uint64_t, uint64_t) {
+        bytes += size;
+        pending.append(data, size);
+        while (pending.size() >= 5) {
+            const uint32_t length = (uint32_t(uint8_t(pending[1])) << 24) |
+                                    (uint32_t(uint8_t(pending[2])) << 16) |
+                                    (uint32_t(uint8_t(pending[3])) << 8) | uint8_t(pending[4]);
+            if (pending.size() < 5 + length) {
+                break;
+            }
+            pb::Event event;
+            if (pending[0] == 0 && event.ParseFromArray(pending.data() + 5, int(length))) {
+                volumes += event.has_volume() ? 1 : 0;
+                particles += event.has_particles() ? 1 : 0;
+            }
+            pending.erase(0, 5 + length);
+        }
+        return msSince(start) < seconds * 1000; // false ends (cancels) the stream
+    };
+    httplib::Response response;
+    httplib::Error error = httplib::Error::Success;
+    http.send(request, response, error);
+    const double s = msSince(start) / 1000;
+    const pb::SessionInfo info = sessionInfo(server, demo.sessionId);
+    closeSession(server, demo.sessionId);
+    char json[384];
+    std::snprintf(json, sizeof json,
+                  "{\"seconds\": %.1f, \"volume_updates_per_s\": %.1f, "
+                  "\"particle_updates_per_s\": %.1f, \"session_iterations_per_s\": %.1f, "
+                  "\"bytes_per_s\": %.0f}",
+                  s, double(volumes) / s, double(particles) / s,
+                  double(info.progress().iteration()) / s, double(bytes) / s);
     return json;
 }
 
@@ -251,6 +365,8 @@ int main(int argc, char** argv) {
     unsigned threads = 2;
     int repeats = 9, iterations = 12, watchers = 100, sessions = 8;
     double streamSeconds = 10, loadSeconds = 60;
+    int calls = 1000;
+    bool bridgeOnly = false;
     app.add_option("-j,--threads", threads, "Render threads")->capture_default_str();
     app.add_option("--repeats", repeats, "Camera changes measured")->capture_default_str();
     app.add_option("--iterations", iterations, "Passes for the server-cost comparison")
@@ -261,16 +377,25 @@ int main(int argc, char** argv) {
     app.add_option("--sessions", sessions, "Sessions of the load run")->capture_default_str();
     app.add_option("--load-seconds", loadSeconds, "Length of the load run (s); 0 = skip")
         ->capture_default_str();
+    app.add_option("--calls", calls, "Unary calls of the bridge comparison")->capture_default_str();
+    app.add_flag("--bridge-only", bridgeOnly, "Only the gRPC-Web bridge measurements");
     CLI11_PARSE(app, argc, argv);
     using namespace ls::test;
     ServerProcess server({"--threads=" + std::to_string(threads), "--max-sessions=16"});
+    const std::string bridge = "{\"unary\": " + bridgeUnary(server, calls) +
+                               ", \"stream\": " + bridgeStream(server, streamSeconds) + "}";
+    if (bridgeOnly) {
+        std::printf("{\"benchmark\": \"server\", \"bridge\": %s}\n", bridge.c_str());
+        return 0;
+    }
     const std::string latencyDefault = cameraLatency(server, 200000, repeats);
     const std::string latencyInteractive = cameraLatency(server, 16000, repeats);
     const std::string stream = throughput(server, streamSeconds);
     const std::string cost = serverCost(server, threads, iterations);
     std::printf("{\"benchmark\": \"server\", \"camera_latency\": [%s, %s],\n \"stream\": %s,\n "
-                "\"cost\": %s",
-                latencyDefault.c_str(), latencyInteractive.c_str(), stream.c_str(), cost.c_str());
+                "\"cost\": %s,\n \"bridge\": %s",
+                latencyDefault.c_str(), latencyInteractive.c_str(), stream.c_str(), cost.c_str(),
+                bridge.c_str());
     if (loadSeconds > 0) {
         std::printf(",\n \"load\": %s", load(server, watchers, sessions, loadSeconds).c_str());
     }

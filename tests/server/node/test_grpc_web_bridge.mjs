@@ -44,10 +44,10 @@ function generateApi(out) {
     `--es_out=${out}`, '--es_opt=target=js,import_extension=js', `-I${protoDir}`, ...protos,
   ], { stdio: ['ignore', 'pipe', 'pipe'] });
   const load = (name) => import(pathToFileURL(path.join(out, 'lightscope', 'v1', name)).href);
-  return Promise.all([load('sessions_pb.js'), load('scenes_pb.js')]);
+  return Promise.all([load('sessions_pb.js'), load('scenes_pb.js'), load('events_pb.js')]);
 }
 
-let tmp, gen, server, base, sessionsApi, scenesApi, demoSession;
+let tmp, gen, server, base, sessionsApi, scenesApi, eventsApi, demoSession;
 
 function clients(headers = { authorization: `Bearer ${TOKEN}` }) {
   const transport = connectWeb.createGrpcWebTransport({
@@ -99,7 +99,7 @@ function frames(body) {
 before(async () => {
   tmp = mkdtempSync(path.join(tmpdir(), 'lightscope-bridgetest-'));
   gen = mkdtempSync(path.join(here, '.gen-'));
-  [sessionsApi, scenesApi] = await generateApi(gen);
+  [sessionsApi, scenesApi, eventsApi] = await generateApi(gen);
   const tokens = path.join(tmp, 'tokens.txt');
   writeFileSync(tokens, `# test token\n${TOKEN}\n`);
   server = await startServer(SERVER, path.join(tmp, 'data'), {
@@ -129,6 +129,21 @@ test('unary calls through the bridge answer as over native gRPC', async () => {
   assert.ok(stored.scenes[0].triangles > 0);
 });
 
+test('ValidateSelection answers as the tools would, with the position of a mistake', async () => {
+  const { sessions } = clients();
+  const good = await sessions.validateSelection({ sessionId: demoSession,
+                                                  selection: { expression: 'L<area_light> S+ D' } });
+  assert.deepEqual([good.valid, good.eventAtoms], [true, 3]);
+  const bad = await sessions.validateSelection({ sessionId: demoSession,
+                                                 selection: { expression: 'L (S D' } });
+  assert.equal(bad.valid, false);
+  assert.equal(bad.position, 2);
+  assert.match(bad.message, /unclosed '\(' at position 2/);
+  const unknown = await sessions.validateSelection({ sessionId: demoSession,
+                                                     selection: { expression: 'L<sun> D' } });
+  assert.match(unknown.message, /no light named 'sun'/);
+});
+
 test('a Watch stream through the bridge delivers progress and frames as the session refines',
      async () => {
   const { sessions } = clients();
@@ -137,7 +152,8 @@ test('a Watch stream through the bridge delivers progress and frames as the sess
   let frame;
   for await (const event of sessions.watch(
       { sessionId: demoSession, progress: true,
-        frames: { kind: 'beauty', encoding: 'png', maxWidth: 64, maxHeight: 64 } },
+        frames: { kind: eventsApi.FrameKind.BEAUTY, encoding: eventsApi.FrameEncoding.PNG,
+                  maxWidth: 64, maxHeight: 64 } },
       { signal: abort.signal })) {
     if (event.event.case === 'progress') iterations.push(Number(event.event.value.iteration));
     if (event.event.case === 'frame') frame = event.event.value;
@@ -147,6 +163,7 @@ test('a Watch stream through the bridge delivers progress and frames as the sess
   for (let i = 1; i < iterations.length; ++i) assert.ok(iterations[i] >= iterations[i - 1]);
   assert.ok(iterations.at(-1) > iterations[0], `iterations advance: ${iterations}`);
   assert.equal(frame.width, 64);
+  assert.equal(frame.encoding, eventsApi.FrameEncoding.PNG); // enums arrive typed
   assert.deepEqual([...frame.data.subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47]); // PNG signature
 });
 
@@ -186,7 +203,12 @@ test('errors come trailers-only before any message, in a trailers frame after me
 
 test('a browser that goes away cancels its stream within 1 s', async () => {
   const { sessions } = clients();
-  const before = await metric('lightscope_stream_clients');
+  // Streams of the earlier tests may still be closing: start from none.
+  for (const start = Date.now(); await metric('lightscope_stream_clients') > 0;) {
+    assert.ok(Date.now() - start < 10000, 'earlier streams closed');
+    await new Promise((r) => setTimeout(r, 50));
+  }
+  const before = 0;
   const abort = new AbortController();
   const stream = sessions.watch({ sessionId: demoSession, progress: true },
                                 { signal: abort.signal })[Symbol.asyncIterator]();

@@ -11,13 +11,13 @@
 // Needs oiiotool (openimageio-tools) to read the CLI's EXR.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn, execFileSync } from 'node:child_process';
+import { execFileSync } from 'node:child_process';
 import { createHash } from 'node:crypto';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { requiredEnv, startServer, stopServer } from './server_process.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const protoDir = path.resolve(here, '..', '..', '..', 'proto');
@@ -31,11 +31,6 @@ try {
                   `run scripts/npm-install.sh (npm ci) first (${e.message})`);
 }
 
-function requiredEnv(name) {
-  const v = process.env[name];
-  if (!v) throw new Error(`set ${name} (see the comment at the top of test_node_client.mjs)`);
-  return path.resolve(v);
-}
 const SERVER = requiredEnv('LIGHTSCOPE_SERVER');
 const CLI = requiredEnv('LIGHTSCOPE_CLI');
 
@@ -76,41 +71,6 @@ function exrHalfValues(exr, scratch) {
   return values;
 }
 
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = createServer();
-    s.once('error', reject);
-    s.listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => resolve(port)); });
-  });
-}
-
-async function startServer(dataDir) {
-  const port = await freePort();
-  const proc = spawn(SERVER, ['--data-dir', dataDir, '--listen', `127.0.0.1:${port}`, '--http', ''],
-                     { stdio: ['ignore', 'pipe', 'pipe'] });
-  let log = '';
-  proc.stdout.on('data', (d) => { log += d; });
-  proc.stderr.on('data', (d) => { log += d; });
-  await new Promise((resolve, reject) => {
-    const fail = (message) => { clearTimeout(timer); reject(new Error(message)); };
-    const timer = setTimeout(() => fail(`server not ready after 20 s:\n${log}`), 20000);
-    proc.stdout.on('data', () => {
-      if (log.includes('lightscope-server: ready')) { clearTimeout(timer); resolve(); }
-    });
-    proc.once('exit', (code) => fail(`server exited ${code}:\n${log}`));
-    proc.once('error', (e) => fail(`cannot start ${SERVER}: ${e.message}`));
-  });
-  return { proc, address: `127.0.0.1:${port}`, log: () => log };
-}
-
-function stopServer(server) {
-  return new Promise((resolve) => {
-    if (server.proc.exitCode !== null) return resolve(server.proc.exitCode);
-    server.proc.once('exit', (code) => resolve(code));
-    server.proc.kill('SIGTERM');
-  });
-}
-
 // Promise wrapper of a unary call, with a deadline.
 function unary(client, method, request) {
   return new Promise((resolve, reject) => {
@@ -129,7 +89,7 @@ let tmp, server, scenes, sessions;
 
 before(async () => {
   tmp = mkdtempSync(path.join(tmpdir(), 'lightscope-nodetest-'));
-  server = await startServer(path.join(tmp, 'data'));
+  server = await startServer(SERVER, path.join(tmp, 'data'));
   const creds = grpc.credentials.createInsecure();
   scenes = new pkg.SceneService(server.address, creds);
   sessions = new pkg.SessionService(server.address, creds);
