@@ -41,4 +41,13 @@ inline ApiError limitExceeded(const std::string& flag, uint64_t limit, const std
             what + " exceeds the server limit " + flag + " = " + std::to_string(limit)};
 }
 
+// The estimated memory of a session (`bytes`, after a change) against --max-session-memory.
+inline void checkSessionMemory(uint64_t bytes, uint64_t limit, const std::string& what) {
+    if (bytes > limit) {
+        throw limitExceeded("--max-session-memory", limit,
+                            what + ": the session's estimated memory of " + std::to_string(bytes) +
+                                " bytes");
+    }
+}
+
 } // namespace ls::server

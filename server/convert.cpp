@@ -2,6 +2,7 @@
 #include "server/convert.h"
 
 #include "server/api_error.h"
+#include "session/memory_estimate.h"
 #include "trace/light_sampler.h"
 
 #include <cmath>
@@ -209,6 +210,7 @@ settingsFromProto(const pb::RenderSettings& s, const Scene& scene, const Limits&
     engine.trace.seed = filled.seed();
     engine.trace.maxDepth = int(filled.max_depth());
     engine.photonsPerIteration = filled.photons_per_iteration();
+    checkSessionMemory(estimatedRenderBytes(engine), limits.maxSessionMemoryBytes, "settings");
     return {engine, filled};
 }
 

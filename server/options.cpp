@@ -65,6 +65,10 @@ void addServerOptions(CLI::App& app, ServerOptions& o) {
                    "Events per second per subscription of a Watch stream (Hz)")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    app.add_option("--max-session-memory", l.maxSessionMemoryBytes,
+                   "Estimated memory of one session (bytes): image, a photon pass at the longest "
+                   "paths, and every tool; settings or tools past it are refused")
+        ->capture_default_str();
     app.add_option("--max-watchers", l.maxWatchers, "Open Watch streams, all sessions together")
         ->capture_default_str();
 }

@@ -3,6 +3,7 @@
 
 #include "server/api_error.h"
 #include "server/convert.h"
+#include "session/memory_estimate.h"
 
 #include <spdlog/spdlog.h>
 
@@ -50,6 +51,7 @@ void Session::setCamera(const Camera& camera) {
 
 void Session::setSettings(const RenderSettings& engine, pb::RenderSettings settings) {
     std::lock_guard lock(mutex_);
+    checkSessionMemory(live_->estimatedBytes(engine), limits_.maxSessionMemoryBytes, "settings");
     pendingSettings_.emplace(engine, std::move(settings));
     if (state_ == pb::SESSION_STATE_FINISHED) {
         state_ = pb::SESSION_STATE_RUNNING; // a new max_iterations may allow more passes
@@ -102,6 +104,10 @@ void Session::updateProbe(uint32_t id, ProbeDefinition definition) {
     if (!live_->probe(id)) {
         throw notFound("probe " + std::to_string(id) + " in session " + id_);
     }
+    const RenderSettings& settings = live_->settings();
+    checkSessionMemory(live_->estimatedBytes(settings, id) +
+                           estimatedToolBytes(definition, settings),
+                       limits_.maxSessionMemoryBytes, "probe " + std::to_string(id));
     live_->updateProbe(id, std::move(definition));
     ++version_;
 }

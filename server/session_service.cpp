@@ -6,6 +6,7 @@
 #include "server/failed_stream.h"
 #include "server/services.h"
 #include "server/watch_reactor.h"
+#include "session/memory_estimate.h"
 
 namespace ls::server {
 
@@ -28,6 +29,28 @@ const Probe& probeOf(const LiveSession& live, uint32_t id) {
 void toolInfo(uint32_t id, ToolKind kind, pb::ToolInfo& out) {
     out.set_tool_id(id);
     out.set_kind(toProto(kind));
+}
+
+uint32_t addDefinition(LiveSession& live, ProbeDefinition d) {
+    return live.addProbe(std::move(d));
+}
+uint32_t addDefinition(LiveSession& live, VolumeDefinition d) {
+    return live.addVolume(std::move(d));
+}
+uint32_t addDefinition(LiveSession& live, EmitterDefinition d) {
+    return live.addEmitter(std::move(d));
+}
+
+// Adds the tool that `define(live)` describes, when the session's estimated memory allows it.
+template <class Define>
+uint32_t addTool(Session& session, const Limits& limits, const char* what, Define&& define) {
+    return session.addTool([&](LiveSession& live) {
+        auto definition = define(live);
+        const RenderSettings& settings = live.settings();
+        checkSessionMemory(live.estimatedBytes(settings) + estimatedToolBytes(definition, settings),
+                           limits.maxSessionMemoryBytes, std::string("the new ") + what);
+        return addDefinition(live, std::move(definition));
+    });
 }
 
 } // namespace
@@ -146,8 +169,8 @@ grpc::ServerUnaryReactor* SessionServiceImpl::AddProbe(grpc::CallbackServerConte
                                                        pb::ToolInfo* out) {
     return guardUnary(env_, "AddProbe", c, [&] {
         auto session = sessionOf(sessions_, *r);
-        const uint32_t id = session->addTool([&](LiveSession& live) {
-            return live.addProbe(probeFromProto(r->probe(), live.scene()));
+        const uint32_t id = addTool(*session, limits_, "probe", [&](const LiveSession& live) {
+            return probeFromProto(r->probe(), live.scene());
         });
         toolInfo(id, ToolKind::Probe, *out);
     });
@@ -158,8 +181,8 @@ grpc::ServerUnaryReactor* SessionServiceImpl::AddVolume(grpc::CallbackServerCont
                                                         pb::ToolInfo* out) {
     return guardUnary(env_, "AddVolume", c, [&] {
         auto session = sessionOf(sessions_, *r);
-        const uint32_t id = session->addTool([&](LiveSession& live) {
-            return live.addVolume(volumeFromProto(r->volume(), live.scene(), limits_));
+        const uint32_t id = addTool(*session, limits_, "volume", [&](const LiveSession& live) {
+            return volumeFromProto(r->volume(), live.scene(), limits_);
         });
         toolInfo(id, ToolKind::Volume, *out);
     });
@@ -170,8 +193,8 @@ grpc::ServerUnaryReactor* SessionServiceImpl::AddEmitter(grpc::CallbackServerCon
                                                          pb::ToolInfo* out) {
     return guardUnary(env_, "AddEmitter", c, [&] {
         auto session = sessionOf(sessions_, *r);
-        const uint32_t id = session->addTool([&](LiveSession& live) {
-            return live.addEmitter(emitterFromProto(r->emitter(), live.scene(), limits_));
+        const uint32_t id = addTool(*session, limits_, "emitter", [&](const LiveSession& live) {
+            return emitterFromProto(r->emitter(), live.scene(), limits_);
         });
         toolInfo(id, ToolKind::Emitter, *out);
     });

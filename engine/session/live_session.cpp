@@ -2,6 +2,7 @@
 #include "session/live_session.h"
 
 #include "core/units.h"
+#include "session/memory_estimate.h"
 #include "sppm/camera_rays.h"
 
 #include <chrono>
@@ -306,6 +307,17 @@ const ParticleField* LiveSession::emitter(uint32_t id) const {
     auto it = tools_.find(id);
     return it == tools_.end() ? nullptr
                               : dynamic_cast<const ParticleField*>(it->second.consumer.get());
+}
+
+uint64_t LiveSession::estimatedBytes(const RenderSettings& settings, uint32_t excluding) const {
+    uint64_t bytes = estimatedRenderBytes(settings);
+    for (const auto& [id, tool] : tools_) {
+        if (id != excluding) {
+            bytes += std::visit([&](const auto& d) { return estimatedToolBytes(d, settings); },
+                                tool.definition);
+        }
+    }
+    return bytes;
 }
 
 } // namespace ls

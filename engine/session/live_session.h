@@ -105,6 +105,9 @@ public:
     bool removeTool(uint32_t id);
 
     const Scene& scene() const;
+    // The memory this session would hold with `settings` and its tools, but for the tool
+    // `excluding` (0: none) (session/memory_estimate.h).
+    uint64_t estimatedBytes(const RenderSettings& settings, uint32_t excluding = 0) const;
     const RenderSettings& settings() const { return settings_; }
     const Camera& camera() const { return camera_; }
     const SppmRenderer& renderer() const;

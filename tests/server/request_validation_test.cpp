@@ -105,6 +105,110 @@ TEST(RequestValidation, BadFieldsAreNamedAndUnknownIdsAreNotFound) {
     EXPECT_EQ(server.stop(), 0) << server.output();
 }
 
+// Item of the hardening issue: 200,000 nested brackets in one request (400 KB, under the
+// receive limit) overflowed the parser's stack and killed the server with every session.
+TEST(RequestValidation, DeeplyNestedAndHugeExpressionsAreRefusedAndTheServerLives) {
+    ServerProcess server;
+    const DemoSession demo = openDemoSession(server, tiny());
+    using S = pb::SessionService::Stub;
+    pb::SetRenderSettingsRequest settings;
+    settings.set_session_id(demo.sessionId);
+    *settings.mutable_settings() = tiny();
+    const std::string brackets = std::string(200000, '(') + "L" + std::string(200000, ')');
+    settings.mutable_settings()->mutable_selection()->set_expression(brackets);
+    const grpc::Status huge = call<pb::SetRenderSettingsRequest, pb::SessionInfo>(
+        server, &S::SetRenderSettings, settings);
+    expectStatus(huge, grpc::StatusCode::INVALID_ARGUMENT, "too long");
+    EXPECT_LT(huge.error_message().size(), 400u) << "the error echoes a short prefix only";
+    const std::string deep = std::string(1000, '(') + "L" + std::string(1000, ')');
+    settings.mutable_settings()->mutable_selection()->set_expression(deep);
+    expectStatus(call<pb::SetRenderSettingsRequest, pb::SessionInfo>(server, &S::SetRenderSettings,
+                                                                     settings),
+                 grpc::StatusCode::INVALID_ARGUMENT, "nested too deep");
+    EXPECT_TRUE(server.running());
+    EXPECT_EQ(sessionInfo(server, demo.sessionId).session_id(), demo.sessionId);
+    EXPECT_EQ(server.output().find(std::string(200, '(')), std::string::npos)
+        << "the log holds no long run of the expression";
+}
+
+TEST(RequestValidation, ValidateSelectionAnswersWithTheMessageAndPosition) {
+    ServerProcess server;
+    const DemoSession demo = openDemoSession(server, tiny());
+    using S = pb::SessionService::Stub;
+    const auto validate = [&](const std::string& expression, pb::SelectionPreset preset) {
+        pb::ValidateSelectionRequest r;
+        r.set_session_id(demo.sessionId);
+        r.mutable_selection()->set_expression(expression);
+        r.mutable_selection()->set_preset(preset);
+        auto stub = server.sessions();
+        pb::ValidateSelectionResponse out;
+        grpc::ClientContext c;
+        EXPECT_TRUE(stub->ValidateSelection(&c, r, &out).ok());
+        return out;
+    };
+    const auto good =
+        validate("L<area_light> .* S<mirror_box> D", pb::SELECTION_PRESET_UNSPECIFIED);
+    EXPECT_TRUE(good.valid()) << good.message();
+    EXPECT_EQ(good.event_atoms(), 4u);
+    const auto bad = validate("L .* <nothing> D", pb::SELECTION_PRESET_UNSPECIFIED);
+    EXPECT_FALSE(bad.valid());
+    EXPECT_EQ(bad.position(), 6u);
+    EXPECT_NE(bad.message().find("no object named 'nothing'"), std::string::npos) << bad.message();
+    EXPECT_TRUE(validate("", pb::SELECTION_PRESET_CAUSTIC).valid());
+    const auto both = validate("L D", pb::SELECTION_PRESET_CAUSTIC);
+    EXPECT_FALSE(both.valid());
+    EXPECT_NE(both.message().find("not both"), std::string::npos) << both.message();
+    EXPECT_FALSE(validate("", pb::SelectionPreset(77)).valid());
+    pb::ValidateSelectionRequest unknown;
+    unknown.set_session_id("no-such-session");
+    expectStatus(call<pb::ValidateSelectionRequest, pb::ValidateSelectionResponse>(
+                     server, &S::ValidateSelection, unknown),
+                 grpc::StatusCode::NOT_FOUND, "no-such-session");
+}
+
+// Settings or tools whose estimated memory is past --max-session-memory are refused before
+// anything is allocated: a pass of 1e8 photons at depth 64, or emitter after emitter of 10,000
+// particles with 1,024-point trails.
+TEST(RequestValidation, SessionsPastTheirMemoryLimitAreRefused) {
+    ServerProcess server({"--max-session-memory=2000000000"});
+    const DemoSession demo = openDemoSession(server, tiny());
+    using S = pb::SessionService::Stub;
+    pb::CreateSessionRequest create;
+    create.set_scene_id(demo.sceneId);
+    create.mutable_settings()->set_photons_per_iteration(100'000'000);
+    create.mutable_settings()->set_max_depth(64);
+    expectStatus(call<pb::CreateSessionRequest, pb::SessionInfo>(server, &S::CreateSession, create),
+                 grpc::StatusCode::RESOURCE_EXHAUSTED, "--max-session-memory = 2000000000");
+    pb::SetRenderSettingsRequest settings;
+    settings.set_session_id(demo.sessionId);
+    *settings.mutable_settings() = create.settings();
+    expectStatus(call<pb::SetRenderSettingsRequest, pb::SessionInfo>(server, &S::SetRenderSettings,
+                                                                     settings),
+                 grpc::StatusCode::RESOURCE_EXHAUSTED, "--max-session-memory");
+
+    pb::AddEmitterRequest emitter;
+    emitter.set_session_id(demo.sessionId);
+    emitter.mutable_emitter()->set_radius(0.2f);
+    emitter.mutable_emitter()->set_max_particles(10000);
+    emitter.mutable_emitter()->set_trail_length(1024);
+    int added = 0;
+    grpc::Status last;
+    while (added < 64) {
+        last = call<pb::AddEmitterRequest, pb::ToolInfo>(server, &S::AddEmitter, emitter);
+        if (!last.ok()) {
+            break;
+        }
+        ++added;
+    }
+    // About 125 MB each: past 2 GB after 15 or so, long before the 64 tools a session may hold.
+    EXPECT_GE(added, 8);
+    EXPECT_LT(added, 30);
+    expectStatus(last, grpc::StatusCode::RESOURCE_EXHAUSTED, "--max-session-memory");
+    EXPECT_NE(last.error_message().find("the new emitter"), std::string::npos);
+    EXPECT_LT(server.residentKb(), 1'500'000) << "nothing of the refused size was allocated";
+    EXPECT_EQ(sessionInfo(server, demo.sessionId).tools_size(), added);
+}
+
 grpc::Status watchStatus(const ServerProcess& server, const pb::WatchRequest& request) {
     grpc::ClientContext c;
     auto reader = server.sessions()->Watch(&c, request);
