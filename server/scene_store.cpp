@@ -4,17 +4,15 @@
 #include "core/sha256.h"
 #include "scene/gltf_loader.h"
 #include "server/api_error.h"
+#include "server/durable_files.h"
 #include "server/storage_error.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
-#include <fcntl.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 namespace ls::server {
 
@@ -74,31 +72,6 @@ void checkDistinct(const std::string& earlier, const std::string& path, size_t i
     if (inside(earlier, path) || inside(path, earlier)) {
         throw invalidArgument(field, "'" + path + "' and '" + earlier +
                                          "' cannot both be files: one is the other's folder");
-    }
-}
-
-// Writes `data` at `offset` of an existing file; throws storageError (disk full:
-// RESOURCE_EXHAUSTED).
-void writeAt(const fs::path& path, uint64_t offset, std::string_view data) {
-    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-    std::error_code error;
-    size_t done = 0;
-    while (fd >= 0 && done < data.size()) {
-        const ssize_t n =
-            ::pwrite(fd, data.data() + done, data.size() - done, off_t(offset + done));
-        if (n < 0 && errno != EINTR) {
-            break;
-        }
-        done += n > 0 ? size_t(n) : 0;
-    }
-    if (fd < 0 || done < data.size()) {
-        error = std::error_code(errno, std::generic_category());
-    }
-    if (fd >= 0 && ::close(fd) != 0 && !error) {
-        error = std::error_code(errno, std::generic_category());
-    }
-    if (error) {
-        throw storageError(error, "store the part", path.string());
     }
 }
 
@@ -175,12 +148,19 @@ SceneStore::SceneStore(fs::path dataDir, const Limits& limits, Metrics& metrics)
     fs::remove_all(root_ / "uploads");
     fs::create_directories(root_ / "uploads");
     fs::create_directories(root_ / "scenes");
+    std::vector<fs::path> folders;
     for (const auto& entry : fs::directory_iterator(root_ / "scenes")) {
+        folders.push_back(entry.path());
+    }
+    for (const fs::path& folder : folders) {
         try {
-            StoredScene s = readStored(entry.path());
+            StoredScene s = readStored(folder);
             scenes_.emplace(s.id, std::move(s));
-        } catch (const std::exception& e) {
-            spdlog::warn("skipping stored scene {}: {}", entry.path().string(), e.what());
+        } catch (const nlohmann::json::exception& e) { // scene.json missing or cut short
+            spdlog::warn("removing half-written scene folder {}: {}", folder.string(), e.what());
+            fs::remove_all(folder);
+        } catch (const std::exception& e) { // kept; uploading the same files again replaces it
+            spdlog::warn("skipping stored scene {}: {}", folder.string(), e.what());
         }
     }
     spdlog::info("scene store {}: {} scene(s)", root_.string(), scenes_.size());
@@ -240,8 +220,7 @@ std::string SceneStore::begin(std::vector<StoredFile> files) {
         for (const StoredFile& f : files) {
             const fs::path p = upload->folder / f.path;
             fs::create_directories(p.parent_path());
-            std::ofstream(p, std::ios::binary).flush();
-            fs::resize_file(p, f.size);
+            createFile(p, f.size, "start the upload");
         }
     } catch (...) { // e.g. a full disk: leave nothing behind
         std::error_code ignored;
@@ -278,7 +257,7 @@ uint64_t SceneStore::part(const std::string& uploadId, uint32_t file, uint64_t o
                                             ") lies outside the file's " +
                                             std::to_string(u.files[file].size) + " bytes");
     }
-    writeAt(u.folder / u.files[file].path, offset, data);
+    writeAt(u.folder / u.files[file].path, offset, data, "store the part");
     u.receivedBytes += addRange(u.received[file], offset, offset + data.size());
     return u.receivedBytes;
 }
@@ -390,14 +369,13 @@ StoredScene SceneStore::persist(const std::string& uploadId, const Upload& uploa
     try {
         fs::create_directories(staging);
         fs::rename(upload.folder, staging / "files");
-        std::ofstream meta(staging / "scene.json");
-        meta << toJson(s).dump(2) << '\n';
-        meta.close();
-        if (!meta) {
-            throw fs::filesystem_error("cannot write scene.json", staging,
-                                       std::error_code(errno, std::generic_category()));
+        writeFile(staging / "scene.json", toJson(s).dump(2) + "\n", "store the scene");
+        syncTree(staging, "store the scene"); // every byte on disk before the rename shows it
+        if (fs::exists(folder)) {             // a copy that did not load at start: replaced
+            fs::remove_all(folder);
         }
         fs::rename(staging, folder); // atomic: a crash leaves no half-stored scene
+        syncPath(folder.parent_path(), "store the scene"); // the rename itself
     } catch (...) {
         std::error_code ignored;
         fs::remove_all(staging, ignored);

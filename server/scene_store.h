@@ -4,7 +4,8 @@
 //   DATA/scenes/<scene id>/scene.json  name, files (path, size, SHA-256), upload time
 //   DATA/uploads/<upload id>/...       uploads in progress (discarded on restart and shutdown)
 // The scene id is the SHA-256 of the files' paths and checksums, so uploading the same files
-// twice gives the same scene. Thread-safe.
+// twice gives the same scene. A scene is written in a staging folder, fsynced (files, scene.json,
+// folders) and renamed into place, so a crash leaves it either whole or absent. Thread-safe.
 #pragma once
 
 #include "scene/scene.h"
@@ -45,8 +46,9 @@ class SceneStore {
 public:
     static constexpr uint32_t kMaxPartBytes = 1u << 20;
 
-    // Creates the folders, discards unfinished uploads and reads every stored scene back (a scene
-    // that no longer loads is logged and skipped).
+    // Creates the folders, discards unfinished uploads and reads every stored scene back: a folder
+    // whose scene.json is missing or cut short (a crash while storing) is removed; a scene that no
+    // longer loads is logged and skipped, and uploading its files again replaces it.
     SceneStore(std::filesystem::path dataDir, const Limits& limits, Metrics& metrics);
     ~SceneStore();
 
