@@ -1,8 +1,9 @@
 # The render server: gRPC services over the engine (lightscope_server_core, shared with the
 # server tests and the request fuzzer) and the `lightscope-server` executable.
 add_library(lightscope_server_core STATIC
-  options.cpp auth.cpp metrics.cpp call_guard.cpp storage_error.cpp durable_files.cpp
-  scene_store.cpp convert.cpp
+  options.cpp auth.cpp auth_interceptor.cpp auth_processor.cpp server_credentials.cpp
+  grpc_limits.cpp metrics.cpp call_guard.cpp storage_error.cpp durable_files.cpp scene_store.cpp
+  convert.cpp
   session.cpp session_manager.cpp event_builder.cpp event_cache_key.cpp watch_reactor.cpp
   scene_service.cpp session_service.cpp grpc_web_frames.cpp grpc_web_bridge.cpp
   http_connection.cpp static_files.cpp http_server.cpp server_app.cpp)

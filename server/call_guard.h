@@ -1,10 +1,12 @@
-// Every call goes through one guard: the bearer-token check, the mapping of the errors handlers
-// throw to gRPC statuses (nothing a client sends escapes as an exception), the metrics and one
-// log line per call with method, status and duration (never a token).
+// Every call goes through one guard: no handler runs unless the authenticating interceptor
+// admitted the call (auth_interceptor.h), the errors handlers throw are mapped to gRPC statuses
+// (nothing a client sends escapes as an exception), and each call is counted and logged in one
+// line with method, status and duration (never a token).
 #pragma once
 
 #include "server/api_error.h"
-#include "server/auth.h"
+#include "server/auth_interceptor.h"
+#include "server/failed_stream.h"
 #include "server/metrics.h"
 
 #include <chrono>
@@ -14,7 +16,7 @@
 namespace ls::server {
 
 struct CallEnvironment {
-    const TokenAuth& auth;
+    const CallAdmissions& admissions;
     Metrics& metrics;
 };
 
@@ -30,7 +32,7 @@ template <class Handler>
 grpc::ServerUnaryReactor* guardUnary(const CallEnvironment& env, std::string_view method,
                                      grpc::CallbackServerContext* context, Handler&& handler) {
     const auto start = std::chrono::steady_clock::now();
-    grpc::Status status = env.auth.check(*context);
+    grpc::Status status = env.admissions.verdict(*context);
     if (status.ok()) {
         try {
             handler();
@@ -42,6 +44,26 @@ grpc::ServerUnaryReactor* guardUnary(const CallEnvironment& env, std::string_vie
     grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
     reactor->Finish(status);
     return reactor;
+}
+
+// Starts a server stream: `open()` returns its started reactor, or throws; a refused call or a
+// failed start ends the stream at once with its status.
+template <class Message, class Open>
+grpc::ServerWriteReactor<Message>* guardStream(const CallEnvironment& env, std::string_view method,
+                                               grpc::CallbackServerContext* context, Open&& open) {
+    const auto start = std::chrono::steady_clock::now();
+    grpc::Status status = env.admissions.verdict(*context);
+    if (status.ok()) {
+        try {
+            grpc::ServerWriteReactor<Message>* reactor = open();
+            logCall(env.metrics, method, *context, status, start);
+            return reactor;
+        } catch (...) {
+            status = statusOf(std::current_exception());
+        }
+    }
+    logCall(env.metrics, method, *context, status, start);
+    return new FailedStream<Message>(status);
 }
 
 } // namespace ls::server

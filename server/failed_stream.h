@@ -1,5 +1,5 @@
 // A server-streaming reactor that ends at once with an error status: how a stream call answers
-// a bad token or a bad request.
+// a refused call or a bad request.
 #pragma once
 
 #include <grpcpp/support/server_callback.h>

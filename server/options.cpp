@@ -34,8 +34,11 @@ void addServerOptions(CLI::App& app, ServerOptions& o) {
                    "'authorization: Bearer TOKEN'");
     app.add_option("--tls-cert", o.tlsCert, "TLS certificate chain (PEM)");
     app.add_option("--tls-key", o.tlsKey, "TLS private key (PEM)");
+    app.add_option("--tls-client-ca", o.tlsClientCa,
+                   "CA certificates (PEM): require and verify client certificates that chain to "
+                   "them (mutual TLS; needs --tls-cert/--tls-key)");
     app.add_flag("--insecure", o.insecure,
-                 "Allow a non-loopback --listen address without tokens or TLS");
+                 "Allow bearer tokens over plaintext on a non-loopback --listen address");
     app.add_option("--threads", o.threads, "Render threads shared by all sessions; 0 = all cores")
         ->capture_default_str();
     app.add_option("--devices", o.devices, "Render devices; 'cpu' (Embree) is the one backend")
@@ -67,6 +70,20 @@ void addServerOptions(CLI::App& app, ServerOptions& o) {
         ->check(CLI::PositiveNumber);
     app.add_option("--max-watchers", l.maxWatchers, "Open Watch streams, all sessions together")
         ->capture_default_str();
+    ConnectionLimits& c = o.connections;
+    app.add_option("--grpc-memory", c.memoryBytes,
+                   "Memory for the gRPC port's connection buffers, all connections together "
+                   "(bytes; gRPC shrinks windows and drops connections beyond it)")
+        ->capture_default_str()
+        ->check(CLI::Range(uint64_t(16) << 20, uint64_t(1) << 40));
+    app.add_option("--max-streams-per-connection", c.streamsPerConnection,
+                   "Calls open at once on one gRPC connection (more wait for a free one)")
+        ->capture_default_str()
+        ->check(CLI::Range(1u, 100000u));
+    app.add_option("--connection-idle-timeout", c.idleSeconds,
+                   "Seconds after which a gRPC connection with no call open is closed")
+        ->capture_default_str()
+        ->check(CLI::Range(1.0, 86400.0));
 }
 
 bool isLoopback(const std::string& address) {
@@ -81,12 +98,22 @@ void validate(const ServerOptions& o) {
     if (o.tlsCert.empty() != o.tlsKey.empty()) {
         throw std::invalid_argument("--tls-cert and --tls-key go together");
     }
-    const bool protectedByTokenOrTls = !o.tokenFile.empty() || !o.tlsCert.empty();
-    if (!isLoopback(o.listen) && !protectedByTokenOrTls && !o.insecure) {
-        throw std::invalid_argument(
-            "refusing to listen on " + o.listen +
-            " without --token-file or --tls-cert/--tls-key: anyone who reaches it could run "
-            "sessions. Add a token file or TLS, or pass --insecure to accept the risk.");
+    if (!o.tlsClientCa.empty() && o.tlsCert.empty()) {
+        throw std::invalid_argument("--tls-client-ca needs --tls-cert and --tls-key");
+    }
+    if (!isLoopback(o.listen) && o.tlsClientCa.empty()) {
+        if (o.tokenFile.empty()) {
+            throw std::invalid_argument(
+                "refusing to listen on " + o.listen +
+                " without --token-file or mutual TLS (--tls-client-ca): anyone who reaches it "
+                "could run sessions (TLS alone encrypts but lets anyone in).");
+        }
+        if (o.tlsCert.empty() && !o.insecure) {
+            throw std::invalid_argument(
+                "refusing to listen on " + o.listen +
+                " with bearer tokens over plaintext: they would cross the network in clear. Add "
+                "--tls-cert/--tls-key, or pass --insecure to accept the risk.");
+        }
     }
     if (!o.http.empty() && !isLoopback(o.http) && (o.tokenFile.empty() || !o.insecure)) {
         throw std::invalid_argument(

@@ -1,5 +1,6 @@
 // The server's command-line options: addresses, storage, security, limits and threads, with their
-// defaults, and the rule that only a loopback address may listen without a token or TLS.
+// defaults, and the rule that a non-loopback address needs a token over TLS (or --insecure) or
+// mutual TLS.
 #pragma once
 
 #include <cstdint>
@@ -24,6 +25,13 @@ struct Limits {
     uint32_t maxWatchers = 1000; // open Watch streams, all sessions together
 };
 
+// Bounds on the gRPC port's connections (grpc_limits.h applies them).
+struct ConnectionLimits {
+    uint64_t memoryBytes = 1ull << 30; // gRPC's buffers, all connections together
+    uint32_t streamsPerConnection = 100;
+    double idleSeconds = 300; // a connection without calls is closed after this
+};
+
 struct ServerOptions {
     std::string listen = "127.0.0.1:50051"; // gRPC
     std::string http = "127.0.0.1:8080";    // metrics, health, gRPC-Web and the page; empty = off
@@ -34,12 +42,14 @@ struct ServerOptions {
     std::string dataDir = "lightscope-data";
     std::string tokenFile; // one bearer token per line
     std::string tlsCert, tlsKey;
+    std::string tlsClientCa; // CAs client certificates must chain to; set = mutual TLS
     bool insecure = false;
     unsigned threads = 0; // 0 = every core
     std::string devices = "cpu";
     double sessionIdleSeconds = 1800; // a session nobody watches or calls closes after this
     bool demo = false;                // store the demo scene and open a session on it
     Limits limits;
+    ConnectionLimits connections;
 };
 
 // Registers every option (with units and defaults in the help) on `app`.
@@ -49,9 +59,11 @@ void addServerOptions(CLI::App& app, ServerOptions& options);
 bool isLoopback(const std::string& address);
 
 // Throws std::invalid_argument when the options are unsafe or inconsistent: a non-loopback
-// listen address without a token file or TLS (unless --insecure), a non-loopback --http
-// address without a token file and --insecure (the HTTP port is plaintext: put a TLS proxy such
-// as deploy/envoy.yaml in front), half a TLS pair.
+// listen address that neither requires a token (over TLS, or plaintext with --insecure) nor
+// mutual TLS (TLS alone lets anyone in; a token over plaintext crosses the network in clear), a
+// non-loopback --http address without a token file and --insecure (the HTTP port is plaintext:
+// put a TLS proxy such as deploy/envoy.yaml in front), half a TLS pair, --tls-client-ca without
+// TLS.
 void validate(const ServerOptions& options);
 
 } // namespace ls::server

@@ -1,6 +1,5 @@
 // SceneService: uploads, the scene library and downloads; see services.h.
 #include "server/convert.h"
-#include "server/failed_stream.h"
 #include "server/services.h"
 
 #include <filesystem>
@@ -138,19 +137,10 @@ grpc::ServerUnaryReactor* SceneServiceImpl::DeleteScene(grpc::CallbackServerCont
 
 grpc::ServerWriteReactor<pb::FileChunk>*
 SceneServiceImpl::DownloadScene(grpc::CallbackServerContext* c, const pb::DownloadSceneRequest* r) {
-    const auto start = std::chrono::steady_clock::now();
-    grpc::Status status = env_.auth.check(*c);
-    if (status.ok()) {
-        try {
-            const StoredScene s = store_.get(r->scene_id());
-            logCall(env_.metrics, "DownloadScene", *c, status, start);
-            return new DownloadReactor(store_.sceneFolder(s.id), s.files);
-        } catch (...) {
-            status = statusOf(std::current_exception());
-        }
-    }
-    logCall(env_.metrics, "DownloadScene", *c, status, start);
-    return new FailedStream<pb::FileChunk>(status);
+    return guardStream<pb::FileChunk>(env_, "DownloadScene", c, [&] {
+        const StoredScene s = store_.get(r->scene_id());
+        return new DownloadReactor(store_.sceneFolder(s.id), s.files);
+    });
 }
 
 } // namespace ls::server

@@ -4,46 +4,25 @@
 #include "scene/demo_scenes.h"
 #include "scene/gltf_builder.h"
 #include "server/convert.h"
+#include "server/grpc_limits.h"
 #include "server/http_server.h"
+#include "server/server_credentials.h"
 #include "server/services.h"
 
 #include <csignal>
 #include <cstdio>
-#include <fstream>
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/health_check_service_interface.h>
-#include <grpcpp/security/server_credentials.h>
 #include <grpcpp/server_builder.h>
 #include <spdlog/spdlog.h>
-#include <sstream>
 
 namespace ls::server {
 
 namespace {
 
-std::string readFile(const std::string& path, const char* option) {
-    std::ifstream in(path);
-    if (!in) {
-        throw std::runtime_error(std::string(option) + " " + path + ": cannot be read");
-    }
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 // Message limits of the gRPC port; the bridge's in-process channel mirrors them.
 constexpr int kMaxReceiveBytes = int(SceneStore::kMaxPartBytes) + (64 << 10);
 constexpr int kMaxSendBytes = 256 << 20;
-
-std::shared_ptr<grpc::ServerCredentials> credentials(const ServerOptions& o) {
-    if (o.tlsCert.empty()) {
-        return grpc::InsecureServerCredentials();
-    }
-    grpc::SslServerCredentialsOptions ssl;
-    ssl.pem_key_cert_pairs.push_back(
-        {readFile(o.tlsKey, "--tls-key"), readFile(o.tlsCert, "--tls-cert")});
-    return grpc::SslServerCredentials(ssl);
-}
 
 // Waits for SIGTERM or SIGINT (blocked in every thread, so only this wait sees them).
 int waitForSignal() {
@@ -62,6 +41,7 @@ struct ServerApp::State {
     ServerOptions options;
     Metrics metrics;
     TokenAuth auth;
+    std::unique_ptr<CallAdmissions> admissions;
     std::unique_ptr<SceneStore> store;
     std::unique_ptr<SessionManager> sessions;
     std::unique_ptr<SceneServiceImpl> sceneService;
@@ -91,7 +71,8 @@ int ServerApp::run() {
     }
     s.store = std::make_unique<SceneStore>(o.dataDir, o.limits, s.metrics);
     s.sessions = std::make_unique<SessionManager>(o, s.metrics);
-    const CallEnvironment env{s.auth, s.metrics};
+    s.admissions = std::make_unique<CallAdmissions>(s.auth);
+    const CallEnvironment env{*s.admissions, s.metrics};
     s.sceneService = std::make_unique<SceneServiceImpl>(env, *s.store, *s.sessions);
     s.sessionService = std::make_unique<SessionServiceImpl>(env, o.limits, *s.store, *s.sessions);
 
@@ -99,11 +80,15 @@ int ServerApp::run() {
     grpc::reflection::InitProtoReflectionServerBuilderPlugin();
     grpc::ServerBuilder builder;
     int port = 0;
-    builder.AddListeningPort(o.listen, credentials(o), &port);
+    builder.AddListeningPort(o.listen, serverCredentials(o, s.auth), &port);
     builder.RegisterService(s.sceneService.get());
     builder.RegisterService(s.sessionService.get());
     builder.SetMaxReceiveMessageSize(kMaxReceiveBytes);
     builder.SetMaxSendMessageSize(kMaxSendBytes);
+    applyConnectionLimits(builder, o.connections);
+    std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> auth;
+    auth.push_back(s.admissions->interceptorFactory());
+    builder.experimental().SetInterceptorCreators(std::move(auth));
     s.server = builder.BuildAndStart();
     if (!s.server || port == 0) {
         throw std::runtime_error("--listen " + o.listen + ": cannot listen there (in use?)");
@@ -130,7 +115,10 @@ int ServerApp::run() {
     }
     const std::string host = o.listen.substr(0, o.listen.rfind(':'));
     std::printf("lightscope-server: gRPC on %s:%d (%s%s)\n", host.c_str(), port,
-                o.tlsCert.empty() ? "plaintext" : "TLS", s.auth.enabled() ? ", bearer tokens" : "");
+                o.tlsCert.empty()       ? "plaintext"
+                : o.tlsClientCa.empty() ? "TLS"
+                                        : "mutual TLS",
+                s.auth.enabled() ? ", bearer tokens" : "");
     if (s.http) {
         const std::string httpHost = o.http.substr(0, o.http.rfind(':'));
         std::printf("lightscope-server: metrics on http://%s:%d/metrics, gRPC-Web on "

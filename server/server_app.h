@@ -1,6 +1,7 @@
 // The whole server wired together: the scene store, the sessions and their scheduler, the gRPC
-// services (plus health checking and reflection), the HTTP metrics endpoint, and the orderly
-// shutdown on SIGTERM/SIGINT: streams end with UNAVAILABLE, uploads in progress are discarded.
+// services (plus health checking and reflection) behind the authenticating interceptor and the
+// connection limits, the HTTP metrics endpoint, and the orderly shutdown on SIGTERM/SIGINT:
+// streams end with UNAVAILABLE, uploads in progress are discarded.
 #pragma once
 
 #include "server/options.h"

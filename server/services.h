@@ -1,5 +1,6 @@
 // The gRPC services of lightscope.v1 (callback API): SceneService and SessionService. Handlers
-// validate, call the store or the session, and convert; every call runs through guardUnary.
+// validate, call the store or the session, and convert; every call runs through guardUnary or
+// guardStream.
 #pragma once
 
 #include "lightscope/v1/scenes.grpc.pb.h"

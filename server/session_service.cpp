@@ -3,7 +3,6 @@
 #include "select/selection.h"
 #include "server/convert.h"
 #include "server/event_builder.h"
-#include "server/failed_stream.h"
 #include "server/services.h"
 #include "server/watch_reactor.h"
 
@@ -261,22 +260,13 @@ grpc::ServerUnaryReactor* SessionServiceImpl::ExportVolume(grpc::CallbackServerC
 
 grpc::ServerWriteReactor<pb::Event>* SessionServiceImpl::Watch(grpc::CallbackServerContext* c,
                                                                const pb::WatchRequest* r) {
-    const auto start = std::chrono::steady_clock::now();
-    grpc::Status status = env_.auth.check(*c);
-    if (status.ok()) {
-        try {
-            auto session = sessionOf(sessions_, *r);
-            validateWatchRequest(*r, limits_);
-            auto* reactor = new WatchReactor(std::move(session), *r, limits_, env_.metrics);
-            logCall(env_.metrics, "Watch", *c, status, start);
-            reactor->start();
-            return reactor;
-        } catch (...) {
-            status = statusOf(std::current_exception());
-        }
-    }
-    logCall(env_.metrics, "Watch", *c, status, start);
-    return new FailedStream<pb::Event>(status);
+    return guardStream<pb::Event>(env_, "Watch", c, [&] {
+        auto session = sessionOf(sessions_, *r);
+        validateWatchRequest(*r, limits_);
+        auto* reactor = new WatchReactor(std::move(session), *r, limits_, env_.metrics);
+        reactor->start();
+        return reactor;
+    });
 }
 
 } // namespace ls::server

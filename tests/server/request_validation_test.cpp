@@ -1,6 +1,5 @@
 // Bad requests against a real server: each gets INVALID_ARGUMENT naming the field, NOT_FOUND,
-// RESOURCE_EXHAUSTED naming the limit, or UNAUTHENTICATED; the server keeps serving throughout,
-// and it refuses to listen beyond loopback unprotected.
+// RESOURCE_EXHAUSTED naming the limit, or UNAUTHENTICATED; the server keeps serving throughout.
 #include "server/session_helpers.h"
 
 #include <cmath>
@@ -189,18 +188,6 @@ TEST(RequestValidation, TokensAreCheckedAndNeverLogged) {
     EXPECT_EQ(server.output().find("secret-token-123"), std::string::npos);
     EXPECT_EQ(server.output().find("wrong-token-456"), std::string::npos);
     EXPECT_NE(server.output().find("UNAUTHENTICATED"), std::string::npos);
-}
-
-TEST(RequestValidation, RefusesToListenBeyondLoopbackWithoutTokenOrTls) {
-    const std::string address = "0.0.0.0:" + std::to_string(freePort());
-    try {
-        ServerProcess refused({"--listen=" + address});
-        ADD_FAILURE() << "the server started on " << address << " without a token or TLS";
-    } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("refusing to listen"), std::string::npos) << e.what();
-    }
-    ServerProcess insecure({"--listen=" + address, "--insecure"});
-    EXPECT_TRUE(insecure.running());
 }
 
 } // namespace

@@ -86,7 +86,8 @@ ServerProcess::ServerProcess(std::vector<std::string> flags, fs::path dataDir) {
             return;
         }
         if (!running()) {
-            throw std::runtime_error("lightscope-server exited early:\n" + output());
+            throw std::runtime_error("lightscope-server exited early (status " +
+                                     std::to_string(exitStatus_) + "):\n" + output());
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
@@ -107,6 +108,7 @@ bool ServerProcess::running() {
     int status = 0;
     if (::waitpid(pid_, &status, WNOHANG) == pid_) {
         pid_ = -1;
+        exitStatus_ = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
         return false;
     }
     return true;

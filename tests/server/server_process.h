@@ -19,7 +19,8 @@ namespace pb = ::lightscope::v1;
 class ServerProcess {
 public:
     // Starts the server with these extra flags (--listen, --http and --data-dir are added unless
-    // given). Throws std::runtime_error if it does not get ready within 60 s.
+    // given). Throws std::runtime_error if it does not get ready within 60 s or exits first (the
+    // message holds its exit status and output).
     explicit ServerProcess(std::vector<std::string> flags = {}, std::filesystem::path dataDir = {});
     ~ServerProcess(); // SIGKILL if still running
 
@@ -39,6 +40,7 @@ public:
 
 private:
     pid_t pid_ = -1;
+    int exitStatus_ = 0; // once running() saw it exit
     std::string address_;
     int httpPort_ = 0;
     std::filesystem::path dataDir_, log_;
