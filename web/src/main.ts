@@ -1,0 +1,332 @@
+// Owns putting the page together: picks the session (?session=ID or the first running one),
+// loads its scene, wires the Watch stream to the image, status, panels and overlays, sends
+// camera moves (throttled) and tool edits, and keeps the URL in step with the UI state.
+import './style.css';
+import * as THREE from 'three';
+import { connectApi, errorText } from './api/client';
+import {
+  cameraMessage, cameraState, frameSubscription, probeDefinition, selectionMessage,
+} from './api/convert';
+import { SessionStream, type WatchInit } from './api/sessionStream';
+import { SelectionPreset, type Selection } from './gen/lightscope/v1/common_pb';
+import { ClusterBy, type Event } from './gen/lightscope/v1/events_pb';
+import type { SceneInfo } from './gen/lightscope/v1/scenes_pb';
+import { SessionState, ToolKind, type SessionInfo } from './gen/lightscope/v1/sessions_pb';
+import { valueOfColour } from './falseColourValue';
+import { withUnit } from './format';
+import type { SceneNames } from './lightPaths';
+import { h } from './panels/dom';
+import { ImagePanel } from './panels/imagePanel';
+import { ProbePanel } from './panels/probePanel';
+import type { SelectionContext } from './panels/selectionEditor';
+import { StatusBar } from './panels/statusBar';
+import { Store } from './state/store';
+import { presetNames, type SelectionState, type ToolDef } from './state/uiState';
+import { decodeState, encodeState } from './state/url';
+import { throttle } from './throttle';
+import { applyCamera, readCamera } from './view/cameraSync';
+import { ImageLayer } from './view/imageLayer';
+import { ProbeOverlay } from './view/probeOverlay';
+import { SceneModel } from './view/sceneModel';
+import { Viewer } from './view/viewer';
+
+const $ = (id: string) => document.getElementById(id)!;
+const params = new URLSearchParams(location.search);
+const token = params.get('token') ?? localStorage.getItem('lightscope-token');
+const api = connectApi(location.origin, token);
+const store = new Store(decodeState(location.search));
+store.subscribe((s) => {
+  const query = encodeState(s);
+  history.replaceState(null, '', query ? `?${query}${token && params.has('token') ? `&token=${token}` : ''}` : location.pathname);
+});
+
+const noticeElement = $('notice');
+let noticeTimer: ReturnType<typeof setTimeout> | null = null;
+function notice(text: string, kind: 'error' | 'info' = 'error', ...actions: HTMLElement[]): void {
+  noticeElement.hidden = false;
+  noticeElement.className = `notice ${kind}`;
+  noticeElement.dataset.testid = 'notice';
+  noticeElement.replaceChildren(h('span', {}, text), ...actions,
+                                h('button', { onclick: () => { noticeElement.hidden = true; } }, 'dismiss'));
+  if (noticeTimer) clearTimeout(noticeTimer);
+  if (kind === 'error') noticeTimer = setTimeout(() => { noticeElement.hidden = true; }, 12000);
+}
+
+// Runs a call; a failure shows the server's message and yields null.
+async function call<T>(what: string, run: () => Promise<T>): Promise<T | null> {
+  try { return await run(); } catch (e) { notice(errorText(what, e)); return null; }
+}
+
+async function pickSession(wanted: string): Promise<SessionInfo> {
+  if (wanted) return api.sessions.getSession({ sessionId: wanted });
+  const { sessions } = await api.sessions.listSessions({});
+  const running = sessions.find((s) => s.state === SessionState.RUNNING) ?? sessions[0];
+  if (!running) throw new Error('the server has no session; start it with --demo or create one (lightscope CLI)');
+  return running;
+}
+
+function selectionState(s: Selection | undefined): SelectionState {
+  const preset = presetNames[Math.max(0, (s?.preset ?? SelectionPreset.ALL) - 1)] ?? 'all';
+  return { preset, light: '', object: '', expression: s?.expression ?? '' };
+}
+
+async function start(): Promise<void> {
+  const viewport = $('viewport');
+  const viewer = new Viewer(viewport, $('overlay') as HTMLCanvasElement, $('labels'));
+  const image = new ImageLayer($('image') as HTMLCanvasElement);
+  const status = new StatusBar($('status'), store.get().follow, (follow) => store.set({ follow }));
+  store.subscribe((s) => status.setFollow(s.follow));
+
+  let info: SessionInfo;
+  let scene: SceneInfo;
+  try {
+    info = await pickSession(store.get().session);
+    scene = await api.scenes.getScene({ sceneId: info.sceneId });
+  } catch (e) {
+    status.setConnection({ kind: 'error', error: errorText('open session', e) });
+    notice(errorText('open session', e));
+    return;
+  }
+  const sessionId = info.sessionId;
+  store.set({ session: sessionId });
+  $('session-name').textContent = `${scene.name} · session ${sessionId}`;
+  document.title = `Lightscope · ${scene.name}`;
+  viewer.setAspect((info.settings?.width || 512) / (info.settings?.height || 512));
+
+  const names: SceneNames = {
+    light: (id) => scene.lights.find((l) => l.id === id)?.name ?? (id === undefined ? 'several lights' : `light ${id}`),
+    object: (id) => scene.objects.find((o) => o.id === id)?.name || 'surface',
+  };
+  const selectionContext: SelectionContext = {
+    lights: scene.lights.map((l) => l.name).filter(Boolean),
+    objects: scene.objects.map((o) => o.name).filter(Boolean),
+    validate: (selection) => api.sessions.validateSelection({ sessionId, selection }),
+  };
+  const bmin = scene.boundsMin!, bmax = scene.boundsMax!;
+  const sceneCentre = new THREE.Vector3((bmin.x + bmax.x) / 2, (bmin.y + bmax.y) / 2, (bmin.z + bmax.z) / 2);
+  const diagonal = new THREE.Vector3(bmax.x - bmin.x, bmax.y - bmin.y, bmax.z - bmin.z).length();
+
+  // The camera: the link's, sent to the session, or the session's.
+  const linked = store.get().camera;
+  if (linked) {
+    const answer = await call('SetCamera', () => api.sessions.setCamera({ sessionId, camera: cameraMessage(linked) }));
+    if (answer) image.expectVersion(answer.sceneVersion);
+  }
+  let sessionVersion = info.sceneVersion;
+  applyCamera(linked ?? cameraState(info.camera!), viewer.camera, viewer.controls, sceneCentre);
+
+  // The stream: rebuilt when what the page wants changes.
+  let moving = false;
+  let size = viewer.longSide();
+  const stream = new SessionStream(api, (e) => onEvent(e), (s) => status.setConnection(s));
+  let streamTimer: ReturnType<typeof setTimeout> | null = null;
+  const subscribe = () => {
+    if (streamTimer) clearTimeout(streamTimer);
+    streamTimer = setTimeout(() => {
+      const s = store.get();
+      image.logScale = s.falseColour.log;
+      const request: WatchInit = {
+        sessionId, progress: true,
+        frames: frameSubscription(s.falseColour, s.exposure, moving ? Math.max(96, Math.round(size / 4)) : size, moving),
+        probes: { plot: true, maxRateHz: 4 },
+        lightPaths: { epsilon: s.epsilon, maxRateHz: 2,
+                      clusterBy: s.clusterBy === 'object' ? ClusterBy.OBJECT : ClusterBy.INTERACTION },
+      };
+      stream.watch(request);
+    }, 30);
+  };
+  viewer.onResize((side) => { if (Math.abs(side - size) > 16) { size = side; subscribe(); } });
+  store.subscribe((s, p) => {
+    if (s.falseColour !== p.falseColour || s.exposure !== p.exposure || s.epsilon !== p.epsilon ||
+        s.clusterBy !== p.clusterBy) subscribe();
+  });
+
+  // Panels.
+  const imagePanel = new ImagePanel(store, selectionContext, selectionState(info.settings?.selection),
+    (selection) => void call('SetRenderSettings', async () => {
+      const current = await api.sessions.getSession({ sessionId });
+      const answer = await api.sessions.setRenderSettings({
+        sessionId, settings: { ...current.settings!, selection: selectionMessage(selection) } });
+      image.expectVersion(answer.sceneVersion);
+    }));
+  image.onShown = () => imagePanel.showLegend(image.legend, image.ticks);
+
+  const overlay = new ProbeOverlay(viewer);
+  overlay.setSceneDiagonal(diagonal);
+  let placing: 'sphere' | 'disc' | '' = '';
+  let sessionTools: number[] = [];
+  const probeDefs = () => new Map(sessionTools.filter((id) => store.get().tools[id])
+    .map((id): [number, ToolDef] => [id, store.get().tools[id]]));
+  const setTool = (id: number, def: ToolDef | null) => {
+    const tools = { ...store.get().tools };
+    if (def) tools[id] = def; else delete tools[id];
+    store.set({ tools });
+  };
+  const probePanel = new ProbePanel(store, selectionContext, names, {
+    place: (kind) => {
+      placing = placing === kind ? '' : kind;
+      viewport.classList.toggle('placing', placing !== '');
+      probePanel.setPlacing(placing);
+    },
+    remove: (id) => void call('RemoveTool', async () => {
+      await api.sessions.removeTool({ sessionId, toolId: id });
+      setTool(id, null);
+      if (store.get().selected === id) store.set({ selected: 0 });
+      await refreshTools();
+    }),
+    update: (id, def) => void call('UpdateProbe', async () => {
+      await api.sessions.updateProbe({ sessionId, toolId: id, probe: probeDefinition(def) });
+      setTool(id, def);
+    }),
+    setMode: (mode) => overlay.setMode(mode),
+    highlight: (id, index) => overlay.highlight(id, index),
+  });
+  overlay.onEdit = (id, def) => void call('UpdateProbe', async () => {
+    await api.sessions.updateProbe({ sessionId, toolId: id, probe: probeDefinition(def) });
+    setTool(id, def);
+  });
+  $('panels').append(imagePanel.element, probePanel.element);
+  store.subscribe((s, p) => {
+    if (s.tools !== p.tools || s.selected !== p.selected) overlay.setProbes(probeDefs(), s.selected);
+  });
+
+  async function refreshTools(): Promise<void> {
+    const current = await api.sessions.getSession({ sessionId });
+    sessionTools = current.tools.filter((t) => t.kind === ToolKind.PROBE).map((t) => t.toolId);
+    probePanel.setTools(sessionTools);
+    overlay.setProbes(probeDefs(), store.get().selected);
+    if (store.get().selected && !sessionTools.includes(store.get().selected)) store.set({ selected: 0 });
+  }
+  setInterval(() => void refreshTools().catch(() => {}), 5000);
+  await call('GetSession', refreshTools);
+
+  // Another viewer moved the camera: follow it, or offer to.
+  async function sessionCameraChanged(): Promise<void> {
+    const current = await api.sessions.getSession({ sessionId });
+    if (!current.camera || moving) return;
+    const theirs = cameraState(current.camera);
+    if (store.get().follow) {
+      applyCamera(theirs, viewer.camera, viewer.controls, sceneCentre);
+      store.set({ camera: theirs });
+    } else {
+      notice('Another viewer moved the camera; the image shows their view.', 'info',
+             h('button', { onclick: () => { noticeElement.hidden = true; sendCamera(); } }, 'take it back'),
+             h('button', { onclick: () => { noticeElement.hidden = true; store.set({ follow: true }); void sessionCameraChanged(); } }, 'follow'));
+    }
+  }
+
+  function onEvent(e: Event): void {
+    const event = e.event;
+    switch (event.case) {
+      case 'progress': status.setProgress(event.value); break;
+      case 'frame': image.show(event.value); break;
+      case 'probe':
+        if (!sessionTools.includes(event.value.toolId)) void refreshTools();
+        probePanel.setProbe(event.value);
+        overlay.setPlot(event.value.toolId, event.value.plot);
+        break;
+      case 'lightPaths':
+        probePanel.setPaths(event.value);
+        if (event.value.toolId === store.get().selected) overlay.setPaths(event.value.toolId, event.value, names);
+        break;
+      case 'sceneChanged':
+        if (event.value.sceneVersion > sessionVersion) {
+          sessionVersion = event.value.sceneVersion;
+          if (!ownVersions.has(sessionVersion)) void sessionCameraChanged();
+        }
+        break;
+      case 'error': notice(`server: ${event.value.message}`); break;
+      default: break;
+    }
+  }
+
+  // Camera moves: throttled SetCamera (at most 15 per second), previews while moving.
+  const ownVersions = new Set<bigint>();
+  const sendCamera = throttle(() => {
+    const camera = readCamera(viewer.camera);
+    void call('SetCamera', async () => {
+      const answer = await api.sessions.setCamera({ sessionId, camera: cameraMessage(camera) });
+      ownVersions.add(answer.sceneVersion);
+      image.expectVersion(answer.sceneVersion);
+    });
+  }, 1000 / 15);
+  let settle: ReturnType<typeof setTimeout> | null = null;
+  let userMoving = false;
+  viewer.controls.addEventListener('start', () => {
+    userMoving = true;
+    if (settle) clearTimeout(settle);
+    if (!moving) { moving = true; subscribe(); }
+  });
+  viewer.controls.addEventListener('change', () => { if (userMoving) sendCamera(); });
+  viewer.controls.addEventListener('end', () => {
+    userMoving = false;
+    if (settle) clearTimeout(settle);
+    settle = setTimeout(() => {
+      moving = false;
+      store.set({ camera: readCamera(viewer.camera) });
+      subscribe();
+    }, 300);
+  });
+
+  // Pointer: a click (not a drag) places a probe in placing mode; hovering shows the value.
+  let down: { x: number; y: number } | null = null;
+  let model: SceneModel | null = null;
+  const canvas = viewer.renderer.domElement;
+  canvas.addEventListener('pointerdown', (e) => { down = { x: e.clientX, y: e.clientY }; });
+  canvas.addEventListener('pointerup', (e) => {
+    const click = down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 5;
+    down = null;
+    if (!click || !placing || overlay.gizmoActive()) return;
+    if (!model) { notice('the scene geometry is still loading'); return; }
+    const hit = model.pick(viewer.ndc(e), viewer.camera);
+    if (!hit) { notice('no surface there: click on the scene', 'info'); return; }
+    void placeProbe(placing, hit.point, hit.normal);
+    probePanel.setPlacing(placing = '');
+    viewport.classList.remove('placing');
+  });
+  const hover = $('hover');
+  canvas.addEventListener('pointerleave', () => { hover.hidden = true; });
+  canvas.addEventListener('pointermove', (e) => {
+    const r = viewport.getBoundingClientRect();
+    const u = (e.clientX - r.left) / r.width, v = (e.clientY - r.top) / r.height;
+    const parts: string[] = [];
+    const object = model?.pick(viewer.ndc(e), viewer.camera)?.object;
+    if (object) parts.push(object);
+    const legend = image.legend, pixel = image.pixel(u, v);
+    if (legend && pixel) {
+      const value = valueOfColour(...pixel, legend);
+      if (value) parts.push(`${value.clamp === 'below' ? '≤ ' : value.clamp === 'above' ? '≥ ' : ''}${withUnit(value.value, legend.unit.replace('^2', '²'))}`);
+    }
+    hover.hidden = parts.length === 0;
+    hover.textContent = parts.join(' · ');
+    hover.style.left = `${Math.min(r.width - 160, e.clientX - r.left + 14)}px`;
+    hover.style.top = `${e.clientY - r.top + 14}px`;
+  });
+
+  async function placeProbe(kind: 'sphere' | 'disc', point: THREE.Vector3, normal: THREE.Vector3): Promise<void> {
+    const radius = Number((diagonal * 0.03).toPrecision(2));
+    const selection: SelectionState = { preset: 'all', light: '', object: '', expression: '' };
+    const centre = point.clone().addScaledVector(normal, kind === 'sphere' ? radius * 1.05 : radius * 0.02);
+    const c: [number, number, number] = [centre.x, centre.y, centre.z];
+    const def: ToolDef = kind === 'sphere'
+      ? { kind, centre: c, radius, selection }
+      : { kind, centre: c, radius, normal: [normal.x, normal.y, normal.z], side: 'front', selection };
+    const tool = await call('AddProbe', () => api.sessions.addProbe({ sessionId, probe: probeDefinition(def) }));
+    if (!tool) return;
+    setTool(tool.toolId, def);
+    store.set({ selected: tool.toolId });
+    await call('GetSession', refreshTools);
+  }
+
+  subscribe();
+  try {
+    model = await SceneModel.load(api, info.sceneId);
+    viewer.scene.add(model.root);
+    viewport.dataset.scene = 'loaded';
+    viewer.redraw();
+  } catch (e) {
+    notice(errorText('DownloadScene', e));
+  }
+}
+
+void start();

@@ -1,0 +1,115 @@
+// Owns the image panel: exposure, false colour (quantity, colour map, range auto or min/max,
+// log scale, bands), the legend with its unit drawn from the frame, and the selection the
+// session's image shows (a session setting, shared by every viewer).
+import { formatNumber } from '../format';
+import { legendPosition, type Legend } from '../falseColourValue';
+import type { ColourMapName, FalseColourState, QuantityName, SelectionState } from '../state/uiState';
+import type { Store } from '../state/store';
+import { h, panel, select } from './dom';
+import { SelectionEditor, type SelectionContext } from './selectionEditor';
+
+const quantities: Array<[QuantityName, string]> = [
+  ['illuminance', 'illuminance (lx)'], ['luminance', 'luminance (cd/m²)'],
+  ['rgb_mean', 'RGB mean (cd/m²)']];
+const maps: ColourMapName[] = ['viridis', 'turbo', 'rainbow', 'heated_body', 'locs', 'hue'];
+
+export class ImagePanel {
+  readonly element: HTMLElement;
+  private legendBar = h('canvas', { width: 256, height: 1 });
+  private ticks = h('div', { class: 'ticks' });
+  private unit = h('div', { class: 'unit', 'data-testid': 'legend-unit' });
+  private legend = h('div', { class: 'legend', 'data-testid': 'legend', hidden: true },
+                         this.legendBar, this.ticks, this.unit);
+  private controls = h('div');
+  private shownLegend = '';
+
+  constructor(private store: Store, selection: SelectionContext, imageSelection: SelectionState,
+              onImageSelection: (s: SelectionState) => void) {
+    const editor = new SelectionEditor(selection, imageSelection, onImageSelection, 'image-selection');
+    this.element = panel('Image', this.controls, this.legend,
+                         h('div', { class: 'row' }, h('label', {}, 'image shows')), editor.element);
+    this.render();
+    store.subscribe((s, p) => {
+      if (s.falseColour !== p.falseColour || s.exposure !== p.exposure) this.render();
+    });
+  }
+
+  private setFalseColour(patch: Partial<FalseColourState>): void {
+    this.store.set({ falseColour: { ...this.store.get().falseColour, ...patch } });
+  }
+
+  private render(): void {
+    const { falseColour: f, exposure } = this.store.get();
+    const number = (value: number, onChange: (v: number) => void, attrs = {}) =>
+      h('input', { type: 'number', step: 'any', value: String(value), ...attrs,
+                   onchange: (e: Event) => {
+                     const v = Number((e.target as HTMLInputElement).value);
+                     if (Number.isFinite(v)) onChange(v);
+                   } });
+    const unit = f.quantity === 'illuminance' ? 'lx' : 'cd/m²';
+    const auto = f.min === 0 && f.max === 0;
+    const rows: HTMLElement[] = [
+      h('div', { class: 'row' }, h('label', {}, 'exposure'),
+        h('label', {}, h('input', { type: 'checkbox', checked: exposure === null,
+                                    onchange: (e: Event) => this.store.set({
+                                      exposure: (e.target as HTMLInputElement).checked ? null : 0 }) }),
+          ' auto'),
+        exposure === null ? null : number(exposure, (v) => this.store.set({ exposure: v }), { step: 0.5 }),
+        exposure === null ? null : h('span', { class: 'muted' }, 'EV (0: 1 cd/m² is white)')),
+      h('div', { class: 'row' }, h('label', {}, 'false colour'),
+        h('input', { type: 'checkbox', checked: f.on, 'data-testid': 'false-colour',
+                     onchange: (e: Event) => this.setFalseColour({ on: (e.target as HTMLInputElement).checked }) }),
+        select(quantities, f.quantity, (q) => this.setFalseColour({ quantity: q as QuantityName }),
+               { 'data-testid': 'quantity', disabled: !f.on })),
+    ];
+    if (f.on) {
+      rows.push(
+        h('div', { class: 'row' }, h('label', {}, 'map'),
+          select(maps.map((m): [string, string] => [m, m.replace('_', ' ')]), f.map,
+                 (m) => this.setFalseColour({ map: m as ColourMapName })),
+          h('label', {}, h('input', { type: 'checkbox', checked: f.log,
+                                      onchange: (e: Event) => this.setFalseColour({ log: (e.target as HTMLInputElement).checked }) }),
+            ' log'),
+          h('label', {}, 'bands'),
+          number(f.bands, (v) => this.setFalseColour({ bands: Math.max(0, Math.round(v)) }),
+                 { min: 0, max: 32, step: 1, style: 'width:4em' })),
+        h('div', { class: 'row' }, h('label', {}, 'range'),
+          h('label', {}, h('input', { type: 'checkbox', checked: auto,
+                                      onchange: (e: Event) => this.setFalseColour((e.target as HTMLInputElement).checked
+                                        ? { min: 0, max: 0 } : this.autoRange()) }),
+            ' auto'),
+          auto ? null : number(f.min, (min) => this.setFalseColour({ min }), { 'data-testid': 'range-min' }),
+          auto ? null : h('span', {}, '–'),
+          auto ? null : number(f.max, (max) => this.setFalseColour({ max }), { 'data-testid': 'range-max' }),
+          h('span', { class: 'muted' }, unit)));
+    }
+    this.controls.replaceChildren(...rows);
+  }
+
+  private lastLegend: Legend | null = null;
+
+  // Switching the range from auto to manual starts from the range the image shows now.
+  private autoRange(): Partial<FalseColourState> {
+    const l = this.lastLegend;
+    return l ? { min: Number(formatNumber(l.min)), max: Number(formatNumber(l.max)) } : { min: 0, max: 1 };
+  }
+
+  // The legend of the frame on screen (null: a beauty frame, no legend).
+  showLegend(legend: Legend | null, ticks: number[]): void {
+    this.lastLegend = legend;
+    this.legend.hidden = legend === null;
+    if (!legend) return;
+    const key = `${legend.min},${legend.max},${legend.log},${ticks},${legend.rgb.slice(0, 9)}`;
+    if (key === this.shownLegend) return;
+    this.shownLegend = key;
+    const context = this.legendBar.getContext('2d')!;
+    const pixels = context.createImageData(256, 1);
+    for (let i = 0; i < 256; ++i) {
+      pixels.data.set([legend.rgb[3 * i], legend.rgb[3 * i + 1], legend.rgb[3 * i + 2], 255], 4 * i);
+    }
+    context.putImageData(pixels, 0, 0);
+    this.ticks.replaceChildren(...ticks.map((t) =>
+      h('span', { style: `left:${(legendPosition(t, legend) * 100).toFixed(2)}%` }, formatNumber(t))));
+    this.unit.textContent = `${legend.unit.replace('^2', '²')}${legend.log ? ', log scale' : ''}`;
+  }
+}

@@ -1,0 +1,69 @@
+// Owns the server's image on the page: decodes Watch frames (PNG/JPEG) onto the image canvas
+// in arrival order, drops frames rendered before the page's latest camera or edit, keeps the
+// false-colour legend of the frame shown, and reads the pixel under the cursor.
+import { FrameEncoding, FrameKind, type Frame } from '../gen/lightscope/v1/events_pb';
+import type { Legend } from '../falseColourValue';
+
+export class ImageLayer {
+  private context: CanvasRenderingContext2D;
+  private decoding = false;
+  private next: Frame | null = null;
+  private minVersion = 0n;
+  legend: Legend | null = null;
+  logScale = false;  // as subscribed: frames do not say whether their legend is logarithmic
+  ticks: number[] = [];
+  iteration = 0n;
+  onShown: (frame: Frame) => void = () => {};
+
+  constructor(private canvas: HTMLCanvasElement) {
+    this.context = canvas.getContext('2d', { willReadFrequently: true })!;
+  }
+
+  // Frames of an older scene version than this are skipped (they show the previous camera).
+  expectVersion(version: bigint): void {
+    if (version > this.minVersion) this.minVersion = version;
+  }
+
+  show(frame: Frame): void {
+    if (frame.sceneVersion < this.minVersion) return;
+    this.next = frame;
+    if (!this.decoding) void this.drain();
+  }
+
+  // The sRGB colour of the image at (u, v) in [0, 1]^2 from the top left.
+  pixel(u: number, v: number): [number, number, number] | null {
+    const { width, height } = this.canvas;
+    if (!width || !height || u < 0 || v < 0 || u >= 1 || v >= 1) return null;
+    const d = this.context.getImageData(Math.floor(u * width), Math.floor(v * height), 1, 1).data;
+    return [d[0], d[1], d[2]];
+  }
+
+  private async drain(): Promise<void> {
+    this.decoding = true;
+    while (this.next) {
+      const frame = this.next;
+      this.next = null;
+      try {
+        const type = frame.encoding === FrameEncoding.JPEG ? 'image/jpeg' : 'image/png';
+        const bitmap = await createImageBitmap(new Blob([frame.data as Uint8Array<ArrayBuffer>], { type }));
+        if (frame.sceneVersion < this.minVersion) { bitmap.close(); continue; }
+        if (this.canvas.width !== bitmap.width || this.canvas.height !== bitmap.height) {
+          this.canvas.width = bitmap.width;
+          this.canvas.height = bitmap.height;
+        }
+        this.context.drawImage(bitmap, 0, 0);
+        bitmap.close();
+        this.iteration = frame.iteration;
+        this.legend = frame.kind === FrameKind.FALSE_COLOUR && frame.legendRgb.length === 768
+          ? { rgb: frame.legendRgb, min: frame.rangeMin, max: frame.rangeMax, log: this.logScale,
+              unit: frame.unit }
+          : null;
+        this.ticks = frame.ticks;
+        this.onShown(frame);
+      } catch (e) {
+        console.warn('frame decode failed', e);
+      }
+    }
+    this.decoding = false;
+  }
+}

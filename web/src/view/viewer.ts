@@ -1,0 +1,74 @@
+// Owns the three.js side of the viewport: the transparent overlay canvas above the server's
+// image, its scene and camera, orbit/pan/zoom controls, HTML labels, resizing, and drawing on
+// demand. The scene geometry is drawn depth-only (see sceneModel), so overlays hide behind
+// surfaces while the SPPM image shows through.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
+
+export class Viewer {
+  readonly renderer: THREE.WebGLRenderer;
+  readonly scene = new THREE.Scene();
+  readonly camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
+  readonly controls: OrbitControls;
+  private labels = new CSS2DRenderer();
+  private pending = false;
+  private resizeListeners: Array<(longSide: number) => void> = [];
+
+  constructor(readonly element: HTMLElement, canvas: HTMLCanvasElement, labels: HTMLElement) {
+    this.renderer = new THREE.WebGLRenderer({ canvas, alpha: true, antialias: true });
+    this.renderer.setClearColor(0x000000, 0);
+    this.renderer.setPixelRatio(window.devicePixelRatio);
+    this.labels.domElement.style.position = 'absolute';
+    this.labels.domElement.style.inset = '0';
+    labels.appendChild(this.labels.domElement);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.enableDamping = false;
+    this.controls.addEventListener('change', () => this.redraw());
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x404040, 2.5));
+    new ResizeObserver(() => this.resize()).observe(element);
+  }
+
+  // The render's aspect (width / height): the viewport keeps it so the image fits exactly.
+  setAspect(aspect: number): void {
+    this.element.style.aspectRatio = String(aspect);
+    this.camera.aspect = aspect;
+    this.camera.updateProjectionMatrix();
+    this.redraw();
+  }
+
+  // Called with the viewport's longer side in device pixels whenever it changes.
+  onResize(listener: (longSide: number) => void): void { this.resizeListeners.push(listener); }
+
+  longSide(): number {
+    const r = this.element.getBoundingClientRect();
+    return Math.round(Math.max(r.width, r.height) * window.devicePixelRatio);
+  }
+
+  redraw(): void {
+    if (this.pending) return;
+    this.pending = true;
+    requestAnimationFrame(() => {
+      this.pending = false;
+      this.renderer.render(this.scene, this.camera);
+      this.labels.render(this.scene, this.camera);
+    });
+  }
+
+  // Normalised device coordinates of a pointer event over the viewport.
+  ndc(event: { clientX: number; clientY: number }): THREE.Vector2 {
+    const r = this.element.getBoundingClientRect();
+    return new THREE.Vector2(((event.clientX - r.left) / r.width) * 2 - 1,
+                             -((event.clientY - r.top) / r.height) * 2 + 1);
+  }
+
+  private resize(): void {
+    const r = this.element.getBoundingClientRect();
+    if (r.width < 1 || r.height < 1) return;
+    this.renderer.setSize(r.width, r.height, false);
+    this.labels.setSize(r.width, r.height);
+    this.redraw();
+    const side = this.longSide();
+    for (const listener of this.resizeListeners) listener(side);
+  }
+}

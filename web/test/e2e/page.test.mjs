@@ -1,0 +1,182 @@
+// Owns the browser end-to-end test of the page: Debian's Chromium (headless, via playwright-core)
+// against a real lightscope-server (--demo, free loopback ports, --web-root web/dist, a scratch
+// data folder). It checks that the page opens the demo session and the image is not black and
+// refines, the iteration counter rises, a bad light-path expression shows the server's message
+// at its position, a placed probe lists light paths with shares in (0, 100] %, the URL carries
+// the state and a reload restores it, and a second page on the session sees the probe.
+//
+//   npm --prefix web run build
+//   LIGHTSCOPE_SERVER=build-test/server/lightscope-server node --test web/test/e2e/page.test.mjs
+//
+// CHROMIUM overrides /usr/bin/chromium; screenshots go to web/test-results/.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdirSync, mkdtempSync, rmSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { requiredEnv, startServer, stopServer } from '../../../tests/server/node/server_process.mjs';
+
+const web = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+const dist = path.join(web, 'dist');
+const shots = path.join(web, 'test-results');
+const SERVER = requiredEnv('LIGHTSCOPE_SERVER');
+const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+
+let tmp, server, browser, base;
+
+before(async () => {
+  assert.ok(existsSync(path.join(dist, 'index.html')), 'web/dist is built (npm run build)');
+  mkdirSync(shots, { recursive: true });
+  tmp = mkdtempSync(path.join(tmpdir(), 'lightscope-webtest-'));
+  server = await startServer(SERVER, path.join(tmp, 'data'), {
+    http: true, args: ['--demo', '--web-root', dist, '--threads', '1'],
+  });
+  base = `http://127.0.0.1:${server.httpPort}`;
+  browser = await chromium.launch({
+    executablePath: CHROMIUM, headless: true, // a fresh profile each launch
+    args: ['--headless=new', '--no-sandbox', '--no-first-run', '--disable-background-networking',
+           '--disable-component-update', '--disable-sync', '--disable-quic',
+           '--enable-unsafe-swiftshader', '--use-angle=swiftshader'],
+  });
+});
+
+after(async () => {
+  await browser?.close();
+  const code = server ? await stopServer(server) : 0;
+  if (tmp) rmSync(tmp, { recursive: true, force: true });
+  assert.equal(code, 0, 'lightscope-server exit code after SIGTERM');
+});
+
+async function openPage(url) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(url);
+  page.errors = errors;
+  return page;
+}
+
+// Mean and spread of the image canvas's luminance (0..255), and its size.
+function imageStats(page) {
+  return page.evaluate(() => {
+    const c = document.getElementById('image');
+    if (!c.width) return { width: 0, mean: 0, spread: 0 };
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let sum = 0, sum2 = 0;
+    const n = d.length / 4;
+    for (let i = 0; i < d.length; i += 4) {
+      const y = 0.2126 * d[i] + 0.7152 * d[i + 1] + 0.0722 * d[i + 2];
+      sum += y; sum2 += y * y;
+    }
+    const mean = sum / n;
+    return { width: c.width, mean, spread: Math.sqrt(Math.max(0, sum2 / n - mean * mean)) };
+  });
+}
+
+const iterations = async (page) =>
+  Number((await page.getByTestId('iterations').textContent()).match(/\d+/)?.[0] ?? -1);
+
+async function waitFor(what, fn, timeout = 30000) {
+  const start = Date.now();
+  for (;;) {
+    const value = await fn();
+    if (value) return value;
+    if (Date.now() - start > timeout) throw new Error(`timed out waiting for ${what}`);
+    await new Promise((r) => setTimeout(r, 200));
+  }
+}
+
+let sessionUrl;
+
+test('the page opens the demo session; the image is not black and refines', async () => {
+  const page = await openPage(`${base}/`);
+  await page.getByTestId('connection').filter({ hasText: 'live' }).waitFor({ timeout: 20000 });
+  const first = await iterations(page).then(async () => waitFor('a first iteration', async () => {
+    const n = await iterations(page);
+    return n >= 1 ? n : 0;
+  }));
+  // The first frames of a pass may still be dark; wait for a lit one.
+  const stats1 = await waitFor('a lit frame', async () => {
+    const s = await imageStats(page);
+    return s.width > 0 && s.mean > 8 ? s : null;
+  });
+  assert.ok(stats1.mean > 8, `the image is not black (mean ${stats1.mean.toFixed(1)})`);
+  assert.ok(stats1.spread > 8, `the image has structure (spread ${stats1.spread.toFixed(1)})`);
+  const later = await waitFor('more iterations', async () => {
+    const n = await iterations(page);
+    return n > first + 1 ? n : 0;
+  });
+  assert.ok(later > first, `iterations rise: ${first} -> ${later}`);
+  const stats2 = await imageStats(page);
+  // SPPM noise falls as it refines: the pixel spread does not grow much, the image stays lit.
+  assert.ok(stats2.mean > 8 && Math.abs(stats2.mean - stats1.mean) < 40,
+            `the refined image stays lit (${stats1.mean.toFixed(1)} -> ${stats2.mean.toFixed(1)})`);
+  assert.match(await page.getByTestId('photon-rate').textContent(), /photons\/s$/);
+  sessionUrl = page.url();
+  assert.match(sessionUrl, /session=/, 'the URL names the session');
+  await page.screenshot({ path: path.join(shots, 'page.png') });
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('a bad light-path expression shows the server message at its position', async () => {
+  const page = await openPage(sessionUrl);
+  const field = page.getByTestId('image-selection-lpe');
+  await field.fill('L (S D');
+  const message = page.getByTestId('image-selection').getByTestId('lpe-message');
+  await message.filter({ hasText: 'unclosed' }).waitFor({ timeout: 10000 });
+  assert.match(await message.textContent(), /unclosed '\('.*position 2/s);
+  assert.equal(await message.getAttribute('data-position'), '2');
+  assert.match(await field.getAttribute('class'), /invalid/);
+  await field.fill('L .* S D');
+  await message.filter({ hasText: '✓' }).waitFor({ timeout: 10000 });
+  assert.match(await message.textContent(), /Enter applies it/);
+  await field.fill(''); // typed, never applied: the session's image keeps all light
+  await message.filter({ hasNotText: '✓' }).waitFor({ timeout: 10000 });
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('a probe placed on the floor lists light paths; the URL restores it; a second page sees it',
+     async () => {
+  const page = await openPage(sessionUrl);
+  await page.locator('#viewport[data-scene="loaded"]').waitFor({ timeout: 30000 });
+  await page.getByTestId('place-sphere').click();
+  const box = await page.locator('#viewport').boundingBox();
+  // The demo's floor, in front of the glass sphere's caustic.
+  await page.mouse.click(box.x + box.width * 0.42, box.y + box.height * 0.88);
+  const entry = page.getByTestId('light-paths').locator('li').first();
+  await entry.waitFor({ timeout: 45000 });
+  const shares = await page.getByTestId('light-paths').locator('li')
+    .evaluateAll((items) => items.map((li) => Number(li.dataset.share)));
+  assert.ok(shares.length >= 1);
+  for (const s of shares) assert.ok(s > 0 && s <= 1, `share ${s} in (0, 1]`);
+  const texts = await page.getByTestId('light-paths').locator('.share').allTextContents();
+  for (const t of texts) {
+    const percent = Number(t.replace(/\s*%$/, ''));
+    assert.ok(/%$/.test(t) && percent > 0 && percent <= 100, `"${t}" is a percentage in (0, 100]`);
+  }
+  assert.match(await entry.textContent(), /→ probe$/);
+  await page.getByTestId('light-paths').locator('li').first().hover();
+  await page.screenshot({ path: path.join(shots, 'probe.png') });
+
+  // The URL carries the selected probe and its definition; a reload restores both.
+  const url = new URL(page.url());
+  const tool = url.searchParams.get('tool');
+  assert.ok(tool, `the URL names the selected tool: ${url}`);
+  assert.ok(url.searchParams.get(`t${tool}`), 'the URL carries the probe definition');
+  await page.reload();
+  await page.locator(`[data-testid="probe-list"] li.selected[data-tool="${tool}"]`).waitFor({ timeout: 20000 });
+  await page.getByTestId('light-paths').locator('li').first().waitFor({ timeout: 30000 });
+  assert.match(await page.locator(`[data-tool="${tool}"]`).textContent(), /sphere/);
+
+  // A second page on the same session, without the first one's state, sees the probe.
+  const second = await openPage(`${base}/?session=${url.searchParams.get('session')}`);
+  await second.locator(`[data-testid="probe-list"] li[data-tool="${tool}"]`).waitFor({ timeout: 20000 });
+  assert.deepEqual(page.errors, []);
+  assert.deepEqual(second.errors, []);
+  await second.close();
+  await page.close();
+});
