@@ -45,3 +45,5 @@ echo "== npm packages of the Node client test"
 echo "== build and run the test suite (build-test)"
 "$root/scripts/build.sh" "$root/build-test"
 ctest --test-dir "$root/build-test" --output-on-failure --parallel 2 --timeout 900
+
+echo "== the browser page (web/): vitest, then Chromium end to end" && "$root/scripts/web-build.sh" && npm --prefix "$root/web" test --silent && LIGHTSCOPE_SERVER="$root/build-test/server/lightscope-server" node --test "$root/web/test/e2e/page.test.mjs"

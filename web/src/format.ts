@@ -20,10 +20,10 @@ export function withUnit(value: number, unit: string, digits = 3): string {
   return `${formatNumber(value, digits)} ${unit}`;
 }
 
-// A count or rate with an SI prefix, e.g. "1.66 M photons/s".
+// A count or rate with an SI prefix as the README writes it, e.g. "1.66 M photons/s".
 export function withPrefix(value: number, unit: string): string {
   for (const [scale, prefix] of prefixes) {
-    if (Math.abs(value) >= scale) return `${formatNumber(value / scale)} ${prefix}${unit}`;
+    if (Math.abs(value) >= scale) return `${formatNumber(value / scale)} ${prefix} ${unit}`;
   }
   return `${formatNumber(value)} ${unit}`;
 }

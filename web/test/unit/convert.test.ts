@@ -1,0 +1,63 @@
+// UI state to API messages: selections with filters become light-path expressions; light
+// paths read "30 % Lamp → Mirror (S) → probe"; the throttle and the backoff.
+import { create } from '@bufbuild/protobuf';
+import { describe, expect, it, vi } from 'vitest';
+import { filterExpression, probeDefinition, selectionMessage } from '../../src/api/convert';
+import { backoffSeconds } from '../../src/api/sessionStream';
+import { SelectionPreset } from '../../src/gen/lightscope/v1/common_pb';
+import { InteractionEvent, LightPathSchema } from '../../src/gen/lightscope/v1/events_pb';
+import { pathLabel } from '../../src/lightPaths';
+import { defaultSelection } from '../../src/state/uiState';
+import { throttle } from '../../src/throttle';
+
+describe('selections', () => {
+  it('sends a bare preset as a preset', () => {
+    const m = selectionMessage({ ...defaultSelection(), preset: 'caustic' });
+    expect(m.preset).toBe(SelectionPreset.CAUSTIC);
+    expect(m.expression).toBe('');
+  });
+  it('turns filters into expressions', () => {
+    const s = defaultSelection();
+    expect(filterExpression({ ...s, light: 'lamp' })).toBe('L<lamp> .*');
+    expect(filterExpression({ ...s, preset: 'specular', object: 'mirror' })).toBe('L .* S<mirror>');
+    expect(filterExpression({ ...s, preset: 'all', light: 'lamp', object: 'floor' })).toBe('L<lamp> .* <floor>');
+    expect(filterExpression({ ...s, preset: 'direct', object: 'floor' })).toBe('');
+  });
+  it('prefers a typed expression', () => {
+    expect(selectionMessage({ ...defaultSelection(), light: 'lamp', expression: ' L D ' }).expression).toBe('L D');
+  });
+  it('builds a disc probe', () => {
+    const p = probeDefinition({ kind: 'disc', centre: [1, 2, 3], normal: [0, 1, 0], radius: 0.2,
+                                side: 'back', selection: defaultSelection() });
+    expect(p.shape.case).toBe('disc');
+    expect(p.shape.value?.radius).toBeCloseTo(0.2);
+  });
+});
+
+describe('light path labels', () => {
+  it('names the light, the objects with their event, and the probe', () => {
+    const path = create(LightPathSchema, {
+      share: 0.3, lightId: 0,
+      points: [{ event: InteractionEvent.EMISSION }, { event: InteractionEvent.SPECULAR, objectId: 2 },
+               { event: InteractionEvent.PROBE }],
+    });
+    const names = { light: (id?: number) => (id === 0 ? 'Lamp' : '?'),
+                    object: (id?: number) => (id === 2 ? 'Mirror' : '?') };
+    expect(pathLabel(path, names)).toBe('30 % Lamp → Mirror (S) → probe');
+  });
+});
+
+describe('rates', () => {
+  it('throttles to one call per interval and delivers the last', () => {
+    vi.useFakeTimers();
+    const calls: number[] = [];
+    const t = throttle((n: number) => calls.push(n), 100, () => Date.now());
+    for (let i = 0; i < 10; ++i) { t(i); vi.advanceTimersByTime(10); }
+    vi.advanceTimersByTime(200);
+    expect(calls).toEqual([0, 9]);
+    vi.useRealTimers();
+  });
+  it('backs off exponentially up to 10 s', () => {
+    expect([1, 2, 3, 4, 5, 6, 7].map(backoffSeconds)).toEqual([0.5, 1, 2, 4, 8, 10, 10]);
+  });
+});
