@@ -82,7 +82,7 @@ export function encodeState(s: UiState): string {
   if (s.epsilon !== d.epsilon) p.set('eps', num(s.epsilon));
   if (s.clusterBy !== d.clusterBy) p.set('by', s.clusterBy);
   for (const [id, tool] of Object.entries(s.tools)) p.set(`t${id}`, JSON.stringify(tool));
-  return p.toString();
+  return p.toString().replace(/%2C/g, ',');  // commas are fine in a query and easier to read
 }
 
 export function decodeState(query: string): UiState {

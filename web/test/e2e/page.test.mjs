@@ -134,7 +134,9 @@ test('a bad light-path expression shows the server message at its position', asy
   await message.filter({ hasText: '✓' }).waitFor({ timeout: 10000 });
   assert.match(await message.textContent(), /Enter applies it/);
   await field.fill(''); // typed, never applied: the session's image keeps all light
-  await message.filter({ hasNotText: '✓' }).waitFor({ timeout: 10000 });
+  await page.waitForFunction(() => !document.querySelector(
+    '[data-testid="image-selection"] [data-testid="lpe-message"]').textContent.includes('✓'),
+  null, { timeout: 10000 });
   assert.deepEqual(page.errors, []);
   await page.close();
 });
