@@ -34,11 +34,6 @@ export class SessionStream {
     this.open();
   }
 
-  close(): void {
-    this.request = null;
-    this.stop();
-  }
-
   private stop(): void {
     if (this.retry) clearTimeout(this.retry);
     this.retry = null;

@@ -12,7 +12,6 @@ export class ImageLayer {
   legend: Legend | null = null;
   logScale = false;  // as subscribed: frames do not say whether their legend is logarithmic
   ticks: number[] = [];
-  iteration = 0n;
   onShown: (frame: Frame) => void = () => {};
 
   constructor(private canvas: HTMLCanvasElement) {
@@ -53,7 +52,6 @@ export class ImageLayer {
         }
         this.context.drawImage(bitmap, 0, 0);
         bitmap.close();
-        this.iteration = frame.iteration;
         this.legend = frame.kind === FrameKind.FALSE_COLOUR && frame.legendRgb.length === 768
           ? { rgb: frame.legendRgb, min: frame.rangeMin, max: frame.rangeMax, log: this.logScale,
               unit: frame.unit }
