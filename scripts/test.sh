@@ -7,7 +7,8 @@
 #      mid-stream, bad input, hostile HTTP clients, the gRPC-Web bridge and shutdown must leave
 #      no leak and no memory error,
 #   4. the tracer, renderer and thread-pool tests under ThreadSanitizer (build-tsan),
-#   5. the whole ctest suite (build-test): unit, physics, loader, server, client and CLI tests.
+#   5. the whole ctest suite (build-test): unit, physics, loader, server, client and CLI tests,
+#   6. the browser page: its unit tests (vitest) and an end-to-end run in Debian's Chromium.
 # Usage: scripts/test.sh                     everything
 #        LIGHTSCOPE_QUICK=1 scripts/test.sh  the main suite only
 #        LIGHTSCOPE_FUZZ_SECONDS=N           length of the fuzzing run (default 30)
@@ -54,4 +55,8 @@ echo "== build and run the test suite (build-test)"
 "$root/scripts/build.sh" "$root/build-test"
 ctest --test-dir "$root/build-test" --output-on-failure --parallel 2 --timeout 900
 
-echo "== the browser page (web/): vitest, then Chromium end to end" && "$root/scripts/web-build.sh" && npm --prefix "$root/web" test --silent && LIGHTSCOPE_SERVER="$root/build-test/server/lightscope-server" node --test "$root/web/test/e2e/page.test.mjs"
+echo "== the browser page (web/): vitest, then Chromium end to end against the server"
+"$root/scripts/web-build.sh"
+npm --prefix "$root/web" test --silent
+LIGHTSCOPE_SERVER="$root/build-test/server/lightscope-server" \
+  node --test "$root/web/test/e2e/page.test.mjs"

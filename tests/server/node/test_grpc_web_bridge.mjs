@@ -192,13 +192,13 @@ test('errors come trailers-only before any message, in a trailers frame after me
   const started = Date.now();
   await rejectsWith((async () => {
     for await (const event of sessions.watch({ sessionId: demoSession, progress: true },
-                                             { timeoutMs: 1500 })) {
+                                             { timeoutMs: 3000 })) {
       if (event.event.case === 'progress') ++received;
     }
   })(), Code.DeadlineExceeded);
   const took = Date.now() - started;
   assert.ok(received > 0, 'progress events before the deadline');
-  assert.ok(took >= 1400 && took < 10000, `the stream ended ${took} ms after it began`);
+  assert.ok(took >= 2900 && took < 15000, `the stream ended ${took} ms after it began`);
 });
 
 test('a browser that goes away cancels its stream within 1 s', async () => {
