@@ -167,17 +167,27 @@ void setCamera(const ServerProcess& server, const pb::SetCameraRequest& r) {
     EXPECT_TRUE(server.sessions()->SetCamera(&c, r, &info).ok());
 }
 
+// Small settings with no end: the session renders until it is paused.
+pb::RenderSettings endlessSettings() {
+    pb::RenderSettings settings = smallSettings();
+    settings.set_max_iterations(0);
+    return settings;
+}
+
+pb::WatchRequest pngFrames(const std::string& sessionId) {
+    pb::WatchRequest w;
+    w.set_session_id(sessionId);
+    w.mutable_frames()->set_encoding(pb::FRAME_ENCODING_PNG);
+    return w;
+}
+
 // What a running session guarantees whatever the load: the change is announced before any frame
 // of the new view, and after the announcement no frame of the old view arrives. (How many passes
 // the new view has when its first frame is encoded depends on the load: latest wins.)
 TEST(SessionParity, CameraChangeIsAnnouncedBeforeTheNewViewsFrames) {
     ServerProcess server;
-    pb::RenderSettings settings = smallSettings();
-    settings.set_max_iterations(0);
-    const DemoSession demo = openDemoSession(server, settings);
-    pb::WatchRequest w;
-    w.set_session_id(demo.sessionId);
-    w.mutable_frames()->set_encoding(pb::FRAME_ENCODING_PNG);
+    const DemoSession demo = openDemoSession(server, endlessSettings());
+    const pb::WatchRequest w = pngFrames(demo.sessionId);
     uint64_t oldVersion = 0, newVersion = 0;
     ASSERT_TRUE(watchUntil(server, w, [&](const pb::Event& e) {
         if (e.has_scene_changed()) {
@@ -203,12 +213,8 @@ TEST(SessionParity, CameraChangeIsAnnouncedBeforeTheNewViewsFrames) {
 // the last pass gathered again at once, iteration 1.
 TEST(SessionParity, CameraChangeRestartsThePausedImageAtOnePass) {
     ServerProcess server;
-    pb::RenderSettings settings = smallSettings();
-    settings.set_max_iterations(0);
-    const DemoSession demo = openDemoSession(server, settings);
-    pb::WatchRequest w;
-    w.set_session_id(demo.sessionId);
-    w.mutable_frames()->set_encoding(pb::FRAME_ENCODING_PNG);
+    const DemoSession demo = openDemoSession(server, endlessSettings());
+    const pb::WatchRequest w = pngFrames(demo.sessionId);
     ASSERT_TRUE(watchUntil(
         server, w, [](const pb::Event& e) { return e.has_frame() && e.frame().iteration() >= 3; }));
     pb::SessionRef ref;
