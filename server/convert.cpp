@@ -187,9 +187,6 @@ settingsFromProto(const pb::RenderSettings& s, const Scene& scene, const Limits&
     pb::RenderSettings filled = s;
     filled.set_width(defaulted<uint32_t>(s.width(), 512, 16, 4096, "settings.width"));
     filled.set_height(defaulted<uint32_t>(s.height(), 512, 16, 4096, "settings.height"));
-    if (uint64_t(filled.width()) * filled.height() > limits.maxRenderPixels) {
-        throw limitExceeded("max render pixels", limits.maxRenderPixels, "settings.width x height");
-    }
     filled.set_photons_per_iteration(defaulted<uint64_t>(s.photons_per_iteration(), 200000, 1000,
                                                          limits.maxPhotonsPerIteration,
                                                          "settings.photons_per_iteration"));

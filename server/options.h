@@ -20,7 +20,6 @@ struct Limits {
     uint32_t maxVolumeResolution = 128;       // voxels per edge
     uint32_t maxParticles = 10'000;           // per emitter
     float maxStreamRateHz = 30;               // events per second per subscription
-    uint32_t maxRenderPixels = 4096u * 4096u; // width x height
     uint64_t maxPhotonsPerIteration = 100'000'000;
     uint32_t maxWatchers = 1000;                 // open Watch streams, all sessions together
     uint64_t maxSessionMemoryBytes = 8ull << 30; // estimated, per session (memory_estimate.h)

@@ -20,16 +20,20 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 # request_fuzz: the server's request validation and conversion (a second, instrumented copy of
-# its sources) fed with arbitrary protobuf messages. scripts/fuzz-requests.sh runs it.
+# all its sources and of the live session's, so that a new source file needs no change here) fed
+# with arbitrary protobuf messages. scripts/fuzz-requests.sh runs it.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   get_target_property(server_dir lightscope_server_core SOURCE_DIR)
-  add_library(lightscope_request_fuzz STATIC
-    ${server_dir}/convert.cpp ${server_dir}/call_guard.cpp ${server_dir}/watch_reactor.cpp
-    ${server_dir}/event_builder.cpp ${server_dir}/session.cpp
-    ${PROJECT_SOURCE_DIR}/engine/session/live_session.cpp)
+  get_target_property(server_sources lightscope_server_core SOURCES)
+  get_target_property(server_links lightscope_server_core LINK_LIBRARIES)
+  list(TRANSFORM server_sources PREPEND ${server_dir}/)
+  get_target_property(session_dir lightscope_session SOURCE_DIR)
+  get_target_property(session_sources lightscope_session SOURCES)
+  list(TRANSFORM session_sources PREPEND ${session_dir}/)
+  add_library(lightscope_request_fuzz STATIC ${server_sources} ${session_sources})
   target_compile_options(lightscope_request_fuzz PRIVATE -fsanitize=fuzzer-no-link ${fuzz_sanitizers})
   target_include_directories(lightscope_request_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(lightscope_request_fuzz PUBLIC lightscope_engine lightscope_proto spdlog::spdlog ZLIB::ZLIB)
+  target_link_libraries(lightscope_request_fuzz PUBLIC ${server_links})
 
   add_executable(request_fuzz request_fuzz.cpp)
   target_compile_options(request_fuzz PRIVATE -fsanitize=fuzzer ${fuzz_sanitizers})
