@@ -120,6 +120,12 @@ private:
 BoundedHttpServer::BoundedHttpServer(HttpConnectionLimits limits) : limits_(limits) {
     const size_t workers = limits_.workers;
     new_task_queue = [workers] { return new httplib::ThreadPool(workers); };
+    // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second server on a port
+    // in use would start and take a share of its connections.
+    set_socket_options([](socket_t sock) {
+        const int one = 1;
+        ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+    });
     // What the Keep-Alive response header announces; process_and_close_socket enforces it.
     set_keep_alive_max_count(limits_.keepAliveRequests);
     set_keep_alive_timeout(std::max<time_t>(1, limits_.keepAliveIdle.count() / 1000));

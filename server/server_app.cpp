@@ -80,6 +80,9 @@ int ServerApp::run() {
     grpc::reflection::InitProtoReflectionServerBuilderPlugin();
     grpc::ServerBuilder builder;
     int port = 0;
+    // Without this gRPC sets SO_REUSEPORT, and a second server on a port in use would start and
+    // silently take a share of its connections.
+    builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
     builder.AddListeningPort(o.listen, serverCredentials(o, s.auth), &port);
     builder.RegisterService(s.sceneService.get());
     builder.RegisterService(s.sessionService.get());

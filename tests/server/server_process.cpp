@@ -34,6 +34,19 @@ int freePort() {
     return ntohs(a.sin_port);
 }
 
+namespace {
+
+// The port that follows `prefix` in the server's output (it prints the ports it listens on).
+int printedPort(const std::string& output, const std::string& prefix) {
+    const auto at = output.find(prefix);
+    if (at == std::string::npos) {
+        throw std::runtime_error("lightscope-server did not print '" + prefix + "':\n" + output);
+    }
+    return std::stoi(output.substr(at + prefix.size()));
+}
+
+} // namespace
+
 ServerProcess::ServerProcess(std::vector<std::string> flags, fs::path dataDir) {
     static int counter = 0;
     const fs::path scratch =
@@ -50,9 +63,11 @@ ServerProcess::ServerProcess(std::vector<std::string> flags, fs::path dataDir) {
         }
         return false;
     };
-    if (!has("--listen")) {
-        address_ = "127.0.0.1:" + std::to_string(freePort());
-        flags.push_back("--listen=" + address_);
+    // Ports the server picks itself (port 0, read back from what it prints): two tests that
+    // each took a "free" port could otherwise get the same one.
+    const bool ownListen = !has("--listen"), ownHttp = !has("--http");
+    if (ownListen) {
+        flags.push_back("--listen=127.0.0.1:0");
     } else {
         for (const auto& f : flags) {
             if (f.rfind("--listen=", 0) == 0) {
@@ -60,9 +75,8 @@ ServerProcess::ServerProcess(std::vector<std::string> flags, fs::path dataDir) {
             }
         }
     }
-    if (!has("--http")) {
-        httpPort_ = freePort();
-        flags.push_back("--http=127.0.0.1:" + std::to_string(httpPort_));
+    if (ownHttp) {
+        flags.push_back("--http=127.0.0.1:0");
     }
     if (!has("--data-dir")) {
         flags.push_back("--data-dir=" + dataDir_.string());
@@ -82,7 +96,14 @@ ServerProcess::ServerProcess(std::vector<std::string> flags, fs::path dataDir) {
     }
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (std::chrono::steady_clock::now() < deadline) {
-        if (output().find("lightscope-server: ready") != std::string::npos) {
+        if (const std::string out = output();
+            out.find("lightscope-server: ready") != std::string::npos) {
+            if (ownListen) {
+                address_ = "127.0.0.1:" + std::to_string(printedPort(out, "gRPC on 127.0.0.1:"));
+            }
+            if (ownHttp) {
+                httpPort_ = printedPort(out, "metrics on http://127.0.0.1:");
+            }
             return;
         }
         if (!running()) {
