@@ -8,6 +8,7 @@
 #include <arpa/inet.h>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <fcntl.h>
 #include <fstream>
 #include <netinet/in.h>
@@ -48,11 +49,14 @@ int printedPort(const std::string& output, const std::string& prefix) {
 } // namespace
 
 ServerProcess::ServerProcess(std::vector<std::string> flags, fs::path dataDir) {
-    static int counter = 0;
-    const fs::path scratch =
-        fs::temp_directory_path() /
-        ("lightscope-server-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::create_directories(scratch);
+    // A new folder each time (mkdtemp): a folder left by an earlier process of the same pid
+    // would hold its log, whose "ready" line and ports would be read before this server's.
+    std::string pattern = (fs::temp_directory_path() / "lightscope-server-test-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) {
+        throw std::runtime_error("cannot create a scratch folder in " +
+                                 fs::temp_directory_path().string());
+    }
+    const fs::path scratch = pattern;
     dataDir_ = dataDir.empty() ? scratch / "data" : dataDir;
     log_ = scratch / "server.log";
     const auto has = [&](const std::string& flag) {

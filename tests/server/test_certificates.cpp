@@ -51,11 +51,12 @@ std::string readFile(const fs::path& path) {
 } // namespace
 
 TestCertificates makeTestCertificates() {
-    static int counter = 0;
-    const fs::path dir =
-        fs::temp_directory_path() /
-        ("lightscope-certs-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::create_directories(dir);
+    // A new folder each time: one left by an earlier process of the same pid holds other keys.
+    std::string pattern = (fs::temp_directory_path() / "lightscope-certs-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) {
+        throw std::runtime_error("cannot create a folder for the test certificates");
+    }
+    const fs::path dir = pattern;
     certificate(dir, "ca", "/CN=lightscope test CA", "", "");
     certificate(dir, "rogue-ca", "/CN=some other CA", "", "");
     certificate(dir, "server", "/CN=localhost", "ca",
