@@ -6,10 +6,10 @@ add_library(lightscope_server_core STATIC
   convert.cpp
   session.cpp session_manager.cpp event_builder.cpp event_cache_key.cpp watch_reactor.cpp
   scene_service.cpp session_service.cpp grpc_web_frames.cpp grpc_web_bridge.cpp
-  http_connection.cpp static_files.cpp http_server.cpp server_app.cpp)
+  http_tls.cpp http_connection.cpp static_files.cpp http_server.cpp server_app.cpp)
 target_include_directories(lightscope_server_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lightscope_server_core PUBLIC lightscope_engine lightscope_proto
-  gRPC::grpc++_reflection CLI11::CLI11 spdlog::spdlog ZLIB::ZLIB PkgConfig::httplib)
+  gRPC::grpc++_reflection CLI11::CLI11 spdlog::spdlog ZLIB::ZLIB OpenSSL::SSL PkgConfig::httplib)
 
 add_executable(lightscope-server main.cpp)
 target_link_libraries(lightscope-server PRIVATE lightscope_server_core)

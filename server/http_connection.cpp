@@ -4,6 +4,7 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
+#include <optional>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -29,10 +30,11 @@ void addressOf(const sockaddr_storage& a, std::string& ip, int& port) {
     ip = text;
 }
 
-// A socket as httplib's Stream, with the deadline of the request being read.
+// A socket (plain or TLS) as httplib's Stream, with the deadline of the request being read.
 class DeadlineStream final : public httplib::Stream {
 public:
-    DeadlineStream(int fd, const BoundedHttpServer& server) : fd_(fd), server_(server) {}
+    DeadlineStream(int fd, const BoundedHttpServer& server, TlsConnection* tls)
+        : fd_(fd), server_(server), tls_(tls) {}
 
     // A new request starts: all of it must be read by now + the request deadline.
     void beginRequest() { deadline_ = Clock::now() + server_.limits().requestDeadline; }
@@ -57,12 +59,22 @@ public:
         return false;
     }
 
-    bool is_readable() const override {
-        if (waitFor(POLLIN, std::min(deadline_, Clock::now() + server_.limits().ioTimeout))) {
+    // Waits for `events` while reading a request: up to the I/O timeout, and never past the
+    // request's deadline.
+    bool waitToRead(short events) const {
+        if (waitFor(events, std::min(deadline_, Clock::now() + server_.limits().ioTimeout))) {
             return true;
         }
         expired_ = expired_ || Clock::now() >= deadline_;
         return false;
+    }
+
+    bool waitToWrite(short events) const {
+        return waitFor(events, Clock::now() + server_.limits().ioTimeout);
+    }
+
+    bool is_readable() const override {
+        return (tls_ != nullptr && tls_->hasBufferedData()) || waitToRead(POLLIN);
     }
 
     // Whether a read failed because the request's deadline had passed.
@@ -70,7 +82,7 @@ public:
 
     // Writable and the peer still there: a closed peer makes the socket readable with EOF.
     bool is_writable() const override {
-        if (!waitFor(POLLOUT, Clock::now() + server_.limits().ioTimeout)) {
+        if (!waitToWrite(POLLOUT)) {
             return false;
         }
         char byte;
@@ -79,14 +91,20 @@ public:
     }
 
     ssize_t read(char* ptr, size_t size) override {
-        if (!is_readable()) {
+        if (tls_ != nullptr) {
+            return tls_->read(ptr, size, [this](short events) { return waitToRead(events); });
+        }
+        if (!waitToRead(POLLIN)) {
             return -1;
         }
         return ::recv(fd_, ptr, size, 0);
     }
 
     ssize_t write(const char* ptr, size_t size) override {
-        if (!waitFor(POLLOUT, Clock::now() + server_.limits().ioTimeout)) {
+        if (tls_ != nullptr) {
+            return tls_->write(ptr, size, [this](short events) { return waitToWrite(events); });
+        }
+        if (!waitToWrite(POLLOUT)) {
             return -1;
         }
         return ::send(fd_, ptr, size, MSG_NOSIGNAL);
@@ -111,13 +129,16 @@ public:
 private:
     int fd_;
     const BoundedHttpServer& server_;
+    TlsConnection* tls_; // null: plaintext
     Clock::time_point deadline_ = Clock::now();
     mutable bool expired_ = false;
 };
 
 } // namespace
 
-BoundedHttpServer::BoundedHttpServer(HttpConnectionLimits limits) : limits_(limits) {
+BoundedHttpServer::BoundedHttpServer(HttpConnectionLimits limits,
+                                     std::shared_ptr<const HttpTlsContext> tls)
+    : limits_(limits), tls_(std::move(tls)) {
     const size_t workers = limits_.workers;
     new_task_queue = [workers] { return new httplib::ThreadPool(workers); };
     // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second server on a port
@@ -136,10 +157,16 @@ bool BoundedHttpServer::process_and_close_socket(socket_t sock) {
     // holds each small piece for the peer's delayed ACK, 40 ms or more per unary call.
     const int one = 1;
     ::setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-    DeadlineStream stream(sock, *this);
-    bool ok = false;
-    for (size_t served = 0; served < limits_.keepAliveRequests; ++served) {
-        if (!stream.waitFor(POLLIN, Clock::now() + limits_.keepAliveIdle)) {
+    std::optional<TlsConnection> tls;
+    if (tls_) {
+        tls.emplace(*tls_, sock);
+    }
+    DeadlineStream stream(sock, *this, tls ? &*tls : nullptr);
+    stream.beginRequest(); // the handshake counts as part of the first request
+    bool ok = !tls || tls->handshake([&](short events) { return stream.waitToRead(events); });
+    for (size_t served = 0; ok && served < limits_.keepAliveRequests; ++served) {
+        const bool buffered = tls && tls->hasBufferedData();
+        if (!buffered && !stream.waitFor(POLLIN, Clock::now() + limits_.keepAliveIdle)) {
             break; // idle too long, or stopping
         }
         stream.beginRequest();
@@ -150,6 +177,7 @@ bool BoundedHttpServer::process_and_close_socket(socket_t sock) {
             break; // a client that missed a deadline gets its 400 and loses the connection
         }
     }
+    tls.reset(); // close_notify before the socket goes
     ::shutdown(sock, SHUT_RDWR);
     ::close(sock);
     return ok;

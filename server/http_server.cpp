@@ -9,7 +9,8 @@ namespace ls::server {
 
 HttpServer::HttpServer(HttpServerOptions options, Metrics metrics,
                        std::shared_ptr<GrpcWebBridge> bridge)
-    : server_(options.limits), bridge_(std::move(bridge)) {
+    : tls_(options.tls.enabled() ? std::make_shared<HttpTlsContext>(options.tls) : nullptr),
+      server_(options.limits, tls_), bridge_(std::move(bridge)) {
     const std::string& address = options.address;
     const auto colon = address.rfind(':');
     if (colon == std::string::npos) {

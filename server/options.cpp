@@ -32,13 +32,14 @@ void addServerOptions(CLI::App& app, ServerOptions& o) {
     app.add_option("--token-file", o.tokenFile,
                    "File of bearer tokens, one per line ('#' starts a comment); clients send "
                    "'authorization: Bearer TOKEN'");
-    app.add_option("--tls-cert", o.tlsCert, "TLS certificate chain (PEM)");
-    app.add_option("--tls-key", o.tlsKey, "TLS private key (PEM)");
+    app.add_option("--tls-cert", o.tlsCert,
+                   "TLS certificate chain (PEM) of both ports: gRPC (--listen) and HTTP (--http)");
+    app.add_option("--tls-key", o.tlsKey, "TLS private key (PEM) of --tls-cert");
     app.add_option("--tls-client-ca", o.tlsClientCa,
                    "CA certificates (PEM): require and verify client certificates that chain to "
-                   "them (mutual TLS; needs --tls-cert/--tls-key)");
+                   "them on both ports (mutual TLS; needs --tls-cert/--tls-key)");
     app.add_flag("--insecure", o.insecure,
-                 "Allow bearer tokens over plaintext on a non-loopback --listen address");
+                 "Allow bearer tokens over plaintext on a non-loopback --listen or --http address");
     app.add_option("--threads", o.threads, "Render threads shared by all sessions; 0 = all cores")
         ->capture_default_str();
     app.add_option("--devices", o.devices, "Render devices; 'cpu' (Embree) is the one backend")
@@ -98,6 +99,31 @@ bool isLoopback(const std::string& address) {
     return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
 }
 
+namespace {
+
+// A port on a non-loopback address needs a real credential: a bearer token over TLS (or over
+// plaintext with --insecure), or mutual TLS. Both ports share the TLS files and the tokens.
+void requireCredential(const std::string& what, const std::string& address,
+                       const ServerOptions& o) {
+    if (isLoopback(address) || !o.tlsClientCa.empty()) {
+        return;
+    }
+    if (o.tokenFile.empty()) {
+        throw std::invalid_argument(
+            "refusing to " + what +
+            " without --token-file or mutual TLS (--tls-client-ca): anyone who reaches it could "
+            "run sessions (TLS alone encrypts but lets anyone in).");
+    }
+    if (o.tlsCert.empty() && !o.insecure) {
+        throw std::invalid_argument(
+            "refusing to " + what +
+            " with bearer tokens over plaintext: they would cross the network in clear. Add "
+            "--tls-cert/--tls-key, or pass --insecure to accept the risk.");
+    }
+}
+
+} // namespace
+
 void validate(const ServerOptions& o) {
     if (o.tlsCert.empty() != o.tlsKey.empty()) {
         throw std::invalid_argument("--tls-cert and --tls-key go together");
@@ -105,27 +131,9 @@ void validate(const ServerOptions& o) {
     if (!o.tlsClientCa.empty() && o.tlsCert.empty()) {
         throw std::invalid_argument("--tls-client-ca needs --tls-cert and --tls-key");
     }
-    if (!isLoopback(o.listen) && o.tlsClientCa.empty()) {
-        if (o.tokenFile.empty()) {
-            throw std::invalid_argument(
-                "refusing to listen on " + o.listen +
-                " without --token-file or mutual TLS (--tls-client-ca): anyone who reaches it "
-                "could run sessions (TLS alone encrypts but lets anyone in).");
-        }
-        if (o.tlsCert.empty() && !o.insecure) {
-            throw std::invalid_argument(
-                "refusing to listen on " + o.listen +
-                " with bearer tokens over plaintext: they would cross the network in clear. Add "
-                "--tls-cert/--tls-key, or pass --insecure to accept the risk.");
-        }
-    }
-    if (!o.http.empty() && !isLoopback(o.http) && (o.tokenFile.empty() || !o.insecure)) {
-        throw std::invalid_argument(
-            "refusing to serve HTTP on " + o.http +
-            " without --token-file and --insecure: the HTTP port (gRPC-Web, the page) is "
-            "plaintext, so tokens would cross the network in clear. Put a TLS proxy in front "
-            "(deploy/envoy.yaml) and keep --http on loopback, or pass --token-file and "
-            "--insecure to accept the risk.");
+    requireCredential("listen on " + o.listen, o.listen, o);
+    if (!o.http.empty()) {
+        requireCredential("serve HTTP (gRPC-Web, the page) on " + o.http, o.http, o);
     }
 }
 

@@ -109,7 +109,7 @@ int ServerApp::run() {
         limits.workers = o.httpThreads;
         limits.requestDeadline = std::chrono::milliseconds(int64_t(o.httpRequestSeconds * 1000.0));
         s.http = std::make_unique<HttpServer>(
-            HttpServerOptions{o.http, limits, o.webRoot},
+            HttpServerOptions{o.http, limits, o.webRoot, {o.tlsCert, o.tlsKey, o.tlsClientCa}},
             [&s] {
                 return s.metrics.prometheusText(s.sessions->count(),
                                                 s.sessions->photonsPerSecond());
@@ -123,13 +123,13 @@ int ServerApp::run() {
                                         : "mutual TLS",
                 s.auth.enabled() ? ", bearer tokens" : "");
     if (s.http) {
-        const std::string httpHost = o.http.substr(0, o.http.rfind(':'));
-        std::printf("lightscope-server: metrics on http://%s:%d/metrics, gRPC-Web on "
-                    "http://%s:%d/\n",
-                    httpHost.c_str(), s.http->port(), httpHost.c_str(), s.http->port());
+        const std::string url = std::string(s.http->scheme()) + "://" +
+                                o.http.substr(0, o.http.rfind(':')) + ":" +
+                                std::to_string(s.http->port()) + "/";
+        std::printf("lightscope-server: metrics on %smetrics, gRPC-Web on %s\n", url.c_str(),
+                    url.c_str());
         if (!o.webRoot.empty()) {
-            std::printf("lightscope-server: open http://%s:%d/ in a browser\n", httpHost.c_str(),
-                        s.http->port());
+            std::printf("lightscope-server: open %s in a browser\n", url.c_str());
         }
     }
     if (o.demo) {

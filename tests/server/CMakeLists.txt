@@ -1,7 +1,7 @@
 # Server tests: a real lightscope-server process on real loopback ports, driven by real gRPC
 # clients (C++ here; Python and Node in their folders).
 add_library(lightscope_server_test_support STATIC server_process.cpp session_helpers.cpp
-  test_certificates.cpp generic_calls.cpp)
+  test_certificates.cpp credential_flags.cpp generic_calls.cpp)
 target_link_libraries(lightscope_server_test_support PUBLIC lightscope_test_support lightscope_proto)
 target_compile_definitions(lightscope_server_test_support PUBLIC
   LIGHTSCOPE_SERVER="$<TARGET_FILE:lightscope-server>")
@@ -22,6 +22,8 @@ lightscope_server_test(concurrency_test)
 lightscope_server_test(http_port_test)
 lightscope_server_test(auth_test)
 lightscope_server_test(tls_test)
+lightscope_server_test(https_port_test)
+target_link_libraries(https_port_test PRIVATE PkgConfig::httplib OpenSSL::SSL)
 lightscope_server_test(connection_limits_test)
 lightscope_server_test(scene_durability_test)
 lightscope_test(grpc_web_frames_test grpc_web_frames_test.cpp)

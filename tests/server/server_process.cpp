@@ -106,7 +106,9 @@ ServerProcess::ServerProcess(std::vector<std::string> flags, fs::path dataDir) {
                 address_ = "127.0.0.1:" + std::to_string(printedPort(out, "gRPC on 127.0.0.1:"));
             }
             if (ownHttp) {
-                httpPort_ = printedPort(out, "metrics on http://127.0.0.1:");
+                const bool tls = out.find("metrics on https://") != std::string::npos;
+                httpPort_ = printedPort(out, tls ? "metrics on https://127.0.0.1:"
+                                                 : "metrics on http://127.0.0.1:");
             }
             return;
         }

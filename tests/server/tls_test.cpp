@@ -2,11 +2,11 @@
 // non-loopback address needs a token over TLS (or --insecure) or mutual TLS, and exits non-zero
 // saying why otherwise; mutual TLS admits only client certificates of its CA; on a TLS port a
 // peer without a token is refused inside gRPC before its request reaches the services.
+#include "server/credential_flags.h"
 #include "server/generic_calls.h"
 #include "server/server_process.h"
 #include "server/test_certificates.h"
 
-#include <fstream>
 #include <gtest/gtest.h>
 
 namespace ls::test {
@@ -15,31 +15,12 @@ namespace {
 constexpr const char* kToken = "tls-test-token-0123456789";
 
 std::string tokenFile() {
-    const auto path = std::filesystem::temp_directory_path() /
-                      ("lightscope-tls-test-tokens-" + std::to_string(::getpid()));
-    std::ofstream(path) << kToken << "\n";
-    return "--token-file=" + path.string();
-}
-
-std::vector<std::string> tlsFlags(const TestCertificates& c) {
-    return {"--tls-cert=" + c.serverCert.string(), "--tls-key=" + c.serverKey.string()};
+    return tokenFileFlag(kToken);
 }
 
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
     a.insert(a.end(), b.begin(), b.end());
     return a;
-}
-
-// Starting with these flags fails: the process exits with status 1 and prints `message`.
-void expectRefused(const std::vector<std::string>& flags, const std::string& message) {
-    try {
-        ServerProcess refused(flags);
-        ADD_FAILURE() << "the server started with " << flags.front() << " ...";
-    } catch (const std::runtime_error& e) {
-        const std::string what = e.what();
-        EXPECT_NE(what.find("exited early (status 1)"), std::string::npos) << what;
-        EXPECT_NE(what.find(message), std::string::npos) << what;
-    }
 }
 
 grpc::Status listScenes(const std::shared_ptr<grpc::Channel>& channel, bool withToken) {
