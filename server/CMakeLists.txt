@@ -3,7 +3,7 @@
 add_library(lightscope_server_core STATIC
   options.cpp auth.cpp auth_interceptor.cpp auth_processor.cpp server_credentials.cpp
   grpc_limits.cpp metrics.cpp call_guard.cpp storage_error.cpp durable_files.cpp scene_store.cpp
-  convert.cpp
+  convert.cpp bridged_peer.cpp
   session.cpp session_manager.cpp event_builder.cpp event_cache_key.cpp watch_reactor.cpp
   scene_service.cpp session_service.cpp grpc_web_frames.cpp grpc_web_bridge.cpp
   http_tls.cpp http_connection.cpp static_files.cpp http_server.cpp server_app.cpp)

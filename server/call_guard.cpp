@@ -3,6 +3,7 @@
 
 #include "scene/gltf_loader.h"
 #include "select/selection.h"
+#include "server/bridged_peer.h"
 #include "server/storage_error.h"
 
 #include <filesystem>
@@ -87,11 +88,11 @@ void logCall(Metrics& metrics, std::string_view method, const grpc::ServerContex
     ++metrics.calls;
     if (status.ok()) {
         spdlog::info("call method={} status=OK duration_ms={:.2f} peer={}", method, ms,
-                     context.peer());
+                     peerOf(context));
     } else {
         ++metrics.failedCalls;
         spdlog::warn("call method={} status={} duration_ms={:.2f} peer={} message=\"{}\"", method,
-                     statusName(status.error_code()), ms, context.peer(), status.error_message());
+                     statusName(status.error_code()), ms, peerOf(context), status.error_message());
     }
 }
 

@@ -1,6 +1,7 @@
 // The gRPC-Web bridge; see grpc_web_bridge.h.
 #include "server/grpc_web_bridge.h"
 
+#include "server/bridged_peer.h"
 #include "server/grpc_web_frames.h"
 
 #include <array>
@@ -73,8 +74,8 @@ void forwardMetadata(const httplib::Headers& headers, grpc::ClientContext& conte
         const bool binary = key.size() > 4 && key.ends_with("-bin");
         if (httpOnly || key.starts_with("sec-") || key.starts_with("grpc-") ||
             key.starts_with("access-control-") || key == "remote_addr" || key == "remote_port" ||
-            key == "local_addr" || key == "local_port" || !isMetadataKey(key) ||
-            (!binary && !isPrintable(value))) {
+            key == "local_addr" || key == "local_port" || key == kBridgedPeerKey ||
+            !isMetadataKey(key) || (!binary && !isPrintable(value))) {
             continue;
         }
         context.AddMetadata(key, value);
@@ -302,6 +303,7 @@ void GrpcWebBridge::handle(const httplib::Request& request, httplib::Response& r
         call->context.set_deadline(std::chrono::system_clock::now() + *timeout);
     }
     forwardMetadata(request.headers, call->context);
+    nameBridgedPeer(call->context, request.remote_addr, request.remote_port);
     call->start(request.path, call);
 
     // An end before any message (within a short wait) is answered trailers-only; otherwise the

@@ -3,7 +3,7 @@
 // (a plaintext request gets no answer), bearer tokens apply to bridged calls, --tls-client-ca
 // admits only client certificates of its CA, a peer that never finishes its handshake is cut off
 // by the request deadline without blocking others, and a non-loopback --http needs the same
-// credential as --listen.
+// credential as --listen. The log names the browser as the peer of a bridged call.
 #include "server/credential_flags.h"
 #include "server/server_process.h"
 
@@ -13,6 +13,7 @@
 #include <httplib.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <thread>
 #include <unistd.h>
 
 namespace ls::test {
@@ -47,8 +48,13 @@ httpsClient(const ServerProcess& server, const TestCertificates& c,
 }
 
 // A unary gRPC-Web call of ListScenes (an empty request message) over HTTPS.
-httplib::Result listScenes(httplib::SSLClient& https, const std::string& token) {
+// `forgedPeer`: a client's attempt to name the peer the server logs.
+httplib::Result listScenes(httplib::SSLClient& https, const std::string& token,
+                           const std::string& forgedPeer = "") {
     httplib::Headers headers{{"x-grpc-web", "1"}};
+    if (!forgedPeer.empty()) {
+        headers.emplace("x-lightscope-bridged-peer", forgedPeer);
+    }
     if (!token.empty()) {
         headers.emplace("authorization", "Bearer " + token);
     }
@@ -71,10 +77,19 @@ TEST(HttpsPort, ServesHealthAndTheBridgeOverTlsOnly) {
     const auto refused = listScenes(*https, "");
     ASSERT_TRUE(refused);
     EXPECT_EQ(refused->get_header_value("grpc-status"), "16");
-    const auto listed = listScenes(*https, kToken);
+    const auto listed = listScenes(*https, kToken, "ipv4:6.6.6.6:1");
     ASSERT_TRUE(listed);
     EXPECT_EQ(listed->status, 200);
     EXPECT_NE(listed->body.find("grpc-status:0"), std::string::npos);
+    // The log names the browser as the peer of the bridged call; a forged name is dropped.
+    std::string log;
+    for (int i = 0; i < 100 && log.find("method=ListScenes status=OK") == std::string::npos; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        log = server.output();
+    }
+    EXPECT_NE(log.find("status=OK duration_ms="), std::string::npos) << log;
+    EXPECT_NE(log.find("peer=grpc-web:ipv4:127.0.0.1:"), std::string::npos) << log;
+    EXPECT_EQ(log.find("6.6.6.6"), std::string::npos) << log;
 
     // A plaintext request to the TLS port is not answered with a page.
     const int fd = connectLoopback(server.httpPort());
