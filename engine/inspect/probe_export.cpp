@@ -42,6 +42,10 @@ std::string describeLightPath(const LightPath& path, const Scene& scene) {
     char share[32];
     std::snprintf(share, sizeof share, "%.0f %%", 100.0 * path.share);
     std::string text = share;
+    // A path longer than the stored interactions starts past the light: name it all the same.
+    if (!path.points.empty() && path.points.front().event != Event::Emission) {
+        text.append(" ").append(lightName(scene, path.light)).append(" \u2192 \u2026");
+    }
     for (const LightPathPoint& p : path.points) {
         text += text == share ? " " : " \u2192 ";
         if (p.event == Event::None) {

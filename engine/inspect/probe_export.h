@@ -21,7 +21,8 @@ std::string lightPathsJson(const Probe& probe, const std::vector<LightPath>& pat
                            const Scene& scene);
 
 // "light → object (event) → ... → probe" with the share in per cent, e.g.
-// "78 % lamp → mirror (S) → probe".
+// "78 % lamp → mirror (S) → probe"; a path whose stored interactions do not reach back to its
+// light still names it: "12 % lamp → … → shade (S) → shade (T) → probe".
 std::string describeLightPath(const LightPath& path, const Scene& scene);
 
 } // namespace ls

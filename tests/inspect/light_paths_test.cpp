@@ -2,6 +2,7 @@
 // the probe (a black shade hangs below it) lights a vertical mirror, which throws the light onto
 // the floor where the probe sits, and a dim grey wall on the other side adds diffuse light.
 #include "inspect/light_paths.h"
+#include "inspect/probe_export.h"
 #include "support/trace_fixture.h"
 
 #include <gtest/gtest.h>
@@ -82,6 +83,39 @@ TEST_F(LightPathsTest, ByObjectNamesTheMirrorAndEpsilonDropsWeakPaths) {
     ASSERT_EQ(strict.size(), 1u);
     EXPECT_LT(strict.size(), byObject.size());
     EXPECT_THROW(clusterLightPaths(*probe_, {ClusterBy::Object, 1.0f}), std::invalid_argument);
+}
+
+ObjectId objectNamed(const Scene& scene, const std::string& name) {
+    for (ObjectId id = 0; id < scene.objects.size(); ++id) {
+        if (scene.objects[id].name == name) {
+            return id;
+        }
+    }
+    ADD_FAILURE() << "no object " << name;
+    return kNoId;
+}
+
+TEST_F(LightPathsTest, DescriptionsNameTheLightEvenPastTheStoredInteractions) {
+    const Scene& scene = traced_->scene;
+    const ObjectId mirror = objectNamed(scene, "mirror"), wall = objectNamed(scene, "wall");
+    LightPath path;
+    path.share = 0.3f;
+    path.light = 0;
+    path.points = {{{-1, 1, 0}, Event::Emission, kNoId},
+                   {{-1, 1, 0}, Event::Specular, mirror},
+                   {{0, 0.12f, 0}, Event::None, kNoId}};
+    EXPECT_EQ(describeLightPath(path, scene), "30 % lamp \u2192 mirror (S) \u2192 probe");
+    // Three stored interactions, none of them the emission: the light is named before "…".
+    path.points = {{{-1, 1, 0}, Event::Specular, mirror},
+                   {{1, 1, 0}, Event::Diffuse, wall},
+                   {{-1, 0.5f, 0}, Event::Specular, mirror},
+                   {{0, 0.12f, 0}, Event::None, kNoId}};
+    EXPECT_EQ(describeLightPath(path, scene),
+              "30 % lamp \u2192 \u2026 \u2192 mirror (S) \u2192 wall (D) \u2192 mirror (S) "
+              "\u2192 probe");
+    path.light = kNoId;
+    EXPECT_EQ(describeLightPath(path, scene).rfind("30 % several lights \u2192 \u2026 \u2192 ", 0),
+              0u);
 }
 
 } // namespace
