@@ -3,6 +3,7 @@
 
 #include "core/units.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace ls {
@@ -86,8 +87,22 @@ bool Probe::gathers(const Segment& s) const {
 
 void Probe::consume(const SegmentBatch& batch, ThreadPool&) {
     const Vec3 centre = std::visit([](const auto& s) { return s.centre; }, shape_);
+    // The current photon's luminance flux per texel it reached; a photon's segments are
+    // consecutive in a batch, so its samples are complete when the next photon starts.
+    std::vector<std::pair<uint32_t, double>> photonSamples;
+    uint64_t photonKey = ~uint64_t(0);
+    const auto endPhoton = [&] {
+        for (const auto& [t, l] : photonSamples) {
+            luminance2_[t] += l * l;
+        }
+        photonSamples.clear();
+    };
     // Serial in batch order: "last arrived" then means the same photon for any thread count.
     batch.forEachSegment([&](const Segment& s) {
+        if (s.photon() != photonKey) {
+            endPhoton();
+            photonKey = s.photon();
+        }
         if (!gathers(s) || !selection_.accepts(s)) {
             return;
         }
@@ -98,7 +113,13 @@ void Probe::consume(const SegmentBatch& batch, ThreadPool&) {
         const uint32_t t = layout_.texel(direction);
         const Rgb f = s.flux();
         flux_[3 * t] += f.x, flux_[3 * t + 1] += f.y, flux_[3 * t + 2] += f.z;
-        luminance2_[t] += double(luminance(f)) * double(luminance(f));
+        const auto sample = std::find_if(photonSamples.begin(), photonSamples.end(),
+                                         [t](const auto& ts) { return ts.first == t; });
+        if (sample == photonSamples.end()) {
+            photonSamples.emplace_back(t, double(luminance(f)));
+        } else {
+            sample->second += double(luminance(f));
+        }
         ++count_[t];
         KeptPhoton& k = kept_[t];
         k.valid = true;
@@ -115,6 +136,7 @@ void Probe::consume(const SegmentBatch& batch, ThreadPool&) {
         k.pass = batch.pass;
         k.photon = s.photon();
     });
+    endPhoton();
     ++passes_;
     photonsEmitted_ += batch.photonCount;
 }

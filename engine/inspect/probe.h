@@ -72,7 +72,7 @@ public:
     // Radiance travelling along the texel's directions: flux / (passes x area x solid angle),
     // with the disc's area projected on the texel direction.
     Rgb radiance(uint32_t texel) const;
-    // Standard error of the texel radiance's luminance (W/(m^2 sr)).
+    // Standard error of the texel radiance's luminance (W/(m^2 sr)), photons as the samples.
     float radianceStandardError(uint32_t texel) const;
     // Radiance low-pass filtered against flicker: a 3 x 3 binomial (1 2 1) kernel over each
     // texel's neighbours in direction space, so it crosses face seams.
@@ -91,8 +91,10 @@ private:
     ProbeShape shape_;
     Selection selection_;
     CubeMapLayout layout_;
-    std::vector<double> flux_;       // 3 per texel, summed over passes
-    std::vector<double> luminance2_; // sum of squared luminance flux per texel
+    std::vector<double> flux_; // 3 per texel, summed over passes
+    // Per texel, the sum over photons of the square of each photon's luminance flux there (a
+    // photon that crosses the probe twice into one texel is one sample, not two).
+    std::vector<double> luminance2_;
     std::vector<uint64_t> count_;
     std::vector<KeptPhoton> kept_;
     int passes_ = 0;

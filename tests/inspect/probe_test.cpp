@@ -1,6 +1,6 @@
 // Light probes against closed forms: cube-map geometry, a point light's flux through a sphere,
-// a disc on a diffuse floor (back / front = albedo), and the paper's eviction (kept photons in
-// proportion to the lights' flux).
+// a disc on a diffuse floor (back / front = albedo), the paper's eviction (kept photons in
+// proportion to the lights' flux), and standard errors with photons as the samples.
 #include "core/units.h"
 #include "inspect/probe.h"
 #include "inspect/spherical_plot.h"
@@ -184,6 +184,40 @@ TEST(ProbeSelection, CausticAndDirectInTheDemoBox) {
     EXPECT_LE(lpe.totalFlux().y, diffuseOnce.totalFlux().y * (1 + 1e-6f));
     EXPECT_GT(lpe.totalFlux().y, 0.3f * diffuseOnce.totalFlux().y);
     EXPECT_GT(direct.totalFlux().y, 0.0f);
+}
+
+// A hand-made pass of two photons: the first crosses a sphere probe at the origin along +z, is
+// sent back along -z, and crosses again along +z (into the same texel); the second misses.
+SegmentBatch twoCrossingsAndAMiss(float flux) {
+    const auto vertex = [flux](Vec3 p, uint32_t photon, uint8_t depth) {
+        PathVertex v;
+        v.position = p;
+        v.flux = {flux, flux, flux};
+        v.photon = photon;
+        v.depth = depth;
+        return v;
+    };
+    SegmentBatch batch;
+    batch.photonCount = 2;
+    PhotonBlock& block = batch.blocks.emplace_back();
+    block.photonCount = 2;
+    block.vertices = {vertex({0, 0, -3}, 0, 0),     vertex({0, 0, 3}, 0, 1),
+                      vertex({0, 0.01f, -3}, 0, 2), vertex({0, 0, 3}, 0, 3),
+                      vertex({5, 0, -3}, 1, 0),     vertex({5, 0, 3}, 1, 1)};
+    return batch;
+}
+
+TEST(Probe, StandardErrorTakesPhotonsAsTheSamples) {
+    ThreadPool pool(1);
+    Probe probe(SphereProbe{{0, 0, 0}, 0.5f}, Selection(), 16);
+    const float f = 2;
+    probe.consume(twoCrossingsAndAMiss(f), pool);
+    const uint32_t t = probe.layout().texel({0, 0, 1});
+    ASSERT_EQ(probe.texelCount(t), 2u);
+    // Photon samples X = {2f, 0}: Var(sum) = 4f^2 - (2f)^2 / 2 = 2f^2, so SE = sqrt(2) f (over
+    // area x solid angle). Per segment it would be 2f^2 - 4f^2 / 2 = 0.
+    const float norm = probe.crossSection() * probe.layout().solidAngle(t);
+    EXPECT_NEAR(probe.radianceStandardError(t), std::sqrt(2.0f) * f / norm, 1e-4f * f / norm);
 }
 
 TEST(Probe, RejectsBadShapes) {
