@@ -42,8 +42,20 @@ bool segmentHitsSphere(Vec3 a, Vec3 b, Vec3 c, float r) {
     return dot(closest, closest) <= r * r;
 }
 
+// Signed distance of `p` from the disc's plane, with points within rounding of the plane put
+// behind it. A disc flush on a surface then gets every photon once, as it would 1 mm above it:
+// light arriving from the front ends on the plane (counted at the front), light reflected off
+// the surface starts on it (counted at the back), light transmitted through it is not counted
+// again.
+float planeSide(Vec3 p, const DiscProbe& d) {
+    const Vec3 offset = p - d.centre;
+    const float s = dot(offset, d.normal);
+    const float scale = std::max({1.0f, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    return std::abs(s) <= 1e-5f * scale ? -0.0f : s;
+}
+
 bool segmentHitsDisc(Vec3 a, Vec3 b, const DiscProbe& d) {
-    const float sa = dot(a - d.centre, d.normal), sb = dot(b - d.centre, d.normal);
+    const float sa = planeSide(a, d), sb = planeSide(b, d);
     if ((sa > 0) == (sb > 0) || sa == sb) {
         return false; // does not cross the plane
     }

@@ -1,6 +1,7 @@
 // Light probes against closed forms: cube-map geometry, a point light's flux through a sphere,
-// a disc on a diffuse floor (back / front = albedo), the paper's eviction (kept photons in
-// proportion to the lights' flux), and standard errors with photons as the samples.
+// a disc on a diffuse floor (back / front = albedo; flush on it, the same), the paper's eviction
+// (kept photons in proportion to the lights' flux), and standard errors with photons as the
+// samples.
 #include "core/units.h"
 #include "inspect/probe.h"
 #include "inspect/spherical_plot.h"
@@ -72,20 +73,42 @@ TEST(Probe, DiscOnADiffuseFloorSeesTheAlbedoBetweenBackAndFront) {
     constexpr float kAlbedo = 0.6f;
     test::TracedScene traced(test::loadBuilt(lampOverFloor(kAlbedo, {{{0, 2, 0}, 10.0f}}), "lamp"),
                              2);
-    const Vec3 centre{0, 0.001f, 0};
-    Probe front(DiscProbe{centre, {0, 1, 0}, 0.3f, DiscSide::Front}, Selection(), 16);
-    Probe back(DiscProbe{centre, {0, 1, 0}, 0.3f, DiscSide::Back}, Selection(), 16);
+    // The same discs 1 mm above the floor and flush on it: [height][side].
+    const float heights[2] = {0.001f, 0.0f};
+    const DiscSide sides[3] = {DiscSide::Front, DiscSide::Back, DiscSide::Both};
+    std::vector<std::vector<Probe>> discs(2);
+    for (int h = 0; h < 2; ++h) {
+        for (const DiscSide side : sides) {
+            discs[h].emplace_back(DiscProbe{{0, heights[h], 0}, {0, 1, 0}, 0.3f, side}, Selection(),
+                                  16);
+        }
+    }
     SegmentBatch batch;
     for (uint32_t pass = 0; pass < 4; ++pass) {
         traced.tracer.trace(pass, 1'000'000, batch);
-        front.consume(batch, traced.pool);
-        back.consume(batch, traced.pool);
+        for (auto& row : discs) {
+            for (Probe& disc : row) {
+                disc.consume(batch, traced.pool);
+            }
+        }
     }
+    const Probe &front = discs[0][0], &back = discs[0][1];
     EXPECT_NEAR(back.totalFlux().x / front.totalFlux().x, kAlbedo, 0.03 * kAlbedo);
     // Front irradiance: the disc mean of I h / (h^2 + rho^2)^(3/2) (within the statistics).
     const double h = 2 - 0.001, r2 = 0.09, intensity = 10 / kLumensPerWatt;
     const double mean = 2 * intensity * h * (1 / h - 1 / std::sqrt(h * h + r2)) / r2;
     EXPECT_NEAR(front.irradiance().x / mean, 1.0, 0.03);
+    // Flush on the floor, rounding of the hit points must neither lose photons nor count one
+    // twice: the same photons as 1 mm above (to well within the statistics), and both = front
+    // + back.
+    for (int side = 0; side < 3; ++side) {
+        EXPECT_NEAR(discs[1][side].totalFlux().x / discs[0][side].totalFlux().x, 1.0, 0.01)
+            << "side " << side;
+    }
+    for (int row = 0; row < 2; ++row) {
+        const float sum = discs[row][0].totalFlux().x + discs[row][1].totalFlux().x;
+        EXPECT_NEAR(discs[row][2].totalFlux().x / sum, 1.0, 1e-4) << "height " << heights[row];
+    }
 }
 
 TEST(Probe, EvictionKeepsPhotonsInProportionToTheLightsFlux) {
