@@ -13,6 +13,7 @@ packages=(
   libspdlog-dev libcli11-dev libcpp-httplib-dev
   ocl-icd-opencl-dev opencl-headers pocl-opencl-icd
   libgtest-dev nlohmann-json3-dev python3 python3-grpcio python3-protobuf
+  blender python3-numpy
   chromium
 )
 

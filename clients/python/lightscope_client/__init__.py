@@ -11,6 +11,7 @@ from .client import (
     Upload,
     WatchStream,
     build,
+    camera,
     decode_float,
     decode_half,
     enum_number,
@@ -20,11 +21,14 @@ from .client import (
     frame_pixels,
     missing_ranges,
     pb,
+    probe_definition,
     probe_faces,
     probe_radiance,
+    rgb,
     to_half_precision,
     to_selection,
     vec3,
+    volume_radiance,
 )
 
 __all__ = [
@@ -34,6 +38,7 @@ __all__ = [
     "Upload",
     "WatchStream",
     "build",
+    "camera",
     "decode_float",
     "decode_half",
     "enum_number",
@@ -43,9 +48,12 @@ __all__ = [
     "frame_pixels",
     "missing_ranges",
     "pb",
+    "probe_definition",
     "probe_faces",
     "probe_radiance",
+    "rgb",
     "to_half_precision",
     "to_selection",
     "vec3",
+    "volume_radiance",
 ]

@@ -62,6 +62,7 @@ import sys
 import threading
 import time
 import types
+import zlib
 
 try:
     import grpc
@@ -217,6 +218,25 @@ def probe_faces(update):
     return [values[i * n:(i + 1) * n] for i in range(6)] if values else []
 
 
+def volume_radiance(update):
+    """A VolumeUpdate's grid -> array('f') of resolution^3 x 3 linear RGB values, W/(m^2 sr m),
+    x fastest, then y, then z. LOG8_ZLIB (Watch) bytes v decode to 0 for v = 0, else
+    max_radiance x 2^(16 (v / 255 - 1)); FLOAT32 (Export) is exact."""
+    if update.encoding == pb.events.VOLUME_ENCODING_FLOAT32:
+        values = decode_float(update.radiance)
+    elif update.encoding == pb.events.VOLUME_ENCODING_LOG8_ZLIB:
+        peak = update.max_radiance
+        table = [0.0] + [peak * 2.0 ** (16.0 * (v / 255.0 - 1.0)) for v in range(1, 256)]
+        values = array.array("f", (table[v] for v in zlib.decompress(update.radiance)))
+    else:
+        raise ValueError("unknown volume encoding %r" % enum_word(update, "encoding"))
+    expected = update.resolution ** 3 * 3
+    if len(values) != expected:
+        raise ValueError("volume of resolution %d holds %d values, expected %d"
+                         % (update.resolution, len(values), expected))
+    return values
+
+
 # ---------------------------------------------------------------------------------------------
 # Uploads
 
@@ -308,10 +328,15 @@ def event_key(event):
 class EventPump:
     """Reads a WatchStream on a daemon thread, keeping only the latest event per event_key (the
     server's latest-wins rule, continued to the consumer). take() and error are thread-safe;
-    meant for Blender and other GUI loops that poll from their main thread."""
+    meant for Blender and other GUI loops that poll from their main thread.
 
-    def __init__(self, stream):
+    `prepare(event)`, when given, runs on the pump's thread for each event and take() returns
+    what it returned: decode pixels or geometry there, so the GUI thread only copies them in.
+    An exception in prepare ends the pump with it as `error`."""
+
+    def __init__(self, stream, prepare=None):
         self._stream = stream
+        self._prepare = prepare
         self._latest = {}
         self._lock = threading.Lock()
         self._thread = threading.Thread(target=self._run, name="lightscope-watch", daemon=True)
@@ -325,9 +350,10 @@ class EventPump:
     def _run(self):
         try:
             for event in self._stream:
+                value = self._prepare(event) if self._prepare else event
                 with self._lock:
-                    self._latest[event_key(event)] = event
-        except grpc.RpcError as e:
+                    self._latest[event_key(event)] = value
+        except Exception as e:  # grpc.RpcError, or a bad event prepare() refused
             self.error = e
         finally:
             self.done.set()
@@ -336,6 +362,12 @@ class EventPump:
         """The newest event under `key` not taken yet, or None."""
         with self._lock:
             return self._latest.pop(key, None)
+
+    def take_all(self):
+        """Every key's newest event not taken yet, as a dict {event_key: event}."""
+        with self._lock:
+            latest, self._latest = self._latest, {}
+        return latest
 
     def stop(self, timeout=5.0):
         self._stream.cancel()
@@ -362,6 +394,48 @@ def to_selection(s):
     if isinstance(s, dict):
         return build(pb.common.Selection, **s)
     return build(pb.common.Selection, preset=s)
+
+
+def rgb(v):
+    """(r, g, b) or an Rgb -> Rgb."""
+    if isinstance(v, pb.common.Rgb):
+        return v
+    r, g, b = v
+    return pb.common.Rgb(r=r, g=g, b=b)
+
+
+def camera(position, forward, up, vertical_fov_radians=0.0):
+    """A Camera message: position (m), unit forward and up (orthogonal), vertical field of
+    view in radians (0 = 40 degrees)."""
+    return pb.common.Camera(position=vec3(position), forward=vec3(forward), up=vec3(up),
+                            vertical_fov_radians=vertical_fov_radians)
+
+
+def _set_selection(definition, selection):
+    sel = to_selection(selection)
+    if sel is not None:
+        definition.selection.CopyFrom(sel)
+
+
+def _set_fields(message, fields):
+    """Sets a MaterialEdit's or LightEdit's fields from a dict; Rgb fields take (r, g, b)."""
+    for name, value in fields.items():
+        if message.DESCRIPTOR.fields_by_name[name].message_type is not None:
+            getattr(message, name).CopyFrom(rgb(value))
+        else:
+            setattr(message, name, value)
+
+
+def probe_definition(centre, radius, normal=None, side="", resolution=0, selection=None):
+    """A ProbeDefinition: a sphere, or a disc when `normal` is given (see Client.add_probe)."""
+    definition = pb.sessions.ProbeDefinition(resolution=resolution)
+    if normal is None:
+        definition.sphere.CopyFrom(pb.sessions.SphereShape(centre=vec3(centre), radius=radius))
+    else:
+        definition.disc.CopyFrom(build(pb.sessions.DiscShape, centre=vec3(centre),
+                                       normal=vec3(normal), radius=radius, side=side))
+    _set_selection(definition, selection)
+    return definition
 
 
 class Client:
@@ -419,10 +493,11 @@ class Client:
     def get_upload(self, upload_id):
         return self._call(self.scenes.GetUpload, pb.scenes.GetUploadRequest(upload_id=upload_id))
 
-    def send_parts(self, upload, ranges=None, part_bytes=None):
+    def send_parts(self, upload, ranges=None, part_bytes=None, progress=None):
         """Sends file bytes in parts of at most part_bytes (default and cap: the server's
         max_part_bytes). `ranges` maps a file index to [start, end) ranges; default: every
-        file whole. Returns the bytes sent."""
+        file whole. After each part, progress(received, total) gets the server's count of the
+        upload's bytes received and the upload's size. Returns the bytes sent."""
         step = min(part_bytes or upload.max_part_bytes, upload.max_part_bytes)
         if ranges is None:
             ranges = {i: [(0, f.size)] for i, f in enumerate(upload.files)}
@@ -435,11 +510,13 @@ class Client:
                         data = f.read(min(step, end - offset))
                         if not data:
                             raise IOError("%s shrank while uploading" % upload.files[index].path)
-                        self.upload_part(upload, index, offset, data)
+                        received = self.upload_part(upload, index, offset, data)
                         sent += len(data)
+                        if progress is not None:
+                            progress(received, sum(f.size for f in upload.files))
         return sent
 
-    def resume_upload(self, upload, part_bytes=None):
+    def resume_upload(self, upload, part_bytes=None, progress=None):
         """Asks GetUpload what arrived and sends the rest. Returns the bytes sent."""
         status = self.get_upload(upload.upload_id)
         ranges = {}
@@ -447,7 +524,7 @@ class Client:
             missing = missing_ranges(f.size, list(f.received_ranges))
             if missing:
                 ranges[index] = missing
-        return self.send_parts(upload, ranges, part_bytes)
+        return self.send_parts(upload, ranges, part_bytes, progress)
 
     def commit_upload(self, upload):
         """CommitUpload: checks sizes and SHA-256, loads the scene; returns its SceneInfo.
@@ -455,11 +532,12 @@ class Client:
         return self._call(self.scenes.CommitUpload,
                           pb.scenes.CommitUploadRequest(upload_id=upload.upload_id))
 
-    def upload(self, paths, base=None, attempts=4, part_bytes=None):
+    def upload(self, paths, base=None, attempts=4, part_bytes=None, progress=None):
         """Uploads files as one scene and returns its SceneInfo. Paths inside the upload are
         relative to `base` (default: the first file's folder), so put the .glb/.gltf first and
         its buffers and images after it. Parts that fail with a retryable status are sent
-        again after asking GetUpload what arrived, up to `attempts` rounds."""
+        again after asking GetUpload what arrived, up to `attempts` rounds. `progress`: see
+        send_parts()."""
         paths = [os.fspath(p) for p in paths]
         base = base or os.path.dirname(os.path.abspath(paths[0]))
         files = [LocalFile.from_path(p, os.path.relpath(os.path.abspath(p), base)
@@ -468,9 +546,9 @@ class Client:
         for attempt in range(attempts):
             try:
                 if attempt == 0:
-                    self.send_parts(upload, part_bytes=part_bytes)
+                    self.send_parts(upload, part_bytes=part_bytes, progress=progress)
                 else:
-                    self.resume_upload(upload, part_bytes)
+                    self.resume_upload(upload, part_bytes, progress)
                 break
             except grpc.RpcError as e:
                 if e.code() not in RETRYABLE or attempt + 1 == attempts:
@@ -528,21 +606,103 @@ class Client:
         """AddProbe: a sphere (centre, radius in m), or a disc when `normal` is given (side:
         front, back or both; "" = front). resolution: cube-map texels per face edge (0 = 32).
         Returns ToolInfo (tool_id, kind TOOL_KIND_PROBE)."""
-        definition = pb.sessions.ProbeDefinition(resolution=resolution)
-        if normal is None:
-            definition.sphere.CopyFrom(pb.sessions.SphereShape(centre=vec3(centre), radius=radius))
-        else:
-            definition.disc.CopyFrom(build(pb.sessions.DiscShape, centre=vec3(centre),
-                                           normal=vec3(normal), radius=radius, side=side))
-        sel = to_selection(selection)
-        if sel is not None:
-            definition.selection.CopyFrom(sel)
+        definition = probe_definition(centre, radius, normal, side, resolution, selection)
         req = pb.sessions.AddProbeRequest(session_id=session_id, probe=definition)
         return self._call(self.sessions.AddProbe, req)
+
+    def update_probe(self, session_id, tool_id, centre, radius, normal=None, side="",
+                     resolution=0, selection=None):
+        """UpdateProbe: replaces probe `tool_id`'s definition (arguments as add_probe); its
+        accumulators start again. Returns ToolInfo."""
+        definition = probe_definition(centre, radius, normal, side, resolution, selection)
+        req = pb.sessions.UpdateProbeRequest(session_id=session_id, tool_id=tool_id,
+                                             probe=definition)
+        return self._call(self.sessions.UpdateProbe, req)
+
+    def add_volume(self, session_id, centre, half_extent=None, axis_x=None, axis_y=None,
+                   resolution=0, density=0.0, selection=None):
+        """AddVolume: a box (centre, half extents in m, orthonormal axes; unset = the scene
+        bounds and world axes) of resolution^3 voxels (0 = 64) that shows scattered light of
+        `density` (1/m, 0 = 1). Returns ToolInfo (kind TOOL_KIND_VOLUME)."""
+        definition = pb.sessions.VolumeDefinition(centre=vec3(centre), resolution=resolution,
+                                                  density=density)
+        for field, value in (("half_extent", half_extent), ("axis_x", axis_x),
+                             ("axis_y", axis_y)):
+            if value is not None:
+                getattr(definition, field).CopyFrom(vec3(value))
+        _set_selection(definition, selection)
+        req = pb.sessions.AddVolumeRequest(session_id=session_id, volume=definition)
+        return self._call(self.sessions.AddVolume, req)
+
+    def add_emitter(self, session_id, centre, radius, selection=None, **fields):
+        """AddEmitter: a particle emitter sphere (centre, radius in m). `fields` are the other
+        EmitterDefinition fields (spawn_per_step, lifetime_steps, speed, trail_length,
+        particle_radius, max_particles, attract, follow_reflections). Returns ToolInfo (kind
+        TOOL_KIND_EMITTER)."""
+        definition = pb.sessions.EmitterDefinition(centre=vec3(centre), radius=radius, **fields)
+        _set_selection(definition, selection)
+        req = pb.sessions.AddEmitterRequest(session_id=session_id, emitter=definition)
+        return self._call(self.sessions.AddEmitter, req)
 
     def remove_tool(self, session_id, tool_id):
         self._call(self.sessions.RemoveTool,
                    pb.sessions.ToolRef(session_id=session_id, tool_id=tool_id))
+
+    def set_camera(self, session_id, camera):
+        """SetCamera (a Camera message, see camera()); the image starts again. Returns
+        SessionInfo."""
+        return self._call(self.sessions.SetCamera,
+                          pb.sessions.SetCameraRequest(session_id=session_id, camera=camera))
+
+    def set_render_settings(self, session_id, **settings):
+        """SetRenderSettings: replaces all settings (create_session's `settings`; fields left
+        out take their defaults). Returns SessionInfo."""
+        if "selection" in settings:
+            settings["selection"] = to_selection(settings["selection"])
+        req = pb.sessions.SetRenderSettingsRequest(
+            session_id=session_id, settings=pb.sessions.RenderSettings(**settings))
+        return self._call(self.sessions.SetRenderSettings, req)
+
+    def edit_scene(self, session_id, transforms=None, materials=None, lights=None):
+        """EditScene, one call for all of:
+        transforms: {object_id: 16 floats}, a column-major 4x4 world-space matrix applied to
+          the object's current placement (a move, not a placement);
+        materials: {material_id: {"base_color": (r, g, b), "metallic": m, "roughness": r,
+          "transmission": t, "ior": n, "emission": (r, g, b)}}, any subset of the fields;
+        lights: {light_id: {"color": (r, g, b), "intensity": cd or lx, "inner_cone_radians":
+          a, "outer_cone_radians": b}}, any subset.
+        Everything restarts accumulating. Returns SessionInfo (scene_version increased)."""
+        req = pb.sessions.EditSceneRequest(session_id=session_id)
+        for object_id, matrix in sorted((transforms or {}).items()):
+            req.transforms.add(object_id=object_id, matrix=[float(v) for v in matrix])
+        for material_id, fields in sorted((materials or {}).items()):
+            edit = req.materials.add(material_id=material_id)
+            _set_fields(edit, fields)
+        for light_id, fields in sorted((lights or {}).items()):
+            edit = req.lights.add(light_id=light_id)
+            _set_fields(edit, fields)
+        return self._call(self.sessions.EditScene, req)
+
+    def validate_selection(self, session_id, selection):
+        """ValidateSelection: (valid, message, position) of a selection (see to_selection())
+        against the session's scene; a bad one is an answer, not an error."""
+        req = pb.sessions.ValidateSelectionRequest(session_id=session_id,
+                                                   selection=to_selection(selection))
+        return self._call(self.sessions.ValidateSelection, req)
+
+    def query_light_paths(self, session_id, tool_id, epsilon=None, cluster_by=""):
+        """QueryLightPaths: the probe's light paths now (LightPaths, by decreasing share);
+        epsilon: the smallest share kept (None = 0.1); cluster_by: interaction or object."""
+        req = build(pb.sessions.QueryLightPathsRequest, session_id=session_id, tool_id=tool_id,
+                    cluster_by=cluster_by)
+        if epsilon is not None:
+            req.epsilon = epsilon
+        return self._call(self.sessions.QueryLightPaths, req)
+
+    def export_volume(self, session_id, tool_id):
+        """ExportVolume: the volume now in float32 (volume_radiance() decodes it), with counts."""
+        return self._call(self.sessions.ExportVolume,
+                          pb.sessions.ToolRef(session_id=session_id, tool_id=tool_id))
 
     def export_probe(self, session_id, tool_id):
         """ExportProbe: the probe now in float32 (probe_radiance() decodes it), with counts."""

@@ -15,8 +15,6 @@ import json
 import math
 import os
 import shutil
-import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -25,6 +23,7 @@ import unittest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "clients", "python"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 
 def _required_env(name):
@@ -34,7 +33,7 @@ def _required_env(name):
     return os.path.abspath(value)
 
 
-SERVER = _required_env("LIGHTSCOPE_SERVER")
+os.environ["LIGHTSCOPE_SERVER"] = _required_env("LIGHTSCOPE_SERVER")
 CLI = _required_env("LIGHTSCOPE_CLI")
 os.environ["LIGHTSCOPE_PYTHON_PROTO"] = _required_env("LIGHTSCOPE_PYTHON_PROTO")
 OIIOTOOL = shutil.which("oiiotool")
@@ -44,6 +43,7 @@ if OIIOTOOL is None:
 import grpc  # noqa: E402  (after the checks, so that a missing setup reads clearly)
 
 import lightscope_client as lc  # noqa: E402
+import server_process  # noqa: E402  (tests/server/python)
 
 # The render and probe both runs use: small, so the whole file takes seconds.
 WIDTH, HEIGHT = 64, 64
@@ -85,61 +85,8 @@ def exr_half_values(path, scratch):
     return lc.to_half_precision(exr_values(half))
 
 
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-class ServerProcess:
-    """The real lightscope-server on a free loopback port; its output goes to a log file."""
-
-    def __init__(self, data_dir, *extra):
-        self.data_dir = data_dir
-        self.extra = list(extra)
-        self.process = None
-
-    def start(self, timeout=20.0):
-        self.port = free_port()
-        self.address = "127.0.0.1:%d" % self.port
-        self.log_path = os.path.join(self.data_dir + ".log")
-        log = open(self.log_path, "a")
-        self.log_start = log.tell()  # a restart appends: look for "ready" after this
-        self.process = subprocess.Popen(
-            [SERVER, "--data-dir", self.data_dir, "--listen", self.address, "--http", ""]
-            + self.extra, stdout=log, stderr=subprocess.STDOUT)
-        log.close()
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if self.process.poll() is not None:
-                raise AssertionError("lightscope-server exited with %d:\n%s"
-                                     % (self.process.returncode, self.log()))
-            if "lightscope-server: ready" in self.log()[self.log_start:]:
-                return self
-            time.sleep(0.02)
-        raise AssertionError("lightscope-server not ready after %.0f s:\n%s"
-                             % (timeout, self.log()))
-
-    def log(self):
-        with open(self.log_path) as f:
-            return f.read()
-
-    def alive(self):
-        return self.process is not None and self.process.poll() is None
-
-    def stop(self):
-        """SIGTERM, as an operator stops it; returns the exit code."""
-        if self.process is None:
-            return None
-        if self.process.poll() is None:
-            self.process.send_signal(signal.SIGTERM)
-            try:
-                self.process.wait(15)
-            except subprocess.TimeoutExpired:
-                self.process.kill()
-                self.process.wait()
-        code, self.process = self.process.returncode, None
-        return code
+class ServerProcess(server_process.ServerProcess):
+    """The shared test server, with clients that take this test's deadline."""
 
     def client(self, token=None):
         return lc.Client(self.address, token=token, timeout=CALL_TIMEOUT)
