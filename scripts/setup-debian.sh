@@ -41,4 +41,12 @@ fi
 echo "setup: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $sudo apt-get update -qq
+# Blender (the add-on's headless test) is not built for every architecture: without it the test
+# reports itself skipped, and everything else is still installed.
+if [[ " ${missing[*]} " == *" blender "* ]] && ! apt-cache show blender >/dev/null 2>&1; then
+  echo "setup: Debian package blender is not available here; the Blender add-on test is skipped"
+  available=()
+  for p in "${missing[@]}"; do [ "$p" = blender ] || available+=("$p"); done
+  missing=("${available[@]}")
+fi
 $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -43,7 +43,8 @@ if OIIOTOOL is None:
 import grpc  # noqa: E402  (after the checks, so that a missing setup reads clearly)
 
 import lightscope_client as lc  # noqa: E402
-import server_process  # noqa: E402  (tests/server/python)
+from client_test_case import CALL_TIMEOUT, WATCH_TIMEOUT, ClientTestCase  # noqa: E402
+from client_test_case import TestServer as ServerProcess  # noqa: E402
 
 # The render and probe both runs use: small, so the whole file takes seconds.
 WIDTH, HEIGHT = 64, 64
@@ -54,8 +55,6 @@ PROBE_CENTRE = (0.0, 1.0, 0.0)  # m, the middle of the Cornell box
 PROBE_RADIUS = 0.1              # m
 PROBE_RESOLUTION = 8            # texels per face edge
 TOKEN = "s3cret-token"
-CALL_TIMEOUT = 20.0             # s, every unary call
-WATCH_TIMEOUT = 30.0            # s, longest a Watch loop may wait for the final state
 
 
 def run(*args):
@@ -83,13 +82,6 @@ def exr_half_values(path, scratch):
     half = os.path.join(scratch, os.path.basename(path) + ".half.exr")
     run(OIIOTOOL, path, "-d", "half", "-o", half)
     return lc.to_half_precision(exr_values(half))
-
-
-class ServerProcess(server_process.ServerProcess):
-    """The shared test server, with clients that take this test's deadline."""
-
-    def client(self, token=None):
-        return lc.Client(self.address, token=token, timeout=CALL_TIMEOUT)
 
 
 class FlakyClient(lc.Client):
@@ -122,7 +114,7 @@ class FlakyClient(lc.Client):
         return super().get_upload(upload_id)
 
 
-class PythonClientTest(unittest.TestCase):
+class PythonClientTest(ClientTestCase):
     """One server for most tests; the auth/limits/restart test starts its own."""
 
     @classmethod
@@ -152,15 +144,6 @@ class PythonClientTest(unittest.TestCase):
         shutil.rmtree(cls.tmp, ignore_errors=True)
         if code != 0:
             raise AssertionError("lightscope-server exited with %s after SIGTERM" % code)
-
-    def assertStatus(self, code, fn, *args, **kwargs):
-        """fn(...) raises grpc.RpcError with `code`; returns its details."""
-        with self.assertRaises(grpc.RpcError) as cm:
-            result = fn(*args, **kwargs)
-            if isinstance(result, lc.WatchStream):  # a stream fails when read
-                next(result)
-        self.assertEqual(cm.exception.code(), code, cm.exception.details())
-        return cm.exception.details()
 
     def paused_session(self, iterations):
         return self.client.create_session(
@@ -266,10 +249,7 @@ class PythonClientTest(unittest.TestCase):
         tool = self.client.add_probe(sid, PROBE_CENTRE, PROBE_RADIUS,
                                      resolution=PROBE_RESOLUTION).tool_id
         self.client.resume_session(sid)
-        deadline = time.monotonic() + WATCH_TIMEOUT
-        while self.client.get_session(sid).state != lc.pb.sessions.SESSION_STATE_FINISHED:
-            self.assertLess(time.monotonic(), deadline, "the one-pass session did not finish")
-            time.sleep(0.02)
+        self.wait_finished(self.client, sid)
         p = self.client.export_probe(sid, tool)
         self.client.close_session(sid)
 
