@@ -38,6 +38,9 @@ STEP_TIMEOUT = 60.0     # s, any other wait (a loaded machine)
 PROBE_AT = (0.4, 0.0, 1.0)   # m, between the lamp and the mirror, lit by both
 PROBE_RADIUS = 0.15          # m
 MIRROR_MOVE = 10.0           # m along x: its reflection of the lamp then misses the probe
+LAMP_AT = (-1.0, 0.0, 1.0)
+STEADY = 3.0                 # s of updates (probe, paths, image) timed for the speed figures
+PLOT_VERTICES = 10 * 4 ** 3 + 2   # the server's default geodesic level, 3
 
 
 def fail(message):
@@ -76,7 +79,7 @@ def build_scene():
     lamp_data = bpy.data.lights.new("Lamp", "POINT")
     lamp_data.energy = 1000.0
     lamp = bpy.data.objects.new("Lamp", lamp_data)
-    lamp.location = (-1, 0, 1)
+    lamp.location = LAMP_AT
     scene.collection.objects.link(lamp)
     camera = bpy.data.objects.new("Camera", bpy.data.cameras.new("Camera"))
     camera.location = (-3, -3, 2.5)
@@ -127,6 +130,100 @@ def curves(probe_name, *words):
             and o.get("lightscope_result") == probe_name and all(w in o.name for w in words)]
 
 
+def check_image(name, size):
+    """The image exists at `size` and is not all black."""
+    image = bpy.data.images.get(name)
+    if image is None or tuple(image.size) != size:
+        fail("image %r: %s, expected %s pixels" % (name, image and tuple(image.size), size))
+    pixels = numpy.empty(size[0] * size[1] * 4, dtype=numpy.float32)
+    image.pixels.foreach_get(pixels)
+    if not pixels.reshape(-1, 4)[:, :3].max() > 0.0:
+        fail("image %r is all black" % name)
+
+
+def check_plot(probe):
+    """The spherical plot: the server's geodesic sphere with vertex colours, its longest spike
+    pointing at the lamp, the strongest light the probe sees (this also checks the change of
+    axes both ways)."""
+    obj = bpy.data.objects.get(probe.name + " plot")
+    if obj is None or len(obj.data.vertices) != PLOT_VERTICES or "Col" not in obj.data.attributes:
+        fail("no spherical plot mesh of %d coloured vertices" % PLOT_VERTICES)
+    centre = numpy.array(probe.location)
+    co = numpy.empty(PLOT_VERTICES * 3, dtype=numpy.float32)
+    obj.data.vertices.foreach_get("co", co)
+    spikes = co.reshape(-1, 3) - centre
+    longest = spikes[numpy.argmax(numpy.linalg.norm(spikes, axis=1))]
+    to_lamp = numpy.array(LAMP_AT) - centre
+    cosine = longest @ to_lamp / (numpy.linalg.norm(longest) * numpy.linalg.norm(to_lamp))
+    if cosine < 0.95:
+        fail("the plot's longest spike %s is not towards the lamp %s" % (longest, to_lamp))
+
+
+def check_volume_and_particles(driver):
+    """A volume box and an emitter Empty: lit voxels inside the box, particle trails."""
+    bpy.context.scene.cursor.location = (0.0, 0.0, 1.0)
+    bpy.ops.lightscope.add_tool(kind="VOLUME")
+    volume = bpy.context.active_object
+    bpy.ops.lightscope.add_tool(kind="EMITTER")
+    emitter = bpy.context.active_object
+    bpy.context.view_layer.update()
+    voxels = driver.until("lit voxels of the volume", lambda: (
+        bpy.data.objects.get(volume.name + " voxels") or None) and len(
+        bpy.data.objects[volume.name + " voxels"].data.vertices) > 0 and bpy.data.objects[
+        volume.name + " voxels"])
+    co = numpy.empty(len(voxels.data.vertices) * 3, dtype=numpy.float32)
+    voxels.data.vertices.foreach_get("co", co)
+    offset = numpy.abs(co.reshape(-1, 3) - (0.0, 0.0, 1.0)).max()
+    if offset > volume.empty_display_size:
+        fail("a voxel %.3f m from the box centre, outside its half extent %.3f m"
+             % (offset, volume.empty_display_size))
+    trails = driver.until("particle trails", lambda: (
+        bpy.data.objects.get("Particle trails " + emitter.name) or None) and len(
+        bpy.data.objects["Particle trails " + emitter.name].data.splines) > 0)
+    return trails
+
+
+def close(a, b, tolerance=1e-5):
+    return all(abs(x - y) <= tolerance * max(1.0, abs(y)) for x, y in zip(a, b))
+
+
+def check_edit_values_match_the_export(addon, link):
+    """What live edits send for the lamp, the materials and the camera equals what the glTF
+    exporter wrote for them, as the server read it: edits and export agree on units and axes."""
+    lamp = link.scene.lights[0]
+    sent = addon.live_edits.light_fields(bpy.data.lights["Lamp"])
+    if not close([sent["intensity"]] * 3, [lamp.intensity.r, lamp.intensity.g, lamp.intensity.b]):
+        fail("lamp intensity %s cd for the edits, %s in the export" % (sent, lamp.intensity))
+    for m in link.scene.materials:
+        fields = addon.live_edits.material_fields(bpy.data.materials[m.name])
+        if not close(fields["base_color"] + (fields["metallic"], fields["roughness"]),
+                     (m.base_color.r, m.base_color.g, m.base_color.b, m.metallic, m.roughness)):
+            fail("material %s: %s for the edits, %s in the export" % (m.name, fields, m))
+    view = addon.camera.view_of(bpy.context.scene.camera, 160, 90)  # the render's aspect
+    exported = link.scene.cameras[0].camera
+    for name in ("position", "forward", "up"):
+        v = getattr(exported, name)
+        if not close(view[name], (v.x, v.y, v.z)):
+            fail("camera %s %s for the edits, %s in the export" % (name, view[name], v))
+    if not close([view["vertical_fov_radians"]], [exported.vertical_fov_radians]):
+        fail("camera field of view %s, %s in the export" % (view, exported))
+
+
+def check_live_edits(driver, link):
+    """Lamp power, a material and the camera changed together: one throttled round of EditScene
+    and SetCamera that the server accepts."""
+    answered = link.edits_answered
+    bpy.data.lights["Lamp"].energy = 1500.0
+    bsdf = bpy.data.materials["Floor"].node_tree.nodes["Principled BSDF"]
+    bsdf.inputs["Base Color"].default_value = (0.5, 0.2, 0.2, 1.0)
+    bpy.context.scene.camera.location.z += 0.5
+    bpy.context.view_layer.update()
+    driver.until("the server accepts the lamp, floor and camera edits",
+                 lambda: link.edits_answered > answered)
+    if link.sent[("light", "Lamp")]["intensity"] != 1500.0 / (4 * math.pi) * 683.0:
+        fail("the lamp's new power was not sent: %s" % link.sent[("light", "Lamp")])
+
+
 def main():
     server_binary = required_env("LIGHTSCOPE_SERVER")
     proto_dir = required_env("LIGHTSCOPE_PYTHON_PROTO")
@@ -150,6 +247,8 @@ def main():
             fail("the server's scene holds objects %s and lights %s"
                  % (sorted(link.objects), list(link.lights)))
 
+        check_edit_values_match_the_export(addon, link)
+
         bpy.context.scene.cursor.location = PROBE_AT
         bpy.ops.lightscope.add_tool(kind="PROBE")
         probe = bpy.context.active_object
@@ -160,14 +259,13 @@ def main():
                              lambda: curves(probe.name, "Lamp", "Mirror"), PATH_TIMEOUT)
         print("test_addon: %r after %.1f s" % (found[0].name, time.monotonic() - start))
 
-        pixels = numpy.empty(96 * 54 * 4, dtype=numpy.float32)
-        image = driver.until("the render image", lambda: bpy.data.images.get("Lightscope render"))
-        if tuple(image.size) != (96, 54):
-            fail("render image of %s pixels, expected 96 x 54" % (tuple(image.size),))
-        image.pixels.foreach_get(pixels)
-        rgb = pixels.reshape(-1, 4)[:, :3]
-        if not rgb.max() > 0.0:
-            fail("the render image is all black")
+        steady_end = time.monotonic() + STEADY
+        driver.until("%.0f s of updates" % STEADY, lambda: time.monotonic() > steady_end)
+        timed = list(link.stats.update_ms), list(link.stats.update_cpu_ms)
+
+        check_image("Lightscope render", (96, 54))
+        check_image(probe.name + " cube map", (6 * 32, 32))
+        check_plot(probe)
 
         answered = link.edits_answered
         mirror.location.x += MIRROR_MOVE
@@ -183,18 +281,25 @@ def main():
         if not curves(probe.name, "Lamp"):
             fail("no lamp curve after the edit: %s" % link.paths[probe.name])
 
+        check_live_edits(driver, link)
+        check_volume_and_particles(driver)
+
         pump = link.pump
         bpy.ops.preferences.addon_disable(module="lightscope_blender")
         if not pump.done.wait(10.0):
             fail("disabling the add-on left its Watch stream running")
-        times = link.stats.update_ms
+        wall, cpu = timed
         print(json.dumps({
             "benchmark": "blender_addon",
-            "timer_ms_per_update_median": round(statistics.median(times), 3),
-            "timer_ms_per_update_max": round(max(times), 3),
-            "updates": len(times),
+            "timer_ms_per_update_median": round(statistics.median(wall), 3),
+            "timer_ms_per_update_p90": round(numpy.percentile(wall, 90), 3),
+            "timer_ms_per_update_max": round(max(wall), 3),
+            "timer_cpu_ms_per_update_median": round(statistics.median(cpu), 3),
+            "timer_cpu_ms_per_update_p90": round(numpy.percentile(cpu, 90), 3),
+            "updates": len(wall),
             "send_scene_to_first_image_s": round(link.stats.first_image_s, 3),
-            "image": [96, 54], "photons_per_pass": 100000}))
+            "timed_with": "a probe, its light paths and the 96 x 54 image",
+            "photons_per_pass": 100000}))
     finally:
         server.stop()
     print("test_addon: OK")

@@ -3,11 +3,11 @@
 # plots and particle trails in Blender's axes, volumes as float grids. The main thread's timer
 # only copies these into Blender data, which keeps it within a few milliseconds.
 import dataclasses
-import zlib
 
 import numpy
 
 from . import axes
+from . import voxels
 
 
 @dataclasses.dataclass
@@ -53,19 +53,6 @@ def cube_map_strip(radiance, resolution):
     strip = numpy.concatenate(list(faces), axis=1)  # (res, 6 res, 3)
     return 6 * resolution, resolution, rgba_rows_up(strip.reshape(-1), 6 * resolution,
                                                     resolution)
-
-
-def volume_grid(update):
-    """VolumeUpdate -> (res, res, res, 3) float32 array indexed [z, y, x], W/(m^2 sr m)."""
-    n = update.resolution
-    if update.encoding == 2:  # FLOAT32 (Export)
-        values = numpy.frombuffer(update.radiance, dtype="<f4")
-    else:  # LOG8_ZLIB (Watch)
-        codes = numpy.frombuffer(zlib.decompress(update.radiance), dtype=numpy.uint8)
-        table = update.max_radiance * numpy.exp2(16.0 * (numpy.arange(256) / 255.0 - 1.0))
-        table[0] = 0.0
-        values = table[codes]
-    return numpy.asarray(values, dtype=numpy.float32).reshape(n, n, n, 3)
 
 
 class EventDecoder:
@@ -121,7 +108,7 @@ class EventDecoder:
 
     @staticmethod
     def _volume(update):
-        return update, volume_grid(update)
+        return voxels.lit_voxels(update, voxels.volume_grid(update))
 
     @staticmethod
     def _particles(states):

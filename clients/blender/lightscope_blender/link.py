@@ -20,11 +20,13 @@ def describe(error):
 
 
 class Stats:
-    """Timer-callback durations (ms) of the ticks that applied an update, and the seconds
-    from Send scene to the first image."""
+    """Timer-callback durations (ms) of the ticks that applied an update, wall clock and the
+    main thread's CPU time (the difference is waiting: for the GIL, or for the cores), and the
+    seconds from Send scene to the first image."""
 
     def __init__(self):
         self.update_ms = []
+        self.update_cpu_ms = []
         self.first_image_s = None
 
 

@@ -1,12 +1,12 @@
 # Owns the add-on's timer callback on Blender's main thread, the only place that turns network
 # results into Blender data: it delivers finished requests, copies the stream's newest decoded
 # events into images, curves and meshes, shows upload progress, and flushes live edits. It
-# records how long each tick that applied an update took (LINK.stats.update_ms).
+# records how long each tick that applied an update took (LINK.stats).
 import time
 
 import bpy
 
-from . import live_edits, results_curves, results_images, results_plot, tools
+from . import live_edits, results_curves, results_images, results_plot, results_volume, tools
 from .link import LINK
 
 INTERVAL = 0.05  # s between ticks
@@ -42,11 +42,13 @@ def _apply(scene, decoded):
             results_plot.show_plot(scene, name, *result.plot)
     elif kind == "particles":
         results_curves.show_trails(scene, name, decoded.data)
+    else:
+        results_volume.show_voxels(scene, name, *decoded.data)
 
 
 def tick():
     """One timer callback; returns the seconds until the next (bpy.app.timers' contract)."""
-    start = time.perf_counter()
+    start, start_cpu = time.perf_counter(), time.thread_time()
     scene = bpy.context.scene
     applied = 0
     if LINK.worker is not None:
@@ -65,6 +67,7 @@ def tick():
     live_edits.flush(scene)
     if applied:
         LINK.stats.update_ms.append((time.perf_counter() - start) * 1000.0)
+        LINK.stats.update_cpu_ms.append((time.thread_time() - start_cpu) * 1000.0)
     return INTERVAL
 
 
