@@ -109,14 +109,14 @@ class Driver:
         self.tick = addon.main_loop.tick
         self.link = addon.link.LINK
 
-    def until(self, what, condition, timeout=STEP_TIMEOUT):
+    def until(self, what, condition, timeout=STEP_TIMEOUT, check_errors=True):
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             self.tick()
             value = condition()
             if value:
                 return value
-            if self.link.state == "Error":
+            if check_errors and self.link.state == "Error":
                 fail("%s: the add-on reports %s" % (what, self.link.message))
             time.sleep(TICK)
         fail("%s: not within %.0f s (state %s, message %r, paths %r)"
@@ -238,6 +238,12 @@ def main():
         prefs = addon.preferences.get()
         prefs.address, prefs.max_size, prefs.photons = server.address, 96, 100000
 
+        prefs.address = "127.0.0.1:%d" % server_process.free_port()  # nobody listens
+        bpy.ops.lightscope.connect()
+        driver.until("the connection error", lambda: link.state == "Error", check_errors=False)
+        if not link.message.startswith("UNAVAILABLE: "):
+            fail("a refused connection shows %r" % link.message)
+        prefs.address = server.address
         bpy.ops.lightscope.connect()
         driver.until("connect", lambda: link.message.endswith("scene(s) on the server"))
 

@@ -29,6 +29,13 @@ class Changes:
 CHANGES = Changes()
 
 
+def compare_everything():
+    """The next flush compares every object, light and material and the camera with what the
+    server was sent (used when a session opens: the user may have edited during the upload)."""
+    CHANGES.objects.update(LINK.objects)
+    CHANGES.camera = CHANGES.lights = CHANGES.materials = CHANGES.tools = True
+
+
 def on_depsgraph_update(scene, depsgraph):
     """bpy.app.handlers.depsgraph_update_post: notes what changed, sends nothing."""
     if not LINK.live:

@@ -65,6 +65,7 @@ def send_scene(context):
         LINK.sent = sent
         LINK.edit_base_version = session.scene_version
         LINK.state = "Rendering"
+        live_edits.compare_everything()  # what changed while the scene was uploading
         LINK.message = "; ".join(info.warnings)
         if view is None:
             LINK.message = ("no perspective camera: the server frames the scene. "

@@ -1,12 +1,12 @@
 # Owns the tools as Blender objects: the definition an Empty tagged as a probe, volume box or
 # particle emitter stands for (in the server's axes), and keeping the session's tools in step
-# with them (add, update, remove) through the request thread. The server has UpdateProbe but no
-# update for volumes or emitters, so a changed volume or emitter is removed and added again.
+# with them (add, update, remove with its results) through the request thread. UpdateProbe exists;
+# volumes and emitters have no update call, so a changed one is removed and added again.
 import dataclasses
 
 from mathutils import Vector
 
-from . import axes
+from . import axes, results_collection
 from .link import LINK
 from .properties import selection_of
 
@@ -61,6 +61,8 @@ def sync(scene):
             wanted[obj.name] = d
     for name in [n for n in LINK.tools if n not in wanted]:
         state = LINK.tools.pop(name)
+        for obj in results_collection.objects_of(name):
+            results_collection.remove_object(obj)
         if state.tool_id is not None:
             tool_id = state.tool_id
             LINK.submit(lambda: client.remove_tool(sid, tool_id))
