@@ -159,24 +159,74 @@ def check_plot(probe):
         fail("the plot's longest spike %s is not towards the lamp %s" % (longest, to_lamp))
 
 
+def check_vdb_writer(addon, scratch):
+    """The add-on's OpenVDB writer, read back by Blender's OpenVDB: a Gaussian blob of RGB
+    (1, 0.5, 0.25) x exp(-r^2 / 30) (r in voxels) at voxel (10, 16, 20) of a 32^3 grid, voxel
+    size 0.1 m, origin (1, 2, 3). The "density" grid is its luminance, 0.588 x exp(-r^2 / 30),
+    so Blender's Volume to Mesh at 0.3 meshes a sphere of radius sqrt(30 ln(0.588 / 0.3)) =
+    4.5 voxels around (2.0, 3.6, 5.0) m: the radius within half a voxel, the centre within
+    0.75 voxel (Blender's mesher puts it half a voxel towards +x +y +z)."""
+    n = 32
+    x, y, z = numpy.meshgrid(numpy.arange(n), numpy.arange(n), numpy.arange(n), indexing="ij")
+    blob = numpy.exp(-((x - 10) ** 2 + (y - 16) ** 2 + (z - 20) ** 2) / 30.0)
+    blob[blob < 1e-3] = 0.0
+    m = numpy.identity(4)
+    m[0, 0] = m[1, 1] = m[2, 2] = 0.1
+    m[3, :3] = (1.0, 2.0, 3.0)
+    path = os.path.join(scratch, "blob.vdb")
+    addon.vdb.write(path, numpy.stack([blob, 0.5 * blob, 0.25 * blob], axis=-1), m)
+    volume = bpy.data.volumes.new("blob")
+    volume.filepath = path
+    volume_object = bpy.data.objects.new("blob", volume)
+    mesher = bpy.data.objects.new("blob mesh", bpy.data.meshes.new("blob mesh"))
+    for obj in (volume_object, mesher):
+        bpy.context.scene.collection.objects.link(obj)
+    modifier = mesher.modifiers.new("to mesh", "VOLUME_TO_MESH")
+    modifier.object, modifier.grid_name, modifier.threshold = volume_object, "density", 0.3
+    bpy.context.view_layer.update()
+    mesh = mesher.evaluated_get(bpy.context.evaluated_depsgraph_get()).to_mesh()
+    co = numpy.array([list(v.co) for v in mesh.vertices])
+    want = math.sqrt(30.0 * math.log(0.5879 / 0.3)) * 0.1
+    if len(co) == 0:
+        fail("Blender meshed nothing from the written .vdb")
+    centre, radius = co.mean(axis=0), numpy.linalg.norm(co - co.mean(axis=0), axis=1).mean()
+    if numpy.abs(centre - (2.0, 3.6, 5.0)).max() > 0.075 or abs(radius - want) > 0.05:
+        fail("the .vdb blob meshes around %s with radius %.3f m, expected (2.0, 3.6, 5.0) and "
+             "%.3f m" % (centre, radius, want))
+    for obj in (mesher, volume_object):
+        bpy.data.objects.remove(obj)
+
+
 def check_volume_and_particles(driver):
-    """A volume box and an emitter Empty: lit voxels inside the box, particle trails."""
+    """A volume box and an emitter Empty: a Volume object of the box's grids (OpenVDB), lit
+    inside the box, and particle trails."""
     bpy.context.scene.cursor.location = (0.0, 0.0, 1.0)
     bpy.ops.lightscope.add_tool(kind="VOLUME")
     volume = bpy.context.active_object
     bpy.ops.lightscope.add_tool(kind="EMITTER")
     emitter = bpy.context.active_object
     bpy.context.view_layer.update()
-    voxels = driver.until("lit voxels of the volume", lambda: (
-        bpy.data.objects.get(volume.name + " voxels") or None) and len(
-        bpy.data.objects[volume.name + " voxels"].data.vertices) > 0 and bpy.data.objects[
-        volume.name + " voxels"])
-    co = numpy.empty(len(voxels.data.vertices) * 3, dtype=numpy.float32)
-    voxels.data.vertices.foreach_get("co", co)
-    offset = numpy.abs(co.reshape(-1, 3) - (0.0, 0.0, 1.0)).max()
-    if offset > volume.empty_display_size:
-        fail("a voxel %.3f m from the box centre, outside its half extent %.3f m"
-             % (offset, volume.empty_display_size))
+    name = volume.name + " volume"
+
+    def lit_voxels():
+        """The Volume object's bounds once its newest .vdb holds light, else None."""
+        obj = bpy.data.objects.get(name)
+        if obj is None:
+            return None
+        if not obj.data.grids.load() or sorted(g.name for g in obj.data.grids) != ["color",
+                                                                                 "density"]:
+            fail("the volume's .vdb did not load: %r" % obj.data.grids.error_message)
+        bpy.context.view_layer.update()
+        corners = numpy.array([list(c) for c in obj.evaluated_get(
+            bpy.context.evaluated_depsgraph_get()).bound_box])
+        return corners.tolist() if numpy.ptp(corners, axis=0).min() > 0 else None
+
+    corners = numpy.array(driver.until("a VDB Volume object with light in it", lit_voxels))
+    voxel = 2.0 * volume.empty_display_size / volume.lightscope.resolution
+    inside = numpy.abs(corners - (0.0, 0.0, 1.0)).max() <= volume.empty_display_size + voxel
+    if not inside or numpy.ptp(corners, axis=0).min() < voxel:
+        fail("the volume's voxels span %s, not inside the box of half size %.2f m around "
+             "(0, 0, 1)" % (corners, volume.empty_display_size))
     trails = driver.until("particle trails", lambda: (
         bpy.data.objects.get("Particle trails " + emitter.name) or None) and len(
         bpy.data.objects["Particle trails " + emitter.name].data.splines) > 0)
@@ -230,6 +280,7 @@ def main():
     scratch = tempfile.mkdtemp(prefix="lightscope-blender-test-")
     mirror = build_scene()
     addon = install_addon(proto_dir, scratch)
+    check_vdb_writer(addon, scratch)
     driver = Driver(addon)
     link = driver.link
     server = server_process.ServerProcess(os.path.join(scratch, "data"),

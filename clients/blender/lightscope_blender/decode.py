@@ -1,13 +1,13 @@
 # Owns turning Watch events into ready-to-copy data on the stream thread (no bpy): frames and
 # cube maps as Blender image pixels (RGBA float32, row 0 at the bottom), light paths, spherical
-# plots and particle trails in Blender's axes, volumes as float grids. The main thread's timer
+# plots and particle trails in Blender's axes, volumes as .vdb files. The main thread's timer
 # only copies these into Blender data, which keeps it within a few milliseconds.
 import dataclasses
 
 import numpy
 
 from . import axes
-from . import voxels
+from . import volume_files
 
 
 @dataclasses.dataclass
@@ -60,6 +60,7 @@ class EventDecoder:
 
     def __init__(self):
         self.scene_version = 0
+        self.volumes = volume_files.VolumeFiles()
 
     def __call__(self, event):
         kind = event.WhichOneof("event")
@@ -106,9 +107,8 @@ class EventDecoder:
         irr = update.irradiance
         return ProbeResult((irr.r, irr.g, irr.b), update.illuminance_lux, cube, plot)
 
-    @staticmethod
-    def _volume(update):
-        return voxels.lit_voxels(update, voxels.volume_grid(update))
+    def _volume(self, update):
+        return self.volumes(update)
 
     @staticmethod
     def _particles(states):

@@ -112,6 +112,7 @@ class LiveLink:
         `wait`)."""
         if self.pump is not None:
             self.pump.stop()
+            self.pump.prepare.volumes.close()  # the decoder's scratch files
         if self.session_id is not None and self.client is not None:
             client, sid = self.client, self.session_id
             self.submit(lambda: client.close_session(sid), on_error=lambda e: None)

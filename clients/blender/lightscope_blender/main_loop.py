@@ -43,7 +43,7 @@ def _apply(scene, decoded):
     elif kind == "particles":
         results_curves.show_trails(scene, name, decoded.data)
     else:
-        results_volume.show_voxels(scene, name, *decoded.data)
+        results_volume.show_volume(scene, name, decoded.data)
 
 
 def tick():

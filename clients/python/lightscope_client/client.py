@@ -336,7 +336,7 @@ class EventPump:
 
     def __init__(self, stream, prepare=None):
         self._stream = stream
-        self._prepare = prepare
+        self.prepare = prepare
         self._latest = {}
         self._lock = threading.Lock()
         self._thread = threading.Thread(target=self._run, name="lightscope-watch", daemon=True)
@@ -350,7 +350,7 @@ class EventPump:
     def _run(self):
         try:
             for event in self._stream:
-                value = self._prepare(event) if self._prepare else event
+                value = self.prepare(event) if self.prepare else event
                 with self._lock:
                     self._latest[event_key(event)] = value
         except Exception as e:  # grpc.RpcError, or a bad event prepare() refused
