@@ -197,6 +197,21 @@ def check_vdb_writer(addon, scratch):
         bpy.data.objects.remove(obj)
 
 
+def check_disc_probe(driver, link, probe):
+    """The probe Empty turned into a Circle facing the lamp (local Y rotated to -X): the add-on
+    sends UpdateProbe (same tool id) with the disc normal in the server's axes, (-1, 0, 0)."""
+    tool_id = link.tools[probe.name].tool_id
+    probe.empty_display_type = "CIRCLE"
+    probe.rotation_euler = (0.0, 0.0, math.pi / 2)
+    bpy.context.view_layer.update()
+    state = driver.until("the disc probe", lambda: (
+        not link.tools[probe.name].pending and "normal" in link.tools[probe.name].definition
+        and link.tools[probe.name]))
+    if state.tool_id != tool_id or not close(state.definition["normal"], (-1.0, 0.0, 0.0)):
+        fail("disc probe %s (tool %s), expected tool %s with normal (-1, 0, 0)"
+             % (state.definition, state.tool_id, tool_id))
+
+
 def check_volume_and_particles(driver):
     """A volume box and an emitter Empty: a Volume object of the box's grids (OpenVDB), lit
     inside the box, and particle trails."""
@@ -339,6 +354,7 @@ def main():
             fail("no lamp curve after the edit: %s" % link.paths[probe.name])
 
         check_live_edits(driver, link)
+        check_disc_probe(driver, link, probe)
         check_volume_and_particles(driver)
 
         pump = link.pump

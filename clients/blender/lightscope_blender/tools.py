@@ -1,7 +1,7 @@
 # Owns the tools as Blender objects: the definition an Empty tagged as a probe, volume box or
 # particle emitter stands for (in the server's axes), and keeping the session's tools in step
-# with them (add, update, remove with its results) through the request thread. UpdateProbe exists;
-# volumes and emitters have no update call, so a changed one is removed and added again.
+# with them (add, update, remove with its results) through the request thread. Probes change by
+# UpdateProbe; volumes and emitters have no update call, so a changed one is removed and added.
 import dataclasses
 
 from mathutils import Vector

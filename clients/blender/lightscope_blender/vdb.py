@@ -47,9 +47,8 @@ def _offset(x, y, z, child_edge, log2_dim):
 
 
 def _tree(grid, channels, zero):
-    """Topology and buffers of a tree holding grid[x, y, z(, c)] (index space from 0), with the
-    voxels whose first-channel magnitude is > 0 active."""
-    n = grid.shape[0]
+    """Topology and buffers of a tree holding grid[x, y, z(, c)] (index space from 0, at most
+    4096 per edge: one root child), the voxels with a non-zero channel active."""
     dtype = "<f4"
     active = (numpy.abs(grid).max(axis=-1) if channels > 1 else grid) > 0
     leaves = [tuple(int(c) for c in o) for o in
@@ -85,8 +84,8 @@ def _tree(grid, channels, zero):
 
 
 def _grid(name, type_name, value_type, grid_class, index_to_world, tree):
-    """One grid: descriptor, stream offsets (relative to `start`, patched by write()), compression,
-    metadata, transform, topology and buffers."""
+    """One grid as (descriptor header, body: compression flags, metadata and transform,
+    topology and buffers, the body's size); write() puts the stream offsets between them."""
     head = _string(name) + _string(type_name) + _string("")
     body = struct.pack("<I", 0)  # no compression
     body += _metadata([("class", "string", grid_class.encode()),
@@ -104,6 +103,8 @@ def write(path, grid_rgb, index_to_world, metadata=()):
     "color" (RGB). index_to_world: 4x4 row-vector matrix (world = [i j k 1] @ M), in the
     caller's axes."""
     rgb = numpy.ascontiguousarray(grid_rgb, dtype=numpy.float32)
+    if max(rgb.shape[:3]) > NODE5:
+        raise ValueError("a grid of %s voxels does not fit one root child" % (rgb.shape[:3],))
     luminance = rgb @ numpy.array([0.2126, 0.7152, 0.0722], dtype=numpy.float32)
     grids = [
         _grid("density", "Tree_float_5_4_3", "float", "fog volume", index_to_world,

@@ -1,8 +1,7 @@
 # Owns the ctest registration of the Python client's end-to-end tests (test_python_client.py,
-# test_client_calls.py), the client's example scripts (clients/python/examples, by
-# test_examples.py) and the Blender
-# add-on's headless test (tests/blender): Debian's Python (python3-grpcio, python3-protobuf) and
-# Debian's Blender run them against the built server and CLI.
+# test_client_calls.py), of its example scripts (clients/python/examples, run by
+# test_examples.py) and of the Blender add-on's headless test (tests/blender): Debian's Python
+# (python3-grpcio, python3-protobuf) and Debian's Blender run them against the built server.
 set(LIGHTSCOPE_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH
     "Python with grpcio and protobuf for the Python client test (not a pyenv one)")
 find_program(LIGHTSCOPE_BLENDER blender)

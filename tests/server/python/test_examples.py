@@ -103,7 +103,8 @@ class ExamplesTest(unittest.TestCase):
     def test_false_colour(self):
         """An illuminance frame in lx with a 256-colour legend, ticks within its range, and a
         PNG file."""
-        out = self.run_example("false_colour.py", "--colour-map", "heated_body", "--output", "fc.png")
+        out = self.run_example("false_colour.py", "--colour-map", "heated_body",
+                               "--output", "fc.png")
         self.assertEqual(out["unit"], "lx")
         self.assertEqual(out["legend_bytes"], 768)
         lo, hi = out["range"]
