@@ -334,6 +334,10 @@ def main():
         steady_end = time.monotonic() + STEADY
         driver.until("%.0f s of updates" % STEADY, lambda: time.monotonic() > steady_end)
         timed = list(link.stats.update_ms), list(link.stats.update_cpu_ms)
+        shown = sorted(o.name for o in curves(probe.name))
+        if len(shown) != len(link.paths[probe.name]):  # replaced in place, never duplicated
+            fail("%d path curves after %d updates for %d paths: %s" % (
+                len(shown), len(timed[0]), len(link.paths[probe.name]), shown))
 
         check_image("Lightscope render", (96, 54))
         check_image(probe.name + " cube map", (6 * 32, 32))
