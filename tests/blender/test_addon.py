@@ -212,6 +212,23 @@ def check_disc_probe(driver, link, probe):
              % (state.definition, state.tool_id, tool_id))
 
 
+def check_bad_expression(driver, link, probe):
+    """A light-path expression the server refuses: the panel shows INVALID_ARGUMENT with the
+    server's reason and the probe keeps its tool; a good one afterwards clears the error."""
+    tool_id = link.tools[probe.name].tool_id
+    probe.lightscope.selection, probe.lightscope.expression = "expression", "L (S D"
+    bpy.context.view_layer.update()
+    driver.until("the refused expression", lambda: link.state == "Error", check_errors=False)
+    if not link.message.startswith("INVALID_ARGUMENT: ") or "unclosed" not in link.message:
+        fail("a refused expression shows %r" % link.message)
+    if link.tools[probe.name].tool_id != tool_id:
+        fail("the refused UpdateProbe lost the probe's tool id")
+    probe.lightscope.expression = "L.*S D"
+    bpy.context.view_layer.update()
+    driver.until("the accepted expression", lambda: link.state == "Rendering",
+                 check_errors=False)
+
+
 def check_volume_and_particles(driver):
     """A volume box and an emitter Empty: a Volume object of the box's grids (OpenVDB), lit
     inside the box, and particle trails."""
@@ -359,6 +376,7 @@ def main():
 
         check_live_edits(driver, link)
         check_disc_probe(driver, link, probe)
+        check_bad_expression(driver, link, probe)
         check_volume_and_particles(driver)
 
         pump = link.pump

@@ -88,6 +88,11 @@ class LiveLink:
         self.message = describe(error)
         self.state = "Error"
 
+    def report_success(self):
+        """A call of the live session succeeded: a refused edit or tool before it is history."""
+        if self.live and self.state == "Error" and not (self.pump and self.pump.done.is_set()):
+            self.state, self.message = "Rendering", ""
+
     @property
     def live(self):
         return self.session_id is not None

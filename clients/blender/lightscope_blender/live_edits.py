@@ -171,6 +171,7 @@ def flush(scene, now=None):
         CHANGES.in_flight = False
         LINK.edit_base_version = version
         LINK.edits_answered += 1
+        LINK.report_success()
 
     def failed(error):
         CHANGES.in_flight = False

@@ -86,6 +86,7 @@ def sync(scene):
 
         def done(tool_id, state=new_state):
             state.tool_id, state.pending = tool_id, False
+            LINK.report_success()
 
         def failed(error, state=new_state, kept=old if kind == "probe" else None):
             state.tool_id, state.pending = kept, False  # a refused UpdateProbe keeps the old
