@@ -216,17 +216,21 @@ def check_bad_expression(driver, link, probe):
     """A light-path expression the server refuses: the panel shows INVALID_ARGUMENT with the
     server's reason and the probe keeps its tool; a good one afterwards clears the error."""
     tool_id = link.tools[probe.name].tool_id
+    errors = len(link.errors)
     probe.lightscope.selection, probe.lightscope.expression = "expression", "L (S D"
     bpy.context.view_layer.update()
-    driver.until("the refused expression", lambda: link.state == "Error", check_errors=False)
-    if not link.message.startswith("INVALID_ARGUMENT: ") or "unclosed" not in link.message:
-        fail("a refused expression shows %r" % link.message)
+    driver.until("the refused expression", lambda: len(link.errors) > errors,
+                 check_errors=False)
+    if not link.errors[-1].startswith("INVALID_ARGUMENT: ") or "unclosed" not in link.errors[-1]:
+        fail("a refused expression shows %r" % link.errors[-1])
     if link.tools[probe.name].tool_id != tool_id:
         fail("the refused UpdateProbe lost the probe's tool id")
     probe.lightscope.expression = "L.*S D"
     bpy.context.view_layer.update()
-    driver.until("the accepted expression", lambda: link.state == "Rendering",
-                 check_errors=False)
+    good = {"expression": "L.*S D"}
+    driver.until("the accepted expression", lambda: (
+        link.tools[probe.name].definition["selection"] == good
+        and not link.tools[probe.name].pending and link.state == "Rendering"), check_errors=False)
 
 
 def check_volume_and_particles(driver):

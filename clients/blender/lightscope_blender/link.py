@@ -37,6 +37,7 @@ class LiveLink:
         self.worker = None
         self.state = "Not connected"
         self.message = ""
+        self.errors = []  # every error reported, oldest first (the panel shows the latest)
         self.stats = Stats()
         self.reset_session()
 
@@ -87,6 +88,7 @@ class LiveLink:
     def report_error(self, error):
         self.message = describe(error)
         self.state = "Error"
+        self.errors.append(self.message)
 
     def report_success(self):
         """A call of the live session succeeded: a refused edit or tool before it is history."""

@@ -355,6 +355,8 @@ class EventPump:
                     self._latest[event_key(event)] = value
         except Exception as e:  # grpc.RpcError, or a bad event prepare() refused
             self.error = e
+            if not isinstance(e, grpc.RpcError):
+                self._stream.cancel()  # nobody reads it any more
         finally:
             self.done.set()
 
