@@ -13,6 +13,7 @@ packages=(
   libspdlog-dev libcli11-dev libcpp-httplib-dev
   ocl-icd-opencl-dev opencl-headers pocl-opencl-icd
   libgtest-dev nlohmann-json3-dev python3 python3-grpcio python3-protobuf
+  blender python3-numpy
   chromium
 )
 
@@ -40,4 +41,12 @@ fi
 echo "setup: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $sudo apt-get update -qq
+# Blender (the add-on's headless test) is not built for every architecture: without it the test
+# reports itself skipped, and everything else is still installed.
+if [[ " ${missing[*]} " == *" blender "* ]] && ! apt-cache show blender >/dev/null 2>&1; then
+  echo "setup: Debian package blender is not available here; the Blender add-on test is skipped"
+  available=()
+  for p in "${missing[@]}"; do [ "$p" = blender ] || available+=("$p"); done
+  missing=("${available[@]}")
+fi
 $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -15,8 +15,6 @@ import json
 import math
 import os
 import shutil
-import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -25,6 +23,7 @@ import unittest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "clients", "python"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 
 def _required_env(name):
@@ -34,7 +33,7 @@ def _required_env(name):
     return os.path.abspath(value)
 
 
-SERVER = _required_env("LIGHTSCOPE_SERVER")
+os.environ["LIGHTSCOPE_SERVER"] = _required_env("LIGHTSCOPE_SERVER")
 CLI = _required_env("LIGHTSCOPE_CLI")
 os.environ["LIGHTSCOPE_PYTHON_PROTO"] = _required_env("LIGHTSCOPE_PYTHON_PROTO")
 OIIOTOOL = shutil.which("oiiotool")
@@ -44,6 +43,8 @@ if OIIOTOOL is None:
 import grpc  # noqa: E402  (after the checks, so that a missing setup reads clearly)
 
 import lightscope_client as lc  # noqa: E402
+from client_test_case import CALL_TIMEOUT, WATCH_TIMEOUT, ClientTestCase  # noqa: E402
+from client_test_case import TestServer as ServerProcess  # noqa: E402
 
 # The render and probe both runs use: small, so the whole file takes seconds.
 WIDTH, HEIGHT = 64, 64
@@ -54,8 +55,6 @@ PROBE_CENTRE = (0.0, 1.0, 0.0)  # m, the middle of the Cornell box
 PROBE_RADIUS = 0.1              # m
 PROBE_RESOLUTION = 8            # texels per face edge
 TOKEN = "s3cret-token"
-CALL_TIMEOUT = 20.0             # s, every unary call
-WATCH_TIMEOUT = 30.0            # s, longest a Watch loop may wait for the final state
 
 
 def run(*args):
@@ -83,66 +82,6 @@ def exr_half_values(path, scratch):
     half = os.path.join(scratch, os.path.basename(path) + ".half.exr")
     run(OIIOTOOL, path, "-d", "half", "-o", half)
     return lc.to_half_precision(exr_values(half))
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-class ServerProcess:
-    """The real lightscope-server on a free loopback port; its output goes to a log file."""
-
-    def __init__(self, data_dir, *extra):
-        self.data_dir = data_dir
-        self.extra = list(extra)
-        self.process = None
-
-    def start(self, timeout=20.0):
-        self.port = free_port()
-        self.address = "127.0.0.1:%d" % self.port
-        self.log_path = os.path.join(self.data_dir + ".log")
-        log = open(self.log_path, "a")
-        self.log_start = log.tell()  # a restart appends: look for "ready" after this
-        self.process = subprocess.Popen(
-            [SERVER, "--data-dir", self.data_dir, "--listen", self.address, "--http", ""]
-            + self.extra, stdout=log, stderr=subprocess.STDOUT)
-        log.close()
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if self.process.poll() is not None:
-                raise AssertionError("lightscope-server exited with %d:\n%s"
-                                     % (self.process.returncode, self.log()))
-            if "lightscope-server: ready" in self.log()[self.log_start:]:
-                return self
-            time.sleep(0.02)
-        raise AssertionError("lightscope-server not ready after %.0f s:\n%s"
-                             % (timeout, self.log()))
-
-    def log(self):
-        with open(self.log_path) as f:
-            return f.read()
-
-    def alive(self):
-        return self.process is not None and self.process.poll() is None
-
-    def stop(self):
-        """SIGTERM, as an operator stops it; returns the exit code."""
-        if self.process is None:
-            return None
-        if self.process.poll() is None:
-            self.process.send_signal(signal.SIGTERM)
-            try:
-                self.process.wait(15)
-            except subprocess.TimeoutExpired:
-                self.process.kill()
-                self.process.wait()
-        code, self.process = self.process.returncode, None
-        return code
-
-    def client(self, token=None):
-        return lc.Client(self.address, token=token, timeout=CALL_TIMEOUT)
 
 
 class FlakyClient(lc.Client):
@@ -175,7 +114,7 @@ class FlakyClient(lc.Client):
         return super().get_upload(upload_id)
 
 
-class PythonClientTest(unittest.TestCase):
+class PythonClientTest(ClientTestCase):
     """One server for most tests; the auth/limits/restart test starts its own."""
 
     @classmethod
@@ -205,15 +144,6 @@ class PythonClientTest(unittest.TestCase):
         shutil.rmtree(cls.tmp, ignore_errors=True)
         if code != 0:
             raise AssertionError("lightscope-server exited with %s after SIGTERM" % code)
-
-    def assertStatus(self, code, fn, *args, **kwargs):
-        """fn(...) raises grpc.RpcError with `code`; returns its details."""
-        with self.assertRaises(grpc.RpcError) as cm:
-            result = fn(*args, **kwargs)
-            if isinstance(result, lc.WatchStream):  # a stream fails when read
-                next(result)
-        self.assertEqual(cm.exception.code(), code, cm.exception.details())
-        return cm.exception.details()
 
     def paused_session(self, iterations):
         return self.client.create_session(
@@ -319,10 +249,7 @@ class PythonClientTest(unittest.TestCase):
         tool = self.client.add_probe(sid, PROBE_CENTRE, PROBE_RADIUS,
                                      resolution=PROBE_RESOLUTION).tool_id
         self.client.resume_session(sid)
-        deadline = time.monotonic() + WATCH_TIMEOUT
-        while self.client.get_session(sid).state != lc.pb.sessions.SESSION_STATE_FINISHED:
-            self.assertLess(time.monotonic(), deadline, "the one-pass session did not finish")
-            time.sleep(0.02)
+        self.wait_finished(self.client, sid)
         p = self.client.export_probe(sid, tool)
         self.client.close_session(sid)
 
