@@ -136,6 +136,8 @@ pb::ProbeUpdate buildProbeUpdate(const LiveSession& live, uint32_t id, const Pro
     toProto(probe.totalFlux(), *u.mutable_total_flux());
     toProto(probe.irradiance(), *u.mutable_irradiance());
     u.set_illuminance_lux(double(luminance(probe.irradiance()) * kLumensPerWatt));
+    u.set_irradiance_kind(probe.irradianceIsScalar() ? pb::IRRADIANCE_KIND_SCALAR
+                                                     : pb::IRRADIANCE_KIND_PLANAR);
     u.set_resolution(uint32_t(probe.layout().resolution()));
     const bool stream = precision == Precision::Stream;
     if (!stream || options.cube_map()) {

@@ -98,10 +98,13 @@ int runProbe(const ProbeOptions& o) {
     std::printf("probe %s, selection %s, %llu photons\n", o.sphere.empty() ? "disc" : "sphere",
                 selection.description().c_str(),
                 static_cast<unsigned long long>(probe.photonsEmitted()));
-    std::printf(
-        "total flux %.4g W (%.4g lm); irradiance over the cross-section %.4g W/m^2 (%.4g lx)\n",
-        double(average(flux)), double(luminance(flux) * kLumensPerWatt),
-        double(average(irradiance)), double(luminance(irradiance) * kLumensPerWatt));
+    std::printf("total flux %.4g W (%.4g lm); %s %.4g W/m^2 (%.4g lx)\n", double(average(flux)),
+                double(luminance(flux) * kLumensPerWatt),
+                probe.irradianceIsScalar()
+                    ? "scalar irradiance (fluence rate, flux over pi r^2; a flat meter reads half "
+                      "of it under a uniform hemisphere)"
+                    : "irradiance of the gathered side(s)",
+                double(average(irradiance)), double(luminance(irradiance) * kLumensPerWatt));
     for (size_t i = 0; i < paths.size() && i < 5; ++i) {
         std::printf("  %s\n", describeLightPath(paths[i], scene).c_str());
     }

@@ -77,10 +77,13 @@ public:
     // Radiance low-pass filtered against flicker: a 3 x 3 binomial (1 2 1) kernel over each
     // texel's neighbours in direction space, so it crosses face seams.
     std::vector<Rgb> filteredRadiance() const;
-    // Everything gathered per pass (W), and that over the cross-section (W/m^2; for a disc, the
-    // irradiance of the gathered side(s)).
+    // Everything gathered per pass (W), and that over the cross-section (W/m^2). For a disc
+    // that is the planar irradiance of the gathered side(s), what a flat meter there reads; for
+    // a sphere, Phi / (pi r^2) is scalar irradiance (fluence rate): 2 pi L under a uniform
+    // hemisphere of radiance L, where a flat meter facing it reads pi L.
     Rgb totalFlux() const;
     Rgb irradiance() const;
+    bool irradianceIsScalar() const { return std::holds_alternative<SphereProbe>(shape_); }
     const KeptPhoton& kept(uint32_t texel) const { return kept_[texel]; }
 
 private:

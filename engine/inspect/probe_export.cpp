@@ -77,10 +77,12 @@ std::string lightPathsJson(const Probe& probe, const std::vector<LightPath>& pat
     }
     probeJson["passes"] = probe.passes();
     probeJson["photons_emitted"] = probe.photonsEmitted();
-    nlohmann::json out = {{"probe", probeJson},
-                          {"total_flux_W", vec(probe.totalFlux())},
-                          {"irradiance_W_per_m2", vec(probe.irradiance())},
-                          {"paths", nlohmann::json::array()}};
+    nlohmann::json out = {
+        {"probe", probeJson},
+        {"total_flux_W", vec(probe.totalFlux())},
+        {probe.irradianceIsScalar() ? "scalar_irradiance_W_per_m2" : "irradiance_W_per_m2",
+         vec(probe.irradiance())},
+        {"paths", nlohmann::json::array()}};
     for (const LightPath& path : paths) {
         nlohmann::json points = nlohmann::json::array();
         for (const LightPathPoint& p : path.points) {

@@ -165,6 +165,7 @@ int exportProbe(Remote& remote, const ToolTarget& t, const std::string& prefix) 
     checkPayload("probe radiance", u.radiance().size(), texels * 3 * sizeof(float));
     checkPayload("probe counts", size_t(u.counts_size()), texels);
     writeRawPair(prefix, u.radiance(), u.counts());
+    const bool scalar = u.irradiance_kind() == pb::IRRADIANCE_KIND_SCALAR;
     const nlohmann::json json = {
         {"format", "lightscope probe cube map, raw float32"},
         {"file", fileName(prefix + ".raw")},
@@ -184,6 +185,8 @@ int exportProbe(Remote& remote, const ToolTarget& t, const std::string& prefix) 
           {"flux", "W per pass"},
           {"irradiance", "W/m^2"},
           {"illuminance", "lx"}}},
+        {"irradiance_kind", scalar ? "scalar (fluence rate: flux over pi r^2)"
+                                   : "planar (the disc's gathered side(s))"},
         {"session", t.session},
         {"tool_id", u.tool_id()},
         {"iteration", u.iteration()},
@@ -192,11 +195,10 @@ int exportProbe(Remote& remote, const ToolTarget& t, const std::string& prefix) 
         {"irradiance_W_per_m2", rgbJson(u.irradiance())},
         {"illuminance_lux", u.illuminance_lux()}};
     writeTextFile(prefix + ".json", json.dump(2));
-    std::printf("probe %u at iteration %llu, %s photons: total flux %.4g W per pass, illuminance "
-                "%.4g lx\n",
+    std::printf("probe %u at iteration %llu, %s photons: total flux %.4g W per pass, %s %.4g lx\n",
                 u.tool_id(), static_cast<unsigned long long>(u.iteration()),
                 formatCount(double(u.photons_emitted())).c_str(), meanRgb(u.total_flux()),
-                u.illuminance_lux());
+                scalar ? "scalar illuminance" : "illuminance", u.illuminance_lux());
     std::printf("wrote %s.raw (%ux%u x 6 faces, float32 RGB radiance, W/(m^2 sr)), %s-counts.raw "
                 "(uint32 photons per texel) and %s.json\n",
                 prefix.c_str(), u.resolution(), u.resolution(), prefix.c_str(), prefix.c_str());

@@ -254,10 +254,11 @@ class PythonClientTest(ClientTestCase):
         self.client.close_session(sid)
 
         self.assertEqual(p.iteration, 1)
+        self.assertEqual(p.irradiance_kind, lc.pb.events.IRRADIANCE_KIND_SCALAR)  # a sphere
         self.assertEqual(p.photons_emitted, self.probe_json["probe"]["photons_emitted"])
         for name, got, want in (("total_flux", p.total_flux, self.probe_json["total_flux_W"]),
                                 ("irradiance", p.irradiance,
-                                 self.probe_json["irradiance_W_per_m2"])):
+                                 self.probe_json["scalar_irradiance_W_per_m2"])):
             for channel, w in zip((got.r, got.g, got.b), want):
                 self.assertGreater(w, 0.0)
                 self.assertAlmostEqual(channel / w, 1.0, delta=1e-5, msg=name)
