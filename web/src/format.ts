@@ -41,3 +41,20 @@ export function formatDuration(seconds: number): string {
   const m = Math.floor(seconds / 60);
   return `${m} min ${String(Math.floor(seconds - m * 60)).padStart(2, '0')} s`;
 }
+
+// Tick values for a log axis over [min, max]: 1, 2 and 5 times the powers of ten inside it,
+// thinned to at most `most`.
+export function logTicks(min: number, max: number, most = 6): number[] {
+  if (!(min > 0 && max > min)) return [];
+  const ticks: number[] = [];
+  for (let e = Math.floor(Math.log10(min)); e <= Math.ceil(Math.log10(max)); ++e) {
+    for (const m of [1, 2, 5]) {
+      const v = Number((m * 10 ** e).toPrecision(3));
+      if (v >= min && v <= max) ticks.push(v);
+    }
+  }
+  const decades = ticks.filter((v) => Number(v.toExponential().split('e')[0]) === 1);
+  const pick = ticks.length <= most ? ticks : decades.length >= 2 ? decades : ticks;
+  const step = Math.ceil(pick.length / most);
+  return pick.filter((_, i) => i % step === 0);
+}

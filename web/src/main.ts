@@ -1,13 +1,17 @@
-// Owns putting the page together: picks the session (?session=ID or the first running one),
-// loads its scene, wires the Watch stream to the image, status, panels and overlays, sends
-// camera moves (throttled) and tool edits, and keeps the URL in step with the UI state.
+// Owns putting the page together: the token login, picks the session (?session=ID or the first
+// running one), loads its scene, wires the Watch stream to the image, status, panels and
+// overlays (probes, volumes, emitters), sends camera moves (throttled) and tool edits, and keeps
+// the URL in step with the UI state.
 import './style.css';
 import * as THREE from 'three';
-import { connectApi, errorText } from './api/client';
+import { connectApi, errorText, isUnauthenticated } from './api/client';
 import {
   cameraMessage, cameraState, frameSubscription, probeDefinition, selectionMessage,
 } from './api/convert';
+import { ExactValues } from './api/exactValues';
 import { SessionStream, type WatchInit } from './api/sessionStream';
+import { keepToken, takeToken } from './api/token';
+import { setupEmitters } from './emitterTool';
 import { SelectionPreset, type Selection } from './gen/lightscope/v1/common_pb';
 import { ClusterBy, type Event } from './gen/lightscope/v1/events_pb';
 import type { SceneInfo } from './gen/lightscope/v1/scenes_pb';
@@ -20,25 +24,35 @@ import { ImagePanel } from './panels/imagePanel';
 import { ProbePanel } from './panels/probePanel';
 import type { SelectionContext } from './panels/selectionEditor';
 import { StatusBar } from './panels/statusBar';
+import { TokenLogin } from './panels/tokenLogin';
 import { Store } from './state/store';
-import { presetNames, type SelectionState, type ToolDef } from './state/uiState';
+import { presetNames, type ProbeDef, type SelectionState } from './state/uiState';
 import { decodeState, encodeState } from './state/url';
 import { throttle } from './throttle';
+import { addTool, knownDefs, removeTool, setToolDef, type ToolContext } from './toolContext';
 import { applyCamera, readCamera } from './view/cameraSync';
 import { ImageLayer } from './view/imageLayer';
 import { ProbeOverlay } from './view/probeOverlay';
 import { SceneModel } from './view/sceneModel';
 import { Viewer } from './view/viewer';
+import { setupVolumes } from './volumeTool';
 
 const $ = (id: string) => document.getElementById(id)!;
-const params = new URLSearchParams(location.search);
-const token = params.get('token') ?? localStorage.getItem('lightscope-token');
+const { token, href } = takeToken(sessionStorage, location.href);
+if (href !== location.href) history.replaceState(null, '', href);
 const api = connectApi(location.origin, token);
 const store = new Store(decodeState(location.search));
 store.subscribe((s) => {
   const query = encodeState(s);
-  history.replaceState(null, '', query ? `?${query}${token && params.has('token') ? `&token=${token}` : ''}` : location.pathname);
+  history.replaceState(null, '', query ? `?${query}` : location.pathname);
 });
+const login = new TokenLogin(token !== null, (pasted) => {
+  keepToken(sessionStorage, pasted);
+  location.reload();
+});
+$('topbar').append(login.element,
+                   h('button', { 'data-testid': 'token-button', title: 'the access token of a server with --token-file',
+                                 onclick: () => login.open() }, token ? 'token ✓' : 'token'));
 
 const noticeElement = $('notice');
 let noticeTimer: ReturnType<typeof setTimeout> | null = null;
@@ -84,7 +98,8 @@ async function start(): Promise<void> {
     scene = await api.scenes.getScene({ sceneId: info.sceneId });
   } catch (e) {
     status.setConnection({ kind: 'error', error: errorText('open session', e) });
-    notice(errorText('open session', e));
+    if (isUnauthenticated(e)) login.open(errorText('open session', e));
+    else notice(errorText('open session', e));
     return;
   }
   const sessionId = info.sessionId;
@@ -131,6 +146,8 @@ async function start(): Promise<void> {
         probes: { plot: true, maxRateHz: 4 },
         lightPaths: { epsilon: s.epsilon, maxRateHz: 2,
                       clusterBy: s.clusterBy === 'object' ? ClusterBy.OBJECT : ClusterBy.INTERACTION },
+        volumes: { maxRateHz: 2 },
+        particles: { maxRateHz: 10 },
       };
       stream.watch(request);
     }, 30);
@@ -153,49 +170,48 @@ async function start(): Promise<void> {
 
   const overlay = new ProbeOverlay(viewer);
   overlay.setSceneDiagonal(diagonal);
-  let placing: 'sphere' | 'disc' | '' = '';
-  let sessionTools: number[] = [];
-  const probeDefs = () => new Map(sessionTools.filter((id) => store.get().tools[id])
-    .map((id): [number, ToolDef] => [id, store.get().tools[id]]));
-  const setTool = (id: number, def: ToolDef | null) => {
-    const tools = { ...store.get().tools };
-    if (def) tools[id] = def; else delete tools[id];
-    store.set({ tools });
+  // What a click on the scene places ('' = nothing: clicks only pick).
+  let placing: 'sphere' | 'disc' | 'emitter' | '' = '';
+  const setPlacing = (kind: typeof placing) => {
+    placing = placing === kind ? '' : kind;
+    viewport.classList.toggle('placing', placing !== '');
+    probePanel.setPlacing(placing);
+    emitters.panel.setPlacing(placing === 'emitter');
   };
+  let probeIds: number[] = [];
+  const tools: ToolContext = {
+    api, sessionId, store, viewer, selection: selectionContext, diagonal, call,
+    bounds: { min: [bmin.x, bmin.y, bmin.z], max: [bmax.x, bmax.y, bmax.z] },
+    refreshTools: () => refreshTools(),
+  };
+  const updateProbe = (id: number, def: ProbeDef) => void call('UpdateProbe', async () => {
+    await api.sessions.updateProbe({ sessionId, toolId: id, probe: probeDefinition(def) });
+    setToolDef(store, id, def);
+  });
   const probePanel = new ProbePanel(store, selectionContext, names, {
-    place: (kind) => {
-      placing = placing === kind ? '' : kind;
-      viewport.classList.toggle('placing', placing !== '');
-      probePanel.setPlacing(placing);
-    },
-    remove: (id) => void call('RemoveTool', async () => {
-      await api.sessions.removeTool({ sessionId, toolId: id });
-      setTool(id, null);
-      if (store.get().selected === id) store.set({ selected: 0 });
-      await refreshTools();
-    }),
-    update: (id, def) => void call('UpdateProbe', async () => {
-      await api.sessions.updateProbe({ sessionId, toolId: id, probe: probeDefinition(def) });
-      setTool(id, def);
-    }),
+    place: (kind) => setPlacing(kind),
+    remove: (id) => void removeTool(tools, id),
+    update: updateProbe,
     setMode: (mode) => overlay.setMode(mode),
     highlight: (id, index) => overlay.highlight(id, index),
   });
-  overlay.onEdit = (id, def) => void call('UpdateProbe', async () => {
-    await api.sessions.updateProbe({ sessionId, toolId: id, probe: probeDefinition(def) });
-    setTool(id, def);
-  });
-  $('panels').append(imagePanel.element, probePanel.element);
-  store.subscribe((s, p) => {
-    if (s.tools !== p.tools || s.selected !== p.selected) overlay.setProbes(probeDefs(), s.selected);
-  });
+  overlay.onEdit = updateProbe;
+  const volumes = setupVolumes(tools);
+  const emitters = setupEmitters(tools, () => setPlacing('emitter'));
+  $('panels').append(imagePanel.element, probePanel.element, volumes.panel.element, emitters.panel.element);
+  const showProbes = () => overlay.setProbes(knownDefs(store, probeIds, ['sphere', 'disc']), store.get().selected);
+  store.subscribe((s, p) => { if (s.tools !== p.tools || s.selected !== p.selected) showProbes(); });
 
   async function refreshTools(): Promise<void> {
     const current = await api.sessions.getSession({ sessionId });
-    sessionTools = current.tools.filter((t) => t.kind === ToolKind.PROBE).map((t) => t.toolId);
-    probePanel.setTools(sessionTools);
-    overlay.setProbes(probeDefs(), store.get().selected);
-    if (store.get().selected && !sessionTools.includes(store.get().selected)) store.set({ selected: 0 });
+    const ofKind = (kind: ToolKind) => current.tools.filter((t) => t.kind === kind).map((t) => t.toolId);
+    probeIds = ofKind(ToolKind.PROBE);
+    probePanel.setTools(probeIds);
+    showProbes();
+    volumes.setTools(ofKind(ToolKind.VOLUME));
+    emitters.setTools(ofKind(ToolKind.EMITTER));
+    const selected = store.get().selected;
+    if (selected && !current.tools.some((t) => t.toolId === selected)) store.set({ selected: 0 });
   }
   setInterval(() => void refreshTools().catch(() => {}), 5000);
   await call('GetSession', refreshTools);
@@ -221,7 +237,7 @@ async function start(): Promise<void> {
       case 'progress': status.setProgress(event.value); break;
       case 'frame': image.show(event.value); break;
       case 'probe':
-        if (!sessionTools.includes(event.value.toolId)) void refreshTools();
+        if (!probeIds.includes(event.value.toolId)) void refreshTools();
         probePanel.setProbe(event.value);
         overlay.setPlot(event.value.toolId, event.value.plot);
         break;
@@ -229,6 +245,10 @@ async function start(): Promise<void> {
         probePanel.setPaths(event.value);
         if (event.value.toolId === store.get().selected) overlay.setPaths(event.value.toolId, event.value, names);
         break;
+      case 'volume':
+        volumes.show(event.value).catch((e) => notice(errorText('volume', e)));
+        break;
+      case 'particles': emitters.show(event.value); break;
       case 'sceneChanged':
         if (event.value.sceneVersion > sessionVersion) {
           sessionVersion = event.value.sceneVersion;
@@ -268,34 +288,46 @@ async function start(): Promise<void> {
     }, 300);
   });
 
-  // Pointer: a click (not a drag) places a probe in placing mode; hovering shows the value.
+  // Pointer: a click (not a drag) places a probe or emitter in placing mode; hovering shows the
+  // object and the false-colour value (from the float image where the quantity allows).
   let down: { x: number; y: number } | null = null;
   let model: SceneModel | null = null;
   const canvas = viewer.renderer.domElement;
+  const onGizmo = () => overlay.gizmoActive() || volumes.gizmoActive() || emitters.gizmoActive();
   canvas.addEventListener('pointerdown', (e) => { down = { x: e.clientX, y: e.clientY }; });
   canvas.addEventListener('pointerup', (e) => {
     const click = down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 5;
     down = null;
-    if (!click || !placing || overlay.gizmoActive()) return;
+    if (!click || !placing || onGizmo()) return;
     if (!model) { notice('the scene geometry is still loading'); return; }
     const hit = model.pick(viewer.ndc(e), viewer.camera);
     if (!hit) { notice('no surface there: click on the scene', 'info'); return; }
-    void placeProbe(placing, hit.point, hit.normal);
-    probePanel.setPlacing(placing = '');
-    viewport.classList.remove('placing');
+    if (placing === 'emitter') emitters.place(hit.point, hit.normal);
+    else void placeProbe(placing, hit.point, hit.normal);
+    setPlacing('');
   });
   const hover = $('hover');
-  canvas.addEventListener('pointerleave', () => { hover.hidden = true; });
+  const exact = new ExactValues(api, sessionId);
+  const exactQuantity = () => store.get().falseColour.on && store.get().falseColour.quantity !== 'illuminance';
+  store.subscribe((s, p) => { if (s.falseColour !== p.falseColour && !exactQuantity()) exact.want(false, 0); });
+  canvas.addEventListener('pointerleave', () => { hover.hidden = true; exact.want(false, 0); });
   canvas.addEventListener('pointermove', (e) => {
     const r = viewport.getBoundingClientRect();
     const u = (e.clientX - r.left) / r.width, v = (e.clientY - r.top) / r.height;
     const parts: string[] = [];
     const object = model?.pick(viewer.ndc(e), viewer.camera)?.object;
     if (object) parts.push(object);
+    exact.want(exactQuantity() && !moving, size);
     const legend = image.legend, pixel = image.pixel(u, v);
-    if (legend && pixel) {
+    const float = legend ? exact.value(u, v, store.get().falseColour.quantity, image.shownVersion) : null;
+    const unit = legend?.unit.replace('^2', '²') ?? '';
+    if (legend && float !== null) {
+      parts.push(withUnit(float, unit));
+      hover.dataset.source = 'float';
+    } else if (legend && pixel) {
       const value = valueOfColour(...pixel, legend);
-      if (value) parts.push(`${value.clamp === 'below' ? '≤ ' : value.clamp === 'above' ? '≥ ' : ''}${withUnit(value.value, legend.unit.replace('^2', '²'))}`);
+      if (value) parts.push(`${value.clamp === 'below' ? '≤ ' : value.clamp === 'above' ? '≥ ' : ''}${withUnit(value.value, unit)}`);
+      hover.dataset.source = 'colour';
     }
     hover.hidden = parts.length === 0;
     hover.textContent = parts.join(' · ');
@@ -308,14 +340,10 @@ async function start(): Promise<void> {
     const selection: SelectionState = { preset: 'all', light: '', object: '', expression: '' };
     const centre = point.clone().addScaledVector(normal, kind === 'sphere' ? radius * 1.05 : radius * 0.02);
     const c: [number, number, number] = [centre.x, centre.y, centre.z];
-    const def: ToolDef = kind === 'sphere'
+    const def: ProbeDef = kind === 'sphere'
       ? { kind, centre: c, radius, selection }
       : { kind, centre: c, radius, normal: [normal.x, normal.y, normal.z], side: 'front', selection };
-    const tool = await call('AddProbe', () => api.sessions.addProbe({ sessionId, probe: probeDefinition(def) }));
-    if (!tool) return;
-    setTool(tool.toolId, def);
-    store.set({ selected: tool.toolId });
-    await call('GetSession', refreshTools);
+    await addTool(tools, 'AddProbe', def, () => api.sessions.addProbe({ sessionId, probe: probeDefinition(def) }));
   }
 
   subscribe();

@@ -11,8 +11,7 @@ export interface Api {
   scenes: Client<typeof SceneService>;
 }
 
-// `token` (from ?token= or the page's storage) is sent as a bearer token when the server has
-// --token-file.
+// `token` (api/token.ts) is sent as a bearer token, for a server started with --token-file.
 export function connectApi(baseUrl: string, token: string | null): Api {
   const transport = createGrpcWebTransport({
     baseUrl, useBinaryFormat: true,
@@ -44,4 +43,8 @@ export function isPermanent(e: unknown): boolean {
   return e instanceof ConnectError &&
     [Code.NotFound, Code.InvalidArgument, Code.PermissionDenied, Code.Unauthenticated,
      Code.FailedPrecondition, Code.Unimplemented].includes(e.code);
+}
+
+export function isUnauthenticated(e: unknown): boolean {
+  return e instanceof ConnectError && e.code === Code.Unauthenticated;
 }

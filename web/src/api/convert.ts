@@ -1,6 +1,6 @@
 // Owns the translation between the page's UI state and the API's messages: cameras, selections
-// (presets with light and object filters become light-path expressions), probe definitions and
-// the frame subscription.
+// (presets with light and object filters become light-path expressions), probe, volume and
+// emitter definitions, and the frame subscription.
 import { create } from '@bufbuild/protobuf';
 import {
   CameraSchema, SelectionPreset, SelectionSchema, type Camera, type Selection, type Vec3,
@@ -10,10 +10,12 @@ import {
   FrameSubscriptionSchema,
 } from '../gen/lightscope/v1/events_pb';
 import {
-  DiscSide, ProbeDefinitionSchema, type ProbeDefinition,
+  DiscSide, EmitterDefinitionSchema, ProbeDefinitionSchema, VolumeDefinitionSchema,
+  type EmitterDefinition, type ProbeDefinition, type VolumeDefinition,
 } from '../gen/lightscope/v1/sessions_pb';
 import type {
-  CameraState, FalseColourState, PresetName, SelectionState, ToolDef, Vec3Tuple,
+  CameraState, EmitterDef, FalseColourState, PresetName, ProbeDef, SelectionState, Vec3Tuple,
+  VolumeDef,
 } from '../state/uiState';
 
 const tuple = (v: Vec3 | undefined): Vec3Tuple => [v?.x ?? 0, v?.y ?? 0, v?.z ?? 0];
@@ -71,12 +73,25 @@ export function selectionLabel(s: SelectionState): string {
 
 const sides = { front: DiscSide.FRONT, back: DiscSide.BACK, both: DiscSide.BOTH } as const;
 
-export function probeDefinition(t: ToolDef): ProbeDefinition {
+export function probeDefinition(t: ProbeDef): ProbeDefinition {
   const shape = t.kind === 'sphere'
     ? { case: 'sphere' as const, value: { centre: vec(t.centre), radius: t.radius } }
     : { case: 'disc' as const,
         value: { centre: vec(t.centre), normal: vec(t.normal), radius: t.radius, side: sides[t.side] } };
   return create(ProbeDefinitionSchema, { shape, selection: selectionMessage(t.selection) });
+}
+
+export function volumeDefinition(t: VolumeDef): VolumeDefinition {
+  return create(VolumeDefinitionSchema, {
+    centre: vec(t.centre), halfExtent: vec(t.halfExtent), resolution: t.resolution,
+    density: t.density, selection: selectionMessage(t.selection) });
+}
+
+export function emitterDefinition(t: EmitterDef): EmitterDefinition {
+  return create(EmitterDefinitionSchema, {
+    centre: vec(t.centre), radius: t.radius, spawnPerStep: t.spawn, speed: t.speed,
+    lifetimeSteps: t.lifetime, trailLength: t.trail, attract: t.attract,
+    followReflections: t.reflections, selection: selectionMessage(t.selection) });
 }
 
 const quantityValue = {

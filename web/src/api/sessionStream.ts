@@ -34,6 +34,12 @@ export class SessionStream {
     this.open();
   }
 
+  // Ends the stream; no reconnects until the next watch().
+  close(): void {
+    this.request = null;
+    this.stop();
+  }
+
   private stop(): void {
     if (this.retry) clearTimeout(this.retry);
     this.retry = null;

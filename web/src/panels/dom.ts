@@ -36,3 +36,38 @@ export function segmented(options: Array<[string, string]>, value: string,
 export function panel(title: string, ...children: Array<Node | null>): HTMLElement {
   return h('section', { class: 'panel' }, h('h2', {}, title), ...children);
 }
+
+// A labelled number field with its unit; `onChange` hears values that pass `valid`.
+export function numberRow(label: string, value: number, unit: string,
+                          onChange: (v: number) => void, attrs: Attrs = {},
+                          valid: (v: number) => boolean = (v) => v > 0): HTMLElement {
+  return h('div', { class: 'row' }, h('label', {}, label),
+    h('input', { type: 'number', step: 'any', value: String(Number(value.toPrecision(4))), ...attrs,
+                 onchange: (e: Event) => {
+                   const v = Number((e.target as HTMLInputElement).value);
+                   if (Number.isFinite(v) && valid(v)) onChange(v);
+                 } }),
+    h('span', { class: 'muted' }, unit));
+}
+
+// A checkbox with its label.
+export function checkbox(label: string, checked: boolean, onChange: (on: boolean) => void,
+                         attrs: Attrs = {}): HTMLElement {
+  return h('label', {}, h('input', { type: 'checkbox', checked, ...attrs,
+                                     onchange: (e: Event) => onChange((e.target as HTMLInputElement).checked) }),
+           ` ${label}`);
+}
+
+export interface ToolListItem { id: number; label: string; reading: string }
+
+// The tools of one kind as a list: click selects, × removes; `empty` when there is none.
+export function renderToolList(list: HTMLElement, items: ToolListItem[], selected: number,
+                               onSelect: (id: number) => void, onRemove: (id: number) => void,
+                               empty: string): void {
+  list.replaceChildren(...items.map(({ id, label, reading }) =>
+    h('li', { class: id === selected ? 'selected' : '', 'data-tool': id, onclick: () => onSelect(id) },
+      h('span', {}, `#${id}`), h('span', { class: 'grow' }, label),
+      h('span', { class: 'muted' }, reading),
+      h('button', { title: 'remove', onclick: (e: Event) => { e.stopPropagation(); onRemove(id); } }, '×'))));
+  if (!items.length) list.append(h('li', { class: 'muted' }, empty));
+}

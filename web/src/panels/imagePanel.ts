@@ -2,10 +2,11 @@
 // log scale, bands), the legend with its unit drawn from the frame, and the selection the
 // session's image shows (a session setting, shared by every viewer).
 import { formatNumber } from '../format';
-import { legendPosition, type Legend } from '../falseColourValue';
+import type { Legend } from '../falseColourValue';
 import type { ColourMapName, FalseColourState, QuantityName, SelectionState } from '../state/uiState';
 import type { Store } from '../state/store';
 import { h, panel, select } from './dom';
+import { LegendBar } from './legendBar';
 import { SelectionEditor, type SelectionContext } from './selectionEditor';
 
 const quantities: Array<[QuantityName, string]> = [
@@ -15,18 +16,13 @@ const maps: ColourMapName[] = ['viridis', 'turbo', 'rainbow', 'heated_body', 'lo
 
 export class ImagePanel {
   readonly element: HTMLElement;
-  private legendBar = h('canvas', { width: 256, height: 1 });
-  private ticks = h('div', { class: 'ticks' });
-  private unit = h('div', { class: 'unit', 'data-testid': 'legend-unit' });
-  private legend = h('div', { class: 'legend', 'data-testid': 'legend', hidden: true },
-                         this.legendBar, this.ticks, this.unit);
+  private legend = new LegendBar('legend');
   private controls = h('div');
-  private shownLegend = '';
 
   constructor(private store: Store, selection: SelectionContext, imageSelection: SelectionState,
               onImageSelection: (s: SelectionState) => void) {
     const editor = new SelectionEditor(selection, imageSelection, onImageSelection, 'image-selection');
-    this.element = panel('Image', this.controls, this.legend,
+    this.element = panel('Image', this.controls, this.legend.element,
                          h('div', { class: 'row' }, h('label', {}, 'image shows')), editor.element);
     this.render();
     store.subscribe((s, p) => {
@@ -98,19 +94,6 @@ export class ImagePanel {
   // The legend of the frame on screen (null: a beauty frame, no legend).
   showLegend(legend: Legend | null, ticks: number[]): void {
     this.lastLegend = legend;
-    this.legend.hidden = legend === null;
-    if (!legend) return;
-    const key = `${legend.min},${legend.max},${legend.log},${ticks},${legend.rgb.slice(0, 9)}`;
-    if (key === this.shownLegend) return;
-    this.shownLegend = key;
-    const context = this.legendBar.getContext('2d')!;
-    const pixels = context.createImageData(256, 1);
-    for (let i = 0; i < 256; ++i) {
-      pixels.data.set([legend.rgb[3 * i], legend.rgb[3 * i + 1], legend.rgb[3 * i + 2], 255], 4 * i);
-    }
-    context.putImageData(pixels, 0, 0);
-    this.ticks.replaceChildren(...ticks.map((t) =>
-      h('span', { style: `left:${(legendPosition(t, legend) * 100).toFixed(2)}%` }, formatNumber(t))));
-    this.unit.textContent = `${legend.unit.replace('^2', '²')}${legend.log ? ', log scale' : ''}`;
+    this.legend.show(legend, ticks, legend?.log ? 'log scale' : '');
   }
 }

@@ -7,15 +7,15 @@ import { selectionLabel } from '../api/convert';
 import { formatNumber, formatPercent, withUnit } from '../format';
 import { pathChain, type SceneNames } from '../lightPaths';
 import type { Store } from '../state/store';
-import type { ToolDef } from '../state/uiState';
-import type { GizmoMode } from '../view/probeOverlay';
-import { h, panel, segmented } from './dom';
+import { isProbe, type ProbeDef } from '../state/uiState';
+import type { GizmoMode } from '../view/toolGizmo';
+import { h, panel, renderToolList, segmented } from './dom';
 import { SelectionEditor, type SelectionContext } from './selectionEditor';
 
 export interface ProbeActions {
   place(kind: 'sphere' | 'disc'): void;
   remove(id: number): void;
-  update(id: number, def: ToolDef): void;
+  update(id: number, def: ProbeDef): void;
   setMode(mode: GizmoMode): void;
   highlight(id: number, index: number | null): void;
 }
@@ -57,6 +57,7 @@ export class ProbePanel {
     if (ids.join() === this.ids.join()) return;
     this.ids = ids;
     this.renderList();
+    this.renderDetails();
   }
 
   setProbe(update: ProbeUpdate): void {
@@ -81,18 +82,14 @@ export class ProbePanel {
 
   private renderList(): void {
     const { selected, tools } = this.store.get();
-    this.list.replaceChildren(...this.ids.map((id) => {
+    renderToolList(this.list, this.ids.map((id) => {
       const def = tools[id];
       const lux = this.latest.get(id)?.illuminanceLux;
-      return h('li', { class: id === selected ? 'selected' : '', 'data-tool': id,
-                       onclick: () => this.store.set({ selected: id }) },
-        h('span', {}, `#${id}`),
-        h('span', { class: 'grow' }, def ? `${def.kind}, ${selectionLabel(def.selection)}`
-                                         : 'probe (placed by another viewer)'),
-        h('span', { class: 'muted' }, lux === undefined ? '' : withUnit(lux, 'lx')),
-        h('button', { title: 'remove', onclick: (e: Event) => { e.stopPropagation(); this.actions.remove(id); } }, '×'));
-    }));
-    if (!this.ids.length) this.list.append(h('li', { class: 'muted' }, 'no probes: place one on a surface'));
+      return { id, label: isProbe(def) ? `${def.kind}, ${selectionLabel(def.selection)}`
+                                       : 'probe (placed by another viewer)',
+               reading: lux === undefined ? '' : withUnit(lux, 'lx') };
+    }), selected, (id) => this.store.set({ selected: id }), (id) => this.actions.remove(id),
+    'no probes: place one on a surface');
   }
 
   private renderReadings(): void {
@@ -109,11 +106,13 @@ export class ProbePanel {
   private renderDetails(): void {
     const state = this.store.get();
     const id = state.selected;
-    if (!id) { this.details.replaceChildren(); return; }
-    const def = state.tools[id];
-    const edit = (patch: Partial<ToolDef>) => {
+    const known = state.tools[id];
+    const def = isProbe(known) ? known : undefined;
+    // Details of a probe: one this page knows, or another viewer's (its shape unknown).
+    if (!id || (!def && (known || !this.ids.includes(id)))) { this.details.replaceChildren(); return; }
+    const edit = (patch: Partial<ProbeDef>) => {
       const current = this.store.get().tools[id];
-      if (current) this.actions.update(id, { ...current, ...patch } as ToolDef);
+      if (current) this.actions.update(id, { ...current, ...patch } as ProbeDef);
     };
     const shape = def ? [
       h('div', { class: 'row' }, h('label', {}, 'radius'),

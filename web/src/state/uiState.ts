@@ -1,6 +1,7 @@
 // Owns the shape of the page's UI state and its defaults: everything a reviewer's link carries.
 // Tools themselves belong to the session; the state keeps which one is selected, how its light
-// paths are listed, and the definitions this page knows (the API lists tools without them).
+// paths are listed, and the definitions this page knows (the API lists tools without them):
+// probes, volume boxes and particle emitters.
 
 export type Vec3Tuple = [number, number, number];
 
@@ -36,10 +37,38 @@ export interface FalseColourState {
   bands: number;  // 0 = continuous
 }
 
-export type ToolDef =
+export type ProbeDef =
   | { kind: 'sphere'; centre: Vec3Tuple; radius: number; selection: SelectionState }
   | { kind: 'disc'; centre: Vec3Tuple; normal: Vec3Tuple; radius: number;
       side: 'front' | 'back' | 'both'; selection: SelectionState };
+
+// A world-axis box of voxels (the page places boxes along the world axes).
+export interface VolumeDef {
+  kind: 'volume';
+  centre: Vec3Tuple;      // m
+  halfExtent: Vec3Tuple;  // m, > 0
+  resolution: number;     // voxels per edge, [32, 256]
+  density: number;        // scattering coefficient, 1/m, > 0
+  selection: SelectionState;
+}
+
+export interface EmitterDef {
+  kind: 'emitter';
+  centre: Vec3Tuple;  // m
+  radius: number;     // m, > 0
+  spawn: number;      // particles per step, > 0
+  speed: number;      // m per step, > 0
+  lifetime: number;   // steps, >= 1
+  trail: number;      // positions kept, >= 2
+  attract: boolean;   // towards the lights instead of with the light
+  reflections: boolean;  // mirrored at surfaces instead of ending there
+  selection: SelectionState;
+}
+
+export type ToolDef = ProbeDef | VolumeDef | EmitterDef;
+
+export const isProbe = (d: ToolDef | undefined): d is ProbeDef =>
+  d?.kind === 'sphere' || d?.kind === 'disc';
 
 export interface UiState {
   session: string;            // '' = the first running session

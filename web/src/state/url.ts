@@ -1,6 +1,6 @@
 // Owns the URL codec of the UI state: short readable query parameters for everything but the
-// tool definitions (one JSON parameter per tool), defaults left out, bad values ignored, so
-// that a link a reviewer sends opens the same view.
+// tool definitions (one JSON parameter per probe, volume box or emitter), defaults left out,
+// bad values ignored, so that a link a reviewer sends opens the same view.
 import {
   defaultState, presetNames, type CameraState, type ColourMapName, type FalseColourState,
   type QuantityName, type SelectionState, type ToolDef, type UiState,
@@ -58,14 +58,33 @@ function decodeSelection(v: unknown): SelectionState | null {
   return { preset, light: s.light, object: s.object, expression: s.expression };
 }
 
+const positive = (v: unknown): v is number => typeof v === 'number' && v > 0 && Number.isFinite(v);
+
 function decodeTool(text: string): ToolDef | null {
   let v: Record<string, unknown>;
   try { v = JSON.parse(text); } catch { return null; }
   const selection = decodeSelection(v.selection);
-  if (!selection || !isVec3(v.centre) || typeof v.radius !== 'number' || !(v.radius > 0)) return null;
-  if (v.kind === 'sphere') return { kind: 'sphere', centre: v.centre, radius: v.radius, selection };
+  if (!selection || !isVec3(v.centre)) return null;
+  const centre = v.centre;
+  if (v.kind === 'volume') {
+    const { halfExtent: h, resolution: n, density } = v;
+    if (!isVec3(h) || !h.every(positive) || !positive(density) || !Number.isInteger(n) ||
+        (n as number) < 32 || (n as number) > 256) return null;
+    return { kind: 'volume', centre, halfExtent: h, resolution: n as number, density, selection };
+  }
+  if (!positive(v.radius)) return null;
+  const radius = v.radius;
+  if (v.kind === 'emitter') {
+    const { spawn, speed, lifetime, trail, attract, reflections } = v;
+    if (!positive(spawn) || !positive(speed) || !Number.isInteger(lifetime) || !positive(lifetime) ||
+        !Number.isInteger(trail) || (trail as number) < 2 || typeof attract !== 'boolean' ||
+        typeof reflections !== 'boolean') return null;
+    return { kind: 'emitter', centre, radius, spawn, speed, lifetime: lifetime as number,
+             trail: trail as number, attract, reflections, selection };
+  }
+  if (v.kind === 'sphere') return { kind: 'sphere', centre, radius, selection };
   if (v.kind === 'disc' && isVec3(v.normal) && (v.side === 'front' || v.side === 'back' || v.side === 'both')) {
-    return { kind: 'disc', centre: v.centre, normal: v.normal, radius: v.radius, side: v.side, selection };
+    return { kind: 'disc', centre, normal: v.normal, radius, side: v.side, selection };
   }
   return null;
 }

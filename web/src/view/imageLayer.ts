@@ -12,6 +12,7 @@ export class ImageLayer {
   legend: Legend | null = null;
   logScale = false;  // as subscribed: frames do not say whether their legend is logarithmic
   ticks: number[] = [];
+  shownVersion = -1n;  // scene version of the frame on screen
   onShown: (frame: Frame) => void = () => {};
 
   constructor(private canvas: HTMLCanvasElement) {
@@ -57,6 +58,7 @@ export class ImageLayer {
               unit: frame.unit }
           : null;
         this.ticks = frame.ticks;
+        this.shownVersion = frame.sceneVersion;
         this.onShown(frame);
       } catch (e) {
         console.warn('frame decode failed', e);

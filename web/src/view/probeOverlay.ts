@@ -3,14 +3,13 @@
 // thickness = share) labelled with light and object names, the highlight of one path, and the
 // gizmo (TransformControls) that moves, resizes or turns the selected probe.
 import * as THREE from 'three';
-import { TransformControls } from 'three/addons/controls/TransformControls.js';
+import type { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { LightPaths, SphericalPlotMesh } from '../gen/lightscope/v1/events_pb';
 import { pointLabel, type SceneNames } from '../lightPaths';
-import type { ToolDef, Vec3Tuple } from '../state/uiState';
+import type { ProbeDef, Vec3Tuple } from '../state/uiState';
+import { createGizmo, gizmoActive, type GizmoMode } from './toolGizmo';
 import type { Viewer } from './viewer';
-
-export type GizmoMode = 'translate' | 'scale' | 'rotate';
 
 const unitSphere = new THREE.SphereGeometry(1, 32, 16);
 const unitDisc = new THREE.CircleGeometry(1, 48);
@@ -20,7 +19,7 @@ const yAxis = new THREE.Vector3(0, 1, 0);
 const zAxis = new THREE.Vector3(0, 0, 1);
 
 interface ProbeObjects {
-  def: ToolDef;
+  def: ProbeDef;
   handle: THREE.Group;      // at the centre, scaled by the radius; what the gizmo moves
   plot: THREE.Mesh | null;
   paths: THREE.Group;       // one child group per light path, in the list's order
@@ -40,28 +39,21 @@ export class ProbeOverlay {
   private selected = 0;
   private diagonal = 1;
   // A probe changed by the gizmo (on release).
-  onEdit: (id: number, def: ToolDef) => void = () => {};
+  onEdit: (id: number, def: ProbeDef) => void = () => {};
 
   constructor(private viewer: Viewer) {
-    this.gizmo = new TransformControls(viewer.camera, viewer.renderer.domElement);
-    this.gizmo.setSize(0.8);
-    this.gizmo.addEventListener('change', () => viewer.redraw());
-    this.gizmo.addEventListener('dragging-changed', (e) => {
-      viewer.controls.enabled = !e.value;
-      if (!e.value) this.released();
-    });
-    viewer.scene.add(this.gizmo.getHelper());
+    this.gizmo = createGizmo(viewer, () => this.released());
   }
 
   setSceneDiagonal(d: number): void { this.diagonal = d; }
 
   // Whether the pointer is on the gizmo (then a click is not a pick).
-  gizmoActive(): boolean { return this.gizmo.dragging || this.gizmo.axis !== null; }
+  gizmoActive(): boolean { return gizmoActive(this.gizmo); }
 
   setMode(mode: GizmoMode): void { this.gizmo.setMode(mode); }
 
   // The probes to draw (definitions known to the page) and the one with the gizmo.
-  setProbes(defs: Map<number, ToolDef>, selected: number): void {
+  setProbes(defs: Map<number, ProbeDef>, selected: number): void {
     for (const [id, objects] of this.probes) {
       if (!defs.has(id)) this.remove(id);
       else if (JSON.stringify(objects.def) !== JSON.stringify(defs.get(id))) {
@@ -160,7 +152,7 @@ export class ProbeOverlay {
     return arrow;
   }
 
-  private add(id: number, def: ToolDef): void {
+  private add(id: number, def: ProbeDef): void {
     const handle = new THREE.Group();
     const material = new THREE.MeshBasicMaterial({ color: 0xffffff, transparent: true,
                                                    opacity: 0.18, side: THREE.DoubleSide,
@@ -208,7 +200,7 @@ export class ProbeOverlay {
     const radius = Math.max(1e-3, Math.max(h.scale.x, h.scale.y, h.scale.z));
     h.scale.setScalar(radius);
     const centre: Vec3Tuple = [h.position.x, h.position.y, h.position.z];
-    const def: ToolDef = o.def.kind === 'sphere'
+    const def: ProbeDef = o.def.kind === 'sphere'
       ? { ...o.def, centre, radius }
       : { ...o.def, centre, radius,
           normal: zAxis.clone().applyQuaternion(h.quaternion).toArray() as Vec3Tuple };

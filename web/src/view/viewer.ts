@@ -16,7 +16,8 @@ export class Viewer {
   private resizeListeners: Array<(longSide: number) => void> = [];
 
   constructor(readonly element: HTMLElement, canvas: HTMLCanvasElement, labels: HTMLElement) {
-    this.renderer = new THREE.WebGLRenderer({ canvas, alpha: true, antialias: true });
+    // preserveDrawingBuffer: the overlay can be read back (the tests compare what it shows).
+    this.renderer = new THREE.WebGLRenderer({ canvas, alpha: true, antialias: true, preserveDrawingBuffer: true });
     this.renderer.setClearColor(0x000000, 0);
     this.renderer.setPixelRatio(window.devicePixelRatio);
     this.labels.domElement.style.position = 'absolute';

@@ -1,0 +1,164 @@
+// Owns the particle emitters drawn over the image: each emitter's sphere, its particles' trails
+// as smooth lines fading with age, and their heads, which glide from one streamed state to the
+// next over the time between states (the server steps once per photon pass); and the gizmo
+// that moves and resizes the selected emitter.
+import * as THREE from 'three';
+import type { TransformControls } from 'three/addons/controls/TransformControls.js';
+import type { ParticleStates } from '../gen/lightscope/v1/events_pb';
+import { headsAt, smoothTrail, type ParticleState, type Point } from '../particleMotion';
+import type { EmitterDef } from '../state/uiState';
+import { createGizmo, gizmoActive, type GizmoMode } from './toolGizmo';
+import type { Viewer } from './viewer';
+
+const unitSphere = new THREE.IcosahedronGeometry(1, 2);
+const trailColour = new THREE.Color(0xffc14d);
+
+interface EmitterObjects {
+  def: EmitterDef;
+  handle: THREE.Group;  // at the centre, scaled by the radius; what the gizmo moves
+  trails: THREE.LineSegments;
+  tips: THREE.LineSegments;  // each trail's last segment, to the moving head
+  heads: THREE.Points;
+  states: ParticleState[];
+  previous: Map<number, Point>;   // heads as drawn when the latest state came
+  tails: Point[];                 // per particle of `states`: where its tip segment starts
+  arrival: number;                // ms, performance.now() of the latest state
+  interval: number;               // ms, smoothed time between states
+}
+
+function setPositions(geometry: THREE.BufferGeometry, xyz: Float32Array | number[]): void {
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute(xyz, 3));
+  geometry.computeBoundingSphere();
+}
+
+export class ParticleOverlay {
+  private emitters = new Map<number, EmitterObjects>();
+  private gizmo: TransformControls;
+  private selected = 0;
+  private animating = false;
+  onEdit: (id: number, def: EmitterDef) => void = () => {};
+
+  constructor(private viewer: Viewer) {
+    this.gizmo = createGizmo(viewer, () => this.released());
+  }
+
+  gizmoActive(): boolean { return gizmoActive(this.gizmo); }
+
+  setMode(mode: GizmoMode): void { this.gizmo.setMode(mode === 'rotate' ? 'translate' : mode); }
+
+  setEmitters(defs: Map<number, EmitterDef>, selected: number): void {
+    for (const [id, o] of this.emitters) {
+      if (!defs.has(id)) this.remove(id);
+      else { o.def = defs.get(id)!; this.place(o); }
+    }
+    for (const [id, def] of defs) if (!this.emitters.has(id)) this.add(id, def);
+    this.selected = selected;
+    const target = this.emitters.get(selected);
+    if (target && !this.gizmo.dragging) this.gizmo.attach(target.handle);
+    else if (!target) this.gizmo.detach();
+    this.viewer.redraw();
+  }
+
+  setStates(id: number, update: ParticleStates): void {
+    const o = this.emitters.get(id);
+    if (!o) return;
+    const now = performance.now();
+    // Heads start where they are drawn now, so that a state arriving early does not jump.
+    const drawn = headsAt(o.previous, o.states, this.fraction(o, now));
+    o.previous = new Map(o.states.map((p, i) => [p.id, drawn[i]]));
+    o.interval = Math.min(1000, Math.max(50, 0.7 * o.interval + 0.3 * (now - o.arrival)));
+    o.arrival = now;
+    o.states = update.particles.map((p) => ({
+      id: p.id, position: [p.position?.x ?? 0, p.position?.y ?? 0, p.position?.z ?? 0] }));
+    const lines: number[] = [], colours: number[] = [];
+    o.tails = update.particles.map((p, i) => {
+      const points = Math.floor(p.trail.length / 3);
+      const body = points >= 2 ? smoothTrail(p.trail.slice(0, 3 * (points - 1))) : [];
+      const m = body.length / 3;
+      for (let k = 0; k + 1 < m; ++k) {
+        lines.push(...body.slice(3 * k, 3 * k + 6));
+        for (const a of [k / m, (k + 1) / m]) {
+          colours.push(trailColour.r, trailColour.g, trailColour.b, 0.1 + 0.8 * a);
+        }
+      }
+      return m ? body.slice(3 * m - 3) as Point : o.states[i].position;
+    });
+    setPositions(o.trails.geometry, lines);
+    o.trails.geometry.setAttribute('color', new THREE.Float32BufferAttribute(colours, 4));
+    this.animate();
+  }
+
+  private fraction(o: EmitterObjects, now: number): number {
+    return (now - o.arrival) / o.interval;
+  }
+
+  // Moves every emitter's heads (and the tip segments to them) until each reached its state.
+  private animate(): void {
+    if (this.animating) return;
+    this.animating = true;
+    const frame = () => {
+      const now = performance.now();
+      let moving = false;
+      for (const o of this.emitters.values()) {
+        const f = this.fraction(o, now);
+        moving ||= f < 1;
+        const heads = headsAt(o.previous, o.states, f);
+        setPositions(o.heads.geometry, heads.flat());
+        setPositions(o.tips.geometry, heads.flatMap((h, i) => [...o.tails[i], ...h]));
+      }
+      this.viewer.redraw();
+      if (moving) requestAnimationFrame(frame); else this.animating = false;
+    };
+    requestAnimationFrame(frame);
+  }
+
+  private add(id: number, def: EmitterDef): void {
+    const handle = new THREE.Group();
+    handle.add(new THREE.Mesh(unitSphere, new THREE.MeshBasicMaterial({
+      color: 0xffc14d, transparent: true, opacity: 0.12, depthWrite: false })));
+    handle.add(new THREE.LineSegments(new THREE.EdgesGeometry(unitSphere), new THREE.LineBasicMaterial({
+      color: 0xffc14d, transparent: true, opacity: 0.5 })));
+    const trails = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({
+      vertexColors: true, transparent: true, depthWrite: false }));
+    const tips = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({
+      color: trailColour, transparent: true, opacity: 0.9, depthWrite: false }));
+    const heads = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({
+      color: 0xfff1c4, size: 4, sizeAttenuation: false }));
+    for (const o of [trails, tips, heads]) o.frustumCulled = false;
+    const o: EmitterObjects = { def, handle, trails, tips, heads, states: [], previous: new Map(),
+                                tails: [], arrival: performance.now(), interval: 250 };
+    this.emitters.set(id, o);
+    this.place(o);
+    this.viewer.scene.add(handle, trails, tips, heads);
+  }
+
+  private place(o: EmitterObjects): void {
+    if (this.gizmo.dragging && this.gizmo.object === o.handle) return;
+    o.handle.position.set(...o.def.centre);
+    o.handle.scale.setScalar(o.def.radius);
+  }
+
+  private remove(id: number): void {
+    const o = this.emitters.get(id)!;
+    if (this.gizmo.object === o.handle) this.gizmo.detach();
+    for (const obj of [o.handle, o.trails, o.tips, o.heads]) {
+      obj.traverse((c) => {
+        const m = c as THREE.Mesh;
+        if (m.geometry && m.geometry !== unitSphere) m.geometry.dispose();
+        (m.material as THREE.Material | undefined)?.dispose();
+      });
+      this.viewer.scene.remove(obj);
+    }
+    this.emitters.delete(id);
+  }
+
+  private released(): void {
+    const o = this.emitters.get(this.selected);
+    if (!o) return;
+    const h = o.handle;
+    const radius = Math.max(1e-3, Math.max(h.scale.x, h.scale.y, h.scale.z));
+    h.scale.setScalar(radius);
+    o.def = { ...o.def, centre: [h.position.x, h.position.y, h.position.z], radius };
+    this.onEdit(this.selected, o.def);
+  }
+}

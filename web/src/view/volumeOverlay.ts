@@ -1,0 +1,168 @@
+// Owns the volume boxes drawn over the image: each box's outline and its voxel grid as a 3D
+// texture, ray-marched front to back in a shader (colour = the page's viridis legend of the
+// voxel's log luminance, opacity growing with it), blended over the SPPM image; and the gizmo
+// that moves and resizes the selected box along the world axes.
+import * as THREE from 'three';
+import type { TransformControls } from 'three/addons/controls/TransformControls.js';
+import { viridisTable } from '../colourMap';
+import type { Vec3Tuple, VolumeDef } from '../state/uiState';
+import { createGizmo, gizmoActive, type GizmoMode } from './toolGizmo';
+import type { Viewer } from './viewer';
+
+const unitBox = new THREE.BoxGeometry(1, 1, 1);
+const unitEdges = new THREE.EdgesGeometry(unitBox);
+
+function paletteTexture(): THREE.DataTexture {
+  const rgb = viridisTable();
+  const rgba = new Uint8Array(256 * 4);
+  for (let i = 0; i < 256; ++i) rgba.set([rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2], 255], 4 * i);
+  const t = new THREE.DataTexture(rgba, 256, 1, THREE.RGBAFormat);
+  t.minFilter = t.magFilter = THREE.LinearFilter;
+  t.needsUpdate = true;
+  return t;
+}
+
+const vertexShader = /* glsl */`
+out vec3 vOrigin;
+out vec3 vDirection;
+void main() {
+  vOrigin = (inverse(modelMatrix) * vec4(cameraPosition, 1.0)).xyz;
+  vDirection = position - vOrigin;
+  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+}`;
+
+// In the unit box [-0.5, 0.5]^3: march from where the view ray enters (or the camera) to where
+// it leaves, in steps of 1/steps; `grid` holds 0 (no light) or the legend position in (0, 1].
+const fragmentShader = /* glsl */`
+precision highp float;
+precision highp sampler3D;
+uniform sampler3D grid;
+uniform sampler2D palette;
+uniform float steps;
+uniform float opacity;
+in vec3 vOrigin;
+in vec3 vDirection;
+out vec4 colour;
+void main() {
+  vec3 dir = normalize(vDirection);
+  vec3 inv = 1.0 / dir;
+  vec3 t0 = (vec3(-0.5) - vOrigin) * inv, t1 = (vec3(0.5) - vOrigin) * inv;
+  vec3 lo = min(t0, t1), hi = max(t0, t1);
+  float enter = max(max(max(lo.x, lo.y), lo.z), 0.0), leave = min(min(hi.x, hi.y), hi.z);
+  if (enter >= leave) discard;
+  float dt = 1.0 / steps;
+  vec4 sum = vec4(0.0);
+  float t = enter + 0.5 * dt;
+  for (int i = 0; i < 1024; ++i) {
+    if (t > leave || sum.a > 0.98) break;
+    float v = texture(grid, vOrigin + t * dir + 0.5).r;
+    if (v > 0.0) {
+      float a = 1.0 - exp(-opacity * v * v * v * dt);
+      sum += (1.0 - sum.a) * a * vec4(texture(palette, vec2(v, 0.5)).rgb, 1.0);
+    }
+    t += dt;
+  }
+  colour = sum;
+}`;
+
+interface VolumeObjects {
+  def: VolumeDef;
+  handle: THREE.Group;  // at the centre, scaled by the edge lengths; what the gizmo moves
+  march: THREE.Mesh<THREE.BoxGeometry, THREE.ShaderMaterial>;
+  texture: THREE.Data3DTexture | null;
+}
+
+export class VolumeOverlay {
+  private volumes = new Map<number, VolumeObjects>();
+  private gizmo: TransformControls;
+  private palette = paletteTexture();
+  private selected = 0;
+  onEdit: (id: number, def: VolumeDef) => void = () => {};
+
+  constructor(private viewer: Viewer) {
+    this.gizmo = createGizmo(viewer, () => this.released());
+  }
+
+  gizmoActive(): boolean { return gizmoActive(this.gizmo); }
+
+  setMode(mode: GizmoMode): void { this.gizmo.setMode(mode === 'rotate' ? 'translate' : mode); }
+
+  setVolumes(defs: Map<number, VolumeDef>, selected: number): void {
+    for (const [id, o] of this.volumes) {
+      if (!defs.has(id)) this.remove(id);
+      else { o.def = defs.get(id)!; this.place(o); }
+    }
+    for (const [id, def] of defs) if (!this.volumes.has(id)) this.add(id, def);
+    this.selected = selected;
+    const target = this.volumes.get(selected);
+    if (target && !this.gizmo.dragging) this.gizmo.attach(target.handle);
+    else if (!target) this.gizmo.detach();
+    this.viewer.redraw();
+  }
+
+  // A grid of n^3 legend positions (logBytes), x fastest.
+  setGrid(id: number, bytes: Uint8Array, n: number): void {
+    const o = this.volumes.get(id);
+    if (!o) return;
+    if (!o.texture || o.texture.image.width !== n) {
+      o.texture?.dispose();
+      o.texture = new THREE.Data3DTexture(bytes, n, n, n);
+      o.texture.format = THREE.RedFormat;
+      o.texture.type = THREE.UnsignedByteType;
+      o.texture.minFilter = o.texture.magFilter = THREE.LinearFilter;
+      o.texture.unpackAlignment = 1;
+      o.march.material.uniforms.grid.value = o.texture;
+      o.march.material.uniforms.steps.value = Math.min(1024, 2 * n);
+    } else {
+      o.texture.image.data = bytes;
+    }
+    o.texture.needsUpdate = true;
+    o.march.visible = true;
+    this.viewer.redraw();
+  }
+
+  private add(id: number, def: VolumeDef): void {
+    const handle = new THREE.Group();
+    const march = new THREE.Mesh(unitBox, new THREE.ShaderMaterial({
+      glslVersion: THREE.GLSL3, vertexShader, fragmentShader, side: THREE.BackSide,
+      transparent: true, premultipliedAlpha: true, depthTest: false, depthWrite: false,
+      uniforms: { grid: { value: null }, palette: { value: this.palette },
+                  steps: { value: 128 }, opacity: { value: 12 } },
+    }));
+    march.visible = false;  // until the first grid
+    const outline = new THREE.LineSegments(unitEdges, new THREE.LineBasicMaterial({
+      color: 0x9fd4ff, transparent: true, opacity: 0.7 }));
+    handle.add(march, outline);
+    const o = { def, handle, march, texture: null };
+    this.volumes.set(id, o);
+    this.place(o);
+    this.viewer.scene.add(handle);
+  }
+
+  private place(o: VolumeObjects): void {
+    if (this.gizmo.dragging && this.gizmo.object === o.handle) return;
+    o.handle.position.set(...o.def.centre);
+    o.handle.scale.set(...o.def.halfExtent.map((h) => 2 * h) as Vec3Tuple);
+  }
+
+  private remove(id: number): void {
+    const o = this.volumes.get(id)!;
+    if (this.gizmo.object === o.handle) this.gizmo.detach();
+    o.texture?.dispose();
+    o.march.material.dispose();
+    this.viewer.scene.remove(o.handle);
+    this.volumes.delete(id);
+  }
+
+  private released(): void {
+    const o = this.volumes.get(this.selected);
+    if (!o) return;
+    const h = o.handle;
+    const least = 1e-3;
+    const halfExtent: Vec3Tuple = [Math.max(least, Math.abs(h.scale.x) / 2),
+                                   Math.max(least, Math.abs(h.scale.y) / 2),
+                                   Math.max(least, Math.abs(h.scale.z) / 2)];
+    o.def = { ...o.def, centre: [h.position.x, h.position.y, h.position.z], halfExtent };
+    this.onEdit(this.selected, o.def);
+  }
+}
