@@ -58,5 +58,7 @@ ctest --test-dir "$root/build-test" --output-on-failure --parallel 2 --timeout 9
 echo "== the browser page (web/): vitest, then Chromium end to end against the server"
 "$root/scripts/web-build.sh"
 npm --prefix "$root/web" test --silent
+# page.test.mjs: view, selections, probes, links; tools.test.mjs: volumes, particles, hover
+# values, the token login (against the server through @grpc/grpc-js, installed above).
 LIGHTSCOPE_SERVER="$root/build-test/server/lightscope-server" \
-  node --test "$root/web/test/e2e/page.test.mjs"
+  node --test "$root/web/test/e2e/page.test.mjs" "$root/web/test/e2e/tools.test.mjs"

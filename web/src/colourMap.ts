@@ -1,5 +1,5 @@
 // Owns the page's own colour map for tools the server does not colour (the volume): viridis as
-// 256 sRGB colours (the polynomial fit of matplotlib's table, within about 1/255 of it).
+// 256 sRGB colours (a polynomial fit of matplotlib's table, within 4/255 of it).
 
 const coefficients = [
   [0.2777273272234177, 0.005407344544966578, 0.3340998053353061],

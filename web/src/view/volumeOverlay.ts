@@ -112,7 +112,7 @@ export class VolumeOverlay {
       o.texture.minFilter = o.texture.magFilter = THREE.LinearFilter;
       o.texture.unpackAlignment = 1;
       o.march.material.uniforms.grid.value = o.texture;
-      o.march.material.uniforms.steps.value = Math.min(1024, 2 * n);
+      o.march.material.uniforms.steps.value = Math.min(1024, Math.max(64, n));  // a step per voxel
     } else {
       o.texture.image.data = bytes;
     }

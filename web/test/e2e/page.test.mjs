@@ -8,85 +8,32 @@
 //   npm --prefix web run build
 //   LIGHTSCOPE_SERVER=build-test/server/lightscope-server node --test web/test/e2e/page.test.mjs
 //
-// CHROMIUM overrides /usr/bin/chromium; screenshots go to web/test-results/.
+// CHROMIUM overrides /usr/bin/chromium; screenshots go to web/test-results/. The tools the
+// page added later (volumes, emitters, the token login) are in tools.test.mjs.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync, mkdtempSync, rmSync, existsSync } from 'node:fs';
-import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
-import { requiredEnv, startServer, stopServer } from '../../../tests/server/node/server_process.mjs';
+import {
+  imageStats, launchBrowser, openPage as open, shots, startPageServer, stopPageServer, waitFor,
+} from './harness.mjs';
 
-const web = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-const dist = path.join(web, 'dist');
-const shots = path.join(web, 'test-results');
-const SERVER = requiredEnv('LIGHTSCOPE_SERVER');
-const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
-
-let tmp, server, browser, base;
+let pageServer, browser, base;
 
 before(async () => {
-  assert.ok(existsSync(path.join(dist, 'index.html')), 'web/dist is built (npm run build)');
-  mkdirSync(shots, { recursive: true });
-  tmp = mkdtempSync(path.join(tmpdir(), 'lightscope-webtest-'));
-  server = await startServer(SERVER, path.join(tmp, 'data'), {
-    http: true, args: ['--demo', '--web-root', dist, '--threads', '1'],
-  });
-  base = `http://127.0.0.1:${server.httpPort}`;
-  browser = await chromium.launch({
-    executablePath: CHROMIUM, headless: true, // a fresh profile each launch
-    args: ['--headless=new', '--no-sandbox', '--no-first-run', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync', '--disable-quic',
-           '--enable-unsafe-swiftshader', '--use-angle=swiftshader'],
-  });
+  pageServer = await startPageServer();
+  base = pageServer.base;
+  browser = await launchBrowser();
 });
 
 after(async () => {
   await browser?.close();
-  const code = server ? await stopServer(server) : 0;
-  if (tmp) rmSync(tmp, { recursive: true, force: true });
-  assert.equal(code, 0, 'lightscope-server exit code after SIGTERM');
+  await stopPageServer(pageServer);
 });
 
-async function openPage(url) {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(url);
-  page.errors = errors;
-  return page;
-}
-
-// Mean and spread of the image canvas's luminance (0..255), and its size.
-function imageStats(page) {
-  return page.evaluate(() => {
-    const c = document.getElementById('image');
-    if (!c.width) return { width: 0, mean: 0, spread: 0 };
-    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-    let sum = 0, sum2 = 0;
-    const n = d.length / 4;
-    for (let i = 0; i < d.length; i += 4) {
-      const y = 0.2126 * d[i] + 0.7152 * d[i + 1] + 0.0722 * d[i + 2];
-      sum += y; sum2 += y * y;
-    }
-    const mean = sum / n;
-    return { width: c.width, mean, spread: Math.sqrt(Math.max(0, sum2 / n - mean * mean)) };
-  });
-}
+const openPage = (url) => open(browser, url);
 
 const iterations = async (page) =>
   Number((await page.getByTestId('iterations').textContent()).match(/\d+/)?.[0] ?? -1);
-
-async function waitFor(what, fn, timeout = 30000) {
-  const start = Date.now();
-  for (;;) {
-    const value = await fn();
-    if (value) return value;
-    if (Date.now() - start > timeout) throw new Error(`timed out waiting for ${what}`);
-    await new Promise((r) => setTimeout(r, 200));
-  }
-}
 
 let sessionUrl;
 

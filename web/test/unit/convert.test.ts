@@ -2,7 +2,9 @@
 // paths read "30 % Lamp → Mirror (S) → probe"; the throttle and the backoff.
 import { create } from '@bufbuild/protobuf';
 import { describe, expect, it, vi } from 'vitest';
-import { filterExpression, probeDefinition, selectionMessage } from '../../src/api/convert';
+import {
+  emitterDefinition, filterExpression, probeDefinition, selectionMessage, volumeDefinition,
+} from '../../src/api/convert';
 import { backoffSeconds } from '../../src/api/sessionStream';
 import { SelectionPreset } from '../../src/gen/lightscope/v1/common_pb';
 import { InteractionEvent, LightPathSchema } from '../../src/gen/lightscope/v1/events_pb';
@@ -31,6 +33,20 @@ describe('selections', () => {
                                 side: 'back', selection: defaultSelection() });
     expect(p.shape.case).toBe('disc');
     expect(p.shape.value?.radius).toBeCloseTo(0.2);
+  });
+});
+
+describe('tool definitions', () => {
+  it('builds a volume and an emitter with every setting', () => {
+    const v = volumeDefinition({ kind: 'volume', centre: [0, 1, 0], halfExtent: [1, 0.5, 2], resolution: 96,
+                                 density: 3, selection: { ...defaultSelection(), preset: 'caustic' } });
+    expect([v.halfExtent?.x, v.halfExtent?.y, v.halfExtent?.z, v.resolution, v.density]).toEqual([1, 0.5, 2, 96, 3]);
+    expect(v.selection?.preset).toBe(SelectionPreset.CAUSTIC);
+    const e = emitterDefinition({ kind: 'emitter', centre: [0, 1, 0], radius: 0.25, spawn: 5, speed: 0.5,
+                                  lifetime: 40, trail: 12, attract: true, reflections: true,
+                                  selection: defaultSelection() });
+    expect([e.radius, e.spawnPerStep, e.speed, e.lifetimeSteps, e.trailLength, e.attract, e.followReflections])
+      .toEqual([0.25, 5, 0.5, 40, 12, true, true]);
   });
 });
 

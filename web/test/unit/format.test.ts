@@ -1,7 +1,8 @@
 // Number formatting, legend placement and reading values back from false-colour pixels.
 import { describe, expect, it } from 'vitest';
-import { formatDuration, formatNumber, formatPercent, withPrefix, withUnit } from '../../src/format';
+import { formatDuration, formatNumber, formatPercent, logTicks, withPrefix, withUnit } from '../../src/format';
 import { legendPosition, legendValue, valueOfColour, type Legend } from '../../src/falseColourValue';
+import { viridis, viridisTable } from '../../src/colourMap';
 
 describe('format', () => {
   it('writes 3 significant digits with units', () => {
@@ -43,5 +44,23 @@ describe('legend', () => {
     expect(valueOfColour(100, 155, 700 % 256, legend)).toEqual({ value: 100, clamp: null });
     expect(valueOfColour(0, 255, 0, legend)?.clamp).toBe('below');
     expect(valueOfColour(255, 0, (255 * 7) % 256, legend)?.clamp).toBe('above');
+  });
+});
+
+describe('log ticks', () => {
+  it('puts 1, 2 and 5 times powers of ten inside the range, thinned to decades', () => {
+    expect(logTicks(0.3, 30)).toEqual([0.5, 1, 2, 5, 10, 20]);
+    expect(logTicks(1e-4, 10)).toEqual([1e-4, 1e-3, 0.01, 0.1, 1, 10]);
+    expect(logTicks(1, 1)).toEqual([]);
+  });
+});
+
+describe('the page\'s viridis', () => {
+  it('runs from matplotlib\'s first colour to its last, through its middle', () => {
+    const near = (a: number[], b: number[]) => a.every((v, i) => Math.abs(v - b[i]) <= 4);
+    expect(near(viridis(0), [0x44, 0x01, 0x54])).toBe(true);
+    expect(near(viridis(0.5), [0x21, 0x91, 0x8c])).toBe(true);
+    expect(near(viridis(1), [0xfd, 0xe7, 0x25])).toBe(true);
+    expect(viridisTable().length).toBe(768);
   });
 });
