@@ -26,7 +26,7 @@ export function setupEmitters(ctx: ToolContext, onPlace: () => void) {
     setMode: (mode) => overlay.setMode(mode),
   });
   overlay.onEdit = (id, def) => add(def, id);
-  const redraw = () => overlay.setEmitters(knownDefs(ctx.store, ids, ['emitter']), ctx.store.get().selected);
+  const redraw = () => overlay.setTools(knownDefs(ctx.store, ids, ['emitter']), ctx.store.get().selected);
   ctx.store.subscribe((s, p) => { if (s.tools !== p.tools || s.selected !== p.selected) redraw(); });
 
   return {

@@ -199,7 +199,7 @@ async function start(): Promise<void> {
   const volumes = setupVolumes(tools);
   const emitters = setupEmitters(tools, () => setPlacing('emitter'));
   $('panels').append(imagePanel.element, probePanel.element, volumes.panel.element, emitters.panel.element);
-  const showProbes = () => overlay.setProbes(knownDefs(store, probeIds, ['sphere', 'disc']), store.get().selected);
+  const showProbes = () => overlay.setTools(knownDefs(store, probeIds, ['sphere', 'disc']), store.get().selected);
   store.subscribe((s, p) => { if (s.tools !== p.tools || s.selected !== p.selected) showProbes(); });
 
   async function refreshTools(): Promise<void> {

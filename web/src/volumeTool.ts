@@ -38,7 +38,7 @@ export function setupVolumes(ctx: ToolContext) {
     setStops: () => { for (const id of grids.keys()) texture(id); },
   });
   overlay.onEdit = replace;
-  const redraw = () => overlay.setVolumes(knownDefs(ctx.store, ids, ['volume']), ctx.store.get().selected);
+  const redraw = () => overlay.setTools(knownDefs(ctx.store, ids, ['volume']), ctx.store.get().selected);
   ctx.store.subscribe((s, p) => { if (s.tools !== p.tools || s.selected !== p.selected) redraw(); });
 
   return {

@@ -1,23 +1,21 @@
-// Owns the volume panel: adding a box, the session's volumes (every viewer's), the selected
-// box's resolution, density, gizmo mode and selection, the legend of its ray-marched view
-// (voxel luminance on a log scale, W/(m² sr m)), and its totals from the latest streamed grid:
-// the flux it scatters per pass, the peak voxel, the voxels lit, and the bytes it streamed.
+// Owns the volume panel: adding a box, the session's volumes, the selected box's resolution,
+// density, gizmo mode and selection, the legend of its ray-marched view (voxel luminance on a
+// log scale, W/(m² sr m)), and its totals from the latest streamed grid: the flux it scatters
+// per pass, the peak voxel, the voxels lit, and the bytes it streamed.
 import { selectionLabel } from '../api/convert';
 import type { VolumeTotals } from '../api/volumeGrid';
 import { viridisTable } from '../colourMap';
 import { formatNumber, logTicks, withUnit } from '../format';
 import type { Store } from '../state/store';
 import type { VolumeDef } from '../state/uiState';
-import type { GizmoMode } from '../view/toolGizmo';
-import { h, numberRow, panel, renderToolList, segmented, select } from './dom';
+import { h, numberRow, select } from './dom';
 import { LegendBar } from './legendBar';
 import { SelectionEditor, type SelectionContext } from './selectionEditor';
+import { ToolPanel, type ToolPanelActions } from './toolPanel';
 
-export interface VolumeActions {
+export interface VolumeActions extends ToolPanelActions {
   add(): void;
-  remove(id: number): void;
   update(id: number, def: VolumeDef): void;  // replaces the box (the API has no UpdateVolume)
-  setMode(mode: GizmoMode): void;
   setStops(stops: number): void;
 }
 
@@ -31,84 +29,52 @@ export interface VolumeReading {
 }
 
 const palette = viridisTable();
-export const VOLUME_UNIT = 'W/(m^2 sr m)';
+const unit = 'W/(m^2 sr m)';
 
-export class VolumePanel {
-  readonly element: HTMLElement;
-  private list = h('ul', { class: 'tools', 'data-testid': 'volume-list' });
-  private details = h('div');
-  private readings = h('dl', { class: 'kv', 'data-testid': 'volume-totals' });
+export class VolumePanel extends ToolPanel<VolumeReading> {
   private legend = new LegendBar('volume-legend');
-  private ids: number[] = [];
-  private latest = new Map<number, VolumeReading>();
-  private mode: GizmoMode = 'translate';
   stops = 10;  // the legend spans max x 2^-stops .. max
 
-  constructor(private store: Store, private selection: SelectionContext,
-              private actions: VolumeActions) {
-    this.element = panel('Volumes',
-      h('div', { class: 'row' }, h('button', { 'data-testid': 'add-volume', onclick: () => actions.add(),
-                                               title: 'a box around the scene; move and resize it with the gizmo' },
-                                 '+ volume box')),
-      this.list, this.details);
-    store.subscribe((s, p) => {
-      if (s.selected !== p.selected || s.tools !== p.tools) this.renderList();
-      if (s.selected !== p.selected) this.renderDetails();
-    });
+  constructor(store: Store, private selection: SelectionContext, private actions: VolumeActions) {
+    super(store, 'Volume', 'Volumes',
+          h('div', { class: 'row' }, h('button', {
+            'data-testid': 'add-volume', onclick: () => actions.add(),
+            title: 'a box around the scene; move and resize it with the gizmo' }, '+ volume box')),
+          'volume-totals', actions);
     this.renderList();
   }
 
-  setTools(ids: number[]): void {
-    if (ids.join() === this.ids.join()) return;
-    this.ids = ids;
-    this.renderList();
-    this.renderDetails();
+  protected listItem(id: number) {
+    const def = this.store.get().tools[id];
+    const r = this.latest.get(id);
+    return { id, label: def?.kind === 'volume' ? `${def.resolution}³, ${selectionLabel(def.selection)}`
+                                                : 'volume (added by another viewer)',
+             reading: r ? withUnit(r.totals.scatteredLuminance, 'W') : '' };
   }
 
-  setReading(id: number, reading: VolumeReading): void {
-    this.latest.set(id, reading);
-    if (id === this.store.get().selected) this.renderReadings();
-  }
+  protected emptyList(): string { return 'no volumes'; }
 
-  private renderList(): void {
-    const { selected, tools } = this.store.get();
-    renderToolList(this.list, this.ids.map((id) => {
-      const def = tools[id];
-      const r = this.latest.get(id);
-      return { id, label: def?.kind === 'volume' ? `${def.resolution}³, ${selectionLabel(def.selection)}`
-                                                  : 'volume (added by another viewer)',
-               reading: r ? withUnit(r.totals.scatteredLuminance, 'W') : '' };
-    }), selected, (id) => this.store.set({ selected: id }), (id) => this.actions.remove(id),
-    'no volumes');
-  }
-
-  private renderReadings(): void {
+  protected renderReadings(): void {
     const r = this.latest.get(this.store.get().selected);
     const lo = r ? r.maxRadiance * 2 ** -this.stops : 0;
-    this.legend.show(r && r.maxRadiance > 0 ? { rgb: palette, min: lo, max: r.maxRadiance, log: true, unit: VOLUME_UNIT } : null,
+    this.legend.show(r && r.maxRadiance > 0 ? { rgb: palette, min: lo, max: r.maxRadiance, log: true, unit } : null,
                      r ? logTicks(lo, r.maxRadiance) : [], 'voxel luminance, log scale');
-    if (!r) {
-      this.readings.replaceChildren(h('dt', {}, ''), h('dd', {}, 'waiting for the first grid…'));
-      return;
-    }
+    if (!r) { this.showReadings(null, 'waiting for the first grid…'); return; }
     const t = r.totals;
     this.readings.dataset.scattered = String(t.scatteredLuminance);
     this.readings.dataset.iteration = String(r.iteration);
-    const rows: Array<[string, string]> = [
+    this.showReadings([
       ['scattered', `${withUnit(t.scatteredLuminance, 'W')} per pass (luminance)`],
       ['RGB', `${t.scatteredPerPass.map((v) => formatNumber(v)).join(', ')} W`],
-      ['peak voxel', withUnit(t.peakLuminance, VOLUME_UNIT.replace('^2', '²'))],
+      ['peak voxel', withUnit(t.peakLuminance, unit.replace('^2', '²'))],
       ['lit voxels', `${t.litVoxels} of ${t.voxels} (${r.resolution}³)`],
       ['stream', `${formatNumber(r.streamedBytes / 1024)} KiB per grid (${formatNumber(r.rawBytes / 1024)} KiB raw)`],
       ['iteration', `${r.iteration}`],
-    ];
-    this.readings.replaceChildren(...rows.flatMap(([k, v]) => [h('dt', {}, k), h('dd', {}, v)]));
+    ], '');
   }
 
-  private renderDetails(): void {
-    const id = this.store.get().selected;
+  protected detailRows(id: number): HTMLElement[] {
     const def = this.store.get().tools[id];
-    if (!id || !this.ids.includes(id)) { this.details.replaceChildren(); return; }
     const edit = (patch: Partial<VolumeDef>) => {
       const current = this.store.get().tools[id];
       if (current?.kind === 'volume') this.actions.update(id, { ...current, ...patch });
@@ -117,22 +83,18 @@ export class VolumePanel {
       h('div', { class: 'row' }, h('label', {}, 'voxels'),
         select([32, 48, 64, 96, 128].map((n): [string, string] => [String(n), `${n}³`]), String(def.resolution),
                (n) => edit({ resolution: Number(n) }), { 'data-testid': 'volume-resolution' }),
-        segmented([['translate', 'move'], ['scale', 'resize']], this.mode,
-                  (m) => { this.mode = m as GizmoMode; this.actions.setMode(this.mode); this.renderDetails(); })),
+        this.gizmoButtons()),
       numberRow('density', def.density, '1/m (scattering)', (density) => edit({ density })),
       h('div', { class: 'row muted' }, `box ${def.halfExtent.map((e) => formatNumber(2 * e)).join(' × ')} m`),
       new SelectionEditor(this.selection, def.selection, (selection) => edit({ selection }),
                           'volume-selection').element,
     ] : [h('div', { class: 'muted' }, 'added by another viewer: its box is not known to this page')];
-    this.details.replaceChildren(
-      h('h2', { style: 'margin-top:12px' }, `Volume #${id}`),
-      ...shape, this.legend.element,
+    return [...shape, this.legend.element,
       numberRow('range', this.stops, 'stops below the peak', (s) => {
         this.stops = Math.round(s);
         this.actions.setStops(this.stops);
         this.renderReadings();
       }, { min: 2, max: 16, step: 1, style: 'width:4em' }, (s) => s >= 2 && s <= 16),
-      this.readings);
-    this.renderReadings();
+      this.readings];
   }
 }

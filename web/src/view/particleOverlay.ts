@@ -3,12 +3,10 @@
 // next over the time between states (the server steps once per photon pass); and the gizmo
 // that moves and resizes the selected emitter.
 import * as THREE from 'three';
-import type { TransformControls } from 'three/addons/controls/TransformControls.js';
 import type { ParticleStates } from '../gen/lightscope/v1/events_pb';
 import { headsAt, smoothTrail, type ParticleState, type Point } from '../particleMotion';
 import type { EmitterDef } from '../state/uiState';
-import { createGizmo, gizmoActive, type GizmoMode } from './toolGizmo';
-import type { Viewer } from './viewer';
+import { ToolOverlay } from './toolOverlay';
 
 const unitSphere = new THREE.IcosahedronGeometry(1, 2);
 const trailColour = new THREE.Color(0xffc14d);
@@ -31,36 +29,11 @@ function setPositions(geometry: THREE.BufferGeometry, xyz: Float32Array | number
   geometry.computeBoundingSphere();
 }
 
-export class ParticleOverlay {
-  private emitters = new Map<number, EmitterObjects>();
-  private gizmo: TransformControls;
-  private selected = 0;
+export class ParticleOverlay extends ToolOverlay<EmitterDef, EmitterObjects> {
   private animating = false;
-  onEdit: (id: number, def: EmitterDef) => void = () => {};
-
-  constructor(private viewer: Viewer) {
-    this.gizmo = createGizmo(viewer, () => this.released());
-  }
-
-  gizmoActive(): boolean { return gizmoActive(this.gizmo); }
-
-  setMode(mode: GizmoMode): void { this.gizmo.setMode(mode === 'rotate' ? 'translate' : mode); }
-
-  setEmitters(defs: Map<number, EmitterDef>, selected: number): void {
-    for (const [id, o] of this.emitters) {
-      if (!defs.has(id)) this.remove(id);
-      else { o.def = defs.get(id)!; this.place(o); }
-    }
-    for (const [id, def] of defs) if (!this.emitters.has(id)) this.add(id, def);
-    this.selected = selected;
-    const target = this.emitters.get(selected);
-    if (target && !this.gizmo.dragging) this.gizmo.attach(target.handle);
-    else if (!target) this.gizmo.detach();
-    this.viewer.redraw();
-  }
 
   setStates(id: number, update: ParticleStates): void {
-    const o = this.emitters.get(id);
+    const o = this.items.get(id);
     if (!o) return;
     const now = performance.now();
     // Heads start where they are drawn now, so that a state arriving early does not jump.
@@ -99,7 +72,7 @@ export class ParticleOverlay {
     const frame = () => {
       const now = performance.now();
       let moving = false;
-      for (const o of this.emitters.values()) {
+      for (const o of this.items.values()) {
         const f = this.fraction(o, now);
         moving ||= f < 1;
         const heads = headsAt(o.previous, o.states, f);
@@ -112,7 +85,7 @@ export class ParticleOverlay {
     requestAnimationFrame(frame);
   }
 
-  private add(id: number, def: EmitterDef): void {
+  protected create(_id: number, def: EmitterDef): EmitterObjects {
     const handle = new THREE.Group();
     handle.add(new THREE.Mesh(unitSphere, new THREE.MeshBasicMaterial({
       color: 0xffc14d, transparent: true, opacity: 0.12, depthWrite: false })));
@@ -125,22 +98,17 @@ export class ParticleOverlay {
     const heads = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({
       color: 0xfff1c4, size: 4, sizeAttenuation: false }));
     for (const o of [trails, tips, heads]) o.frustumCulled = false;
-    const o: EmitterObjects = { def, handle, trails, tips, heads, states: [], previous: new Map(),
-                                tails: [], arrival: performance.now(), interval: 250 };
-    this.emitters.set(id, o);
-    this.place(o);
     this.viewer.scene.add(handle, trails, tips, heads);
+    return { def, handle, trails, tips, heads, states: [], previous: new Map(), tails: [],
+             arrival: performance.now(), interval: 250 };
   }
 
-  private place(o: EmitterObjects): void {
-    if (this.gizmo.dragging && this.gizmo.object === o.handle) return;
+  protected place(o: EmitterObjects): void {
     o.handle.position.set(...o.def.centre);
     o.handle.scale.setScalar(o.def.radius);
   }
 
-  private remove(id: number): void {
-    const o = this.emitters.get(id)!;
-    if (this.gizmo.object === o.handle) this.gizmo.detach();
+  protected dispose(o: EmitterObjects): void {
     for (const obj of [o.handle, o.trails, o.tips, o.heads]) {
       obj.traverse((c) => {
         const m = c as THREE.Mesh;
@@ -149,16 +117,12 @@ export class ParticleOverlay {
       });
       this.viewer.scene.remove(obj);
     }
-    this.emitters.delete(id);
   }
 
-  private released(): void {
-    const o = this.emitters.get(this.selected);
-    if (!o) return;
+  protected edited(o: EmitterObjects): EmitterDef {
     const h = o.handle;
     const radius = Math.max(1e-3, Math.max(h.scale.x, h.scale.y, h.scale.z));
     h.scale.setScalar(radius);
-    o.def = { ...o.def, centre: [h.position.x, h.position.y, h.position.z], radius };
-    this.onEdit(this.selected, o.def);
+    return { ...o.def, centre: [h.position.x, h.position.y, h.position.z], radius };
   }
 }

@@ -3,13 +3,12 @@
 // thickness = share) labelled with light and object names, the highlight of one path, and the
 // gizmo (TransformControls) that moves, resizes or turns the selected probe.
 import * as THREE from 'three';
-import type { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { LightPaths, SphericalPlotMesh } from '../gen/lightscope/v1/events_pb';
 import { pointLabel, type SceneNames } from '../lightPaths';
 import type { ProbeDef, Vec3Tuple } from '../state/uiState';
-import { createGizmo, gizmoActive, type GizmoMode } from './toolGizmo';
-import type { Viewer } from './viewer';
+import type { GizmoMode } from './toolGizmo';
+import { ToolOverlay } from './toolOverlay';
 
 const unitSphere = new THREE.SphereGeometry(1, 32, 16);
 const unitDisc = new THREE.CircleGeometry(1, 48);
@@ -33,48 +32,23 @@ function disposeTree(o: THREE.Object3D): void {
   });
 }
 
-export class ProbeOverlay {
-  private probes = new Map<number, ProbeObjects>();
-  private gizmo: TransformControls;
-  private selected = 0;
+export class ProbeOverlay extends ToolOverlay<ProbeDef, ProbeObjects> {
   private diagonal = 1;
-  // A probe changed by the gizmo (on release).
-  onEdit: (id: number, def: ProbeDef) => void = () => {};
-
-  constructor(private viewer: Viewer) {
-    this.gizmo = createGizmo(viewer, () => this.released());
-  }
 
   setSceneDiagonal(d: number): void { this.diagonal = d; }
 
-  // Whether the pointer is on the gizmo (then a click is not a pick).
-  gizmoActive(): boolean { return gizmoActive(this.gizmo); }
+  // Discs turn.
+  override setMode(mode: GizmoMode): void { this.gizmo.setMode(mode); }
 
-  setMode(mode: GizmoMode): void { this.gizmo.setMode(mode); }
-
-  // The probes to draw (definitions known to the page) and the one with the gizmo.
-  setProbes(defs: Map<number, ProbeDef>, selected: number): void {
-    for (const [id, objects] of this.probes) {
-      if (!defs.has(id)) this.remove(id);
-      else if (JSON.stringify(objects.def) !== JSON.stringify(defs.get(id))) {
-        objects.def = defs.get(id)!;
-        this.place(objects);
-      }
-    }
-    for (const [id, def] of defs) if (!this.probes.has(id)) this.add(id, def);
-    this.selected = selected;
-    const target = this.probes.get(selected);
-    if (target && !this.gizmo.dragging) this.gizmo.attach(target.handle);
-    else if (!target) this.gizmo.detach();
-    for (const [id, o] of this.probes) {
+  protected override selectionChanged(): void {
+    for (const [id, o] of this.items) {
       (o.handle.children[0] as THREE.Mesh<THREE.BufferGeometry, THREE.MeshBasicMaterial>)
-        .material.opacity = id === selected ? 0.35 : 0.18;
+        .material.opacity = id === this.selected ? 0.35 : 0.18;
     }
-    this.viewer.redraw();
   }
 
   setPlot(id: number, mesh: SphericalPlotMesh | undefined): void {
-    const o = this.probes.get(id);
+    const o = this.items.get(id);
     if (!o || !mesh || mesh.positions.length === 0) return;
     if (o.plot) { o.plot.geometry.dispose(); this.viewer.scene.remove(o.plot); }
     const geometry = new THREE.BufferGeometry();
@@ -89,7 +63,7 @@ export class ProbeOverlay {
   }
 
   setPaths(id: number, update: LightPaths, names: SceneNames): void {
-    const o = this.probes.get(id);
+    const o = this.items.get(id);
     if (!o) return;
     disposeTree(o.paths);
     o.paths.clear();
@@ -124,7 +98,7 @@ export class ProbeOverlay {
 
   // Brings one light path of a probe forward and dims the others; index null: all equal.
   highlight(id: number, index: number | null): void {
-    const o = this.probes.get(id);
+    const o = this.items.get(id);
     if (!o) return;
     o.paths.children.forEach((group, i) => group.traverse((c) => {
       const m = (c as THREE.Mesh).material as THREE.MeshBasicMaterial | undefined;
@@ -152,7 +126,7 @@ export class ProbeOverlay {
     return arrow;
   }
 
-  private add(id: number, def: ProbeDef): void {
+  protected create(id: number, def: ProbeDef): ProbeObjects {
     const handle = new THREE.Group();
     const material = new THREE.MeshBasicMaterial({ color: 0xffffff, transparent: true,
                                                    opacity: 0.18, side: THREE.DoubleSide,
@@ -168,13 +142,11 @@ export class ProbeOverlay {
     }
     handle.userData.toolId = id;
     const paths = new THREE.Group();
-    const objects = { def, handle, plot: null, paths };
-    this.probes.set(id, objects);
-    this.place(objects);
     this.viewer.scene.add(handle, paths);
+    return { def, handle, plot: null, paths };
   }
 
-  private place(o: ProbeObjects): void {
+  protected place(o: ProbeObjects): void {
     o.handle.position.set(...o.def.centre);
     o.handle.scale.setScalar(o.def.radius);
     if (o.def.kind === 'disc') {
@@ -182,29 +154,22 @@ export class ProbeOverlay {
     }
   }
 
-  private remove(id: number): void {
-    const o = this.probes.get(id)!;
-    if (this.gizmo.object === o.handle) this.gizmo.detach();
+  protected dispose(o: ProbeObjects): void {
     for (const obj of [o.handle, o.paths, o.plot]) {
       if (!obj) continue;
       disposeTree(obj);
       this.viewer.scene.remove(obj);
     }
-    this.probes.delete(id);
   }
 
-  private released(): void {
-    const o = this.probes.get(this.selected);
-    if (!o) return;
+  protected edited(o: ProbeObjects): ProbeDef {
     const h = o.handle;
     const radius = Math.max(1e-3, Math.max(h.scale.x, h.scale.y, h.scale.z));
     h.scale.setScalar(radius);
     const centre: Vec3Tuple = [h.position.x, h.position.y, h.position.z];
-    const def: ProbeDef = o.def.kind === 'sphere'
+    return o.def.kind === 'sphere'
       ? { ...o.def, centre, radius }
       : { ...o.def, centre, radius,
           normal: zAxis.clone().applyQuaternion(h.quaternion).toArray() as Vec3Tuple };
-    o.def = def;
-    this.onEdit(this.selected, def);
   }
 }

@@ -3,11 +3,9 @@
 // voxel's log luminance, opacity growing with it), blended over the SPPM image; and the gizmo
 // that moves and resizes the selected box along the world axes.
 import * as THREE from 'three';
-import type { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { viridisTable } from '../colourMap';
 import type { Vec3Tuple, VolumeDef } from '../state/uiState';
-import { createGizmo, gizmoActive, type GizmoMode } from './toolGizmo';
-import type { Viewer } from './viewer';
+import { ToolOverlay } from './toolOverlay';
 
 const unitBox = new THREE.BoxGeometry(1, 1, 1);
 const unitEdges = new THREE.EdgesGeometry(unitBox);
@@ -72,37 +70,12 @@ interface VolumeObjects {
   texture: THREE.Data3DTexture | null;
 }
 
-export class VolumeOverlay {
-  private volumes = new Map<number, VolumeObjects>();
-  private gizmo: TransformControls;
+export class VolumeOverlay extends ToolOverlay<VolumeDef, VolumeObjects> {
   private palette = paletteTexture();
-  private selected = 0;
-  onEdit: (id: number, def: VolumeDef) => void = () => {};
-
-  constructor(private viewer: Viewer) {
-    this.gizmo = createGizmo(viewer, () => this.released());
-  }
-
-  gizmoActive(): boolean { return gizmoActive(this.gizmo); }
-
-  setMode(mode: GizmoMode): void { this.gizmo.setMode(mode === 'rotate' ? 'translate' : mode); }
-
-  setVolumes(defs: Map<number, VolumeDef>, selected: number): void {
-    for (const [id, o] of this.volumes) {
-      if (!defs.has(id)) this.remove(id);
-      else { o.def = defs.get(id)!; this.place(o); }
-    }
-    for (const [id, def] of defs) if (!this.volumes.has(id)) this.add(id, def);
-    this.selected = selected;
-    const target = this.volumes.get(selected);
-    if (target && !this.gizmo.dragging) this.gizmo.attach(target.handle);
-    else if (!target) this.gizmo.detach();
-    this.viewer.redraw();
-  }
 
   // A grid of n^3 legend positions (logBytes), x fastest.
   setGrid(id: number, bytes: Uint8Array, n: number): void {
-    const o = this.volumes.get(id);
+    const o = this.items.get(id);
     if (!o) return;
     if (!o.texture || o.texture.image.width !== n) {
       o.texture?.dispose();
@@ -121,48 +94,38 @@ export class VolumeOverlay {
     this.viewer.redraw();
   }
 
-  private add(id: number, def: VolumeDef): void {
+  protected create(_id: number, def: VolumeDef): VolumeObjects {
     const handle = new THREE.Group();
     const march = new THREE.Mesh(unitBox, new THREE.ShaderMaterial({
       glslVersion: THREE.GLSL3, vertexShader, fragmentShader, side: THREE.BackSide,
       transparent: true, premultipliedAlpha: true, depthTest: false, depthWrite: false,
       uniforms: { grid: { value: null }, palette: { value: this.palette },
-                  steps: { value: 128 }, opacity: { value: 12 } },
+                  steps: { value: 64 }, opacity: { value: 12 } },
     }));
     march.visible = false;  // until the first grid
     const outline = new THREE.LineSegments(unitEdges, new THREE.LineBasicMaterial({
       color: 0x9fd4ff, transparent: true, opacity: 0.7 }));
     handle.add(march, outline);
-    const o = { def, handle, march, texture: null };
-    this.volumes.set(id, o);
-    this.place(o);
     this.viewer.scene.add(handle);
+    return { def, handle, march, texture: null };
   }
 
-  private place(o: VolumeObjects): void {
-    if (this.gizmo.dragging && this.gizmo.object === o.handle) return;
+  protected place(o: VolumeObjects): void {
     o.handle.position.set(...o.def.centre);
     o.handle.scale.set(...o.def.halfExtent.map((h) => 2 * h) as Vec3Tuple);
   }
 
-  private remove(id: number): void {
-    const o = this.volumes.get(id)!;
-    if (this.gizmo.object === o.handle) this.gizmo.detach();
+  protected dispose(o: VolumeObjects): void {
     o.texture?.dispose();
     o.march.material.dispose();
     this.viewer.scene.remove(o.handle);
-    this.volumes.delete(id);
   }
 
-  private released(): void {
-    const o = this.volumes.get(this.selected);
-    if (!o) return;
-    const h = o.handle;
-    const least = 1e-3;
+  protected edited(o: VolumeObjects): VolumeDef {
+    const h = o.handle, least = 1e-3;
     const halfExtent: Vec3Tuple = [Math.max(least, Math.abs(h.scale.x) / 2),
                                    Math.max(least, Math.abs(h.scale.y) / 2),
                                    Math.max(least, Math.abs(h.scale.z) / 2)];
-    o.def = { ...o.def, centre: [h.position.x, h.position.y, h.position.z], halfExtent };
-    this.onEdit(this.selected, o.def);
+    return { ...o.def, centre: [h.position.x, h.position.y, h.position.z], halfExtent };
   }
 }

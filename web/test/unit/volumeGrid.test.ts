@@ -2,7 +2,6 @@
 // the radiance within half a code step; totals follow the closed form of a uniform grid; the
 // texture's log bytes span the legend.
 import { create } from '@bufbuild/protobuf';
-import { deflateSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
 import {
   LOG8_STOPS, logBytes, voxelRadiance, volumeTotals,
@@ -17,10 +16,15 @@ function log8(values: Float32Array, max: number): Uint8Array {
   });
 }
 
-function update(values: Float32Array, n: number, encoding: VolumeEncoding, half = 0.5) {
+async function zlib(bytes: Uint8Array): Promise<Uint8Array> {
+  const stream = new Blob([bytes as Uint8Array<ArrayBuffer>]).stream().pipeThrough(new CompressionStream('deflate'));
+  return new Uint8Array(await new Response(stream).arrayBuffer());
+}
+
+async function update(values: Float32Array, n: number, encoding: VolumeEncoding, half = 0.5) {
   const max = values.reduce((m, v) => Math.max(m, v), 0);
   const radiance = encoding === VolumeEncoding.FLOAT32
-    ? new Uint8Array(values.buffer.slice(0)) : deflateSync(log8(values, max));
+    ? new Uint8Array(values.buffer.slice(0)) : await zlib(log8(values, max));
   return create(VolumeUpdateSchema, { resolution: n, encoding, radiance, maxRadiance: max,
                                       halfExtent: { x: half, y: half, z: 2 * half } });
 }
@@ -30,7 +34,7 @@ describe('volume grids', () => {
   const values = Float32Array.from({ length: 3 * n ** 3 }, (_, i) => (i % 7 === 0 ? 0 : 0.01 + ((i * 7919) % 1000) / 250));
 
   it('decodes LOG8_ZLIB within half a code step (1/32 stop) of the radiance', async () => {
-    const decoded = await voxelRadiance(update(values, n, VolumeEncoding.LOG8_ZLIB));
+    const decoded = await voxelRadiance(await update(values, n, VolumeEncoding.LOG8_ZLIB));
     let worst = 1, zerosKept = true;
     for (let i = 0; i < values.length; ++i) {
       if (values[i] === 0) zerosKept &&= decoded[i] === 0;
@@ -42,8 +46,8 @@ describe('volume grids', () => {
   });
 
   it('reads FLOAT32 exactly and refuses a payload of the wrong size', async () => {
-    expect(Array.from(await voxelRadiance(update(values, n, VolumeEncoding.FLOAT32)))).toEqual(Array.from(values));
-    const bad = update(values, n, VolumeEncoding.LOG8_ZLIB);
+    expect(Array.from(await voxelRadiance(await update(values, n, VolumeEncoding.FLOAT32)))).toEqual(Array.from(values));
+    const bad = await update(values, n, VolumeEncoding.LOG8_ZLIB);
     bad.resolution = n + 1;
     await expect(voxelRadiance(bad)).rejects.toThrow(/3 per voxel/);
   });
@@ -61,7 +65,7 @@ describe('volume grids', () => {
 
   it('agrees between the stream and the export within 1 % on a varied grid', async () => {
     const h = { resolution: n, halfExtent: { x: 0.5, y: 0.5, z: 1 } as never };
-    const streamed = volumeTotals(h, await voxelRadiance(update(values, n, VolumeEncoding.LOG8_ZLIB)));
+    const streamed = volumeTotals(h, await voxelRadiance(await update(values, n, VolumeEncoding.LOG8_ZLIB)));
     const exported = volumeTotals(h, values);
     expect(Math.abs(streamed.scatteredLuminance / exported.scatteredLuminance - 1)).toBeLessThan(0.01);
   });
