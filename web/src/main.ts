@@ -133,7 +133,10 @@ async function start(): Promise<void> {
   // The stream: rebuilt when what the page wants changes.
   let moving = false;
   let size = viewer.longSide();
-  const stream = new SessionStream(api, (e) => onEvent(e), (s) => status.setConnection(s));
+  const stream = new SessionStream(api, (e) => onEvent(e), (s) => {
+    status.setConnection(s);
+    if (s.kind === 'error' && s.error.endsWith('(unauthenticated)')) login.open(s.error);
+  });
   let streamTimer: ReturnType<typeof setTimeout> | null = null;
   const subscribe = () => {
     if (streamTimer) clearTimeout(streamTimer);
