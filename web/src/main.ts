@@ -22,6 +22,7 @@ import type { SceneNames } from './lightPaths';
 import { h } from './panels/dom';
 import { ImagePanel } from './panels/imagePanel';
 import { ProbePanel } from './panels/probePanel';
+import { ScenePanel } from './panels/scenePanel';
 import type { SelectionContext } from './panels/selectionEditor';
 import { StatusBar } from './panels/statusBar';
 import { TokenLogin } from './panels/tokenLogin';
@@ -84,6 +85,12 @@ function selectionState(s: Selection | undefined): SelectionState {
   return { preset, light: '', object: '', expression: s?.expression ?? '' };
 }
 
+// A new session on a stored scene, and the page moved to it.
+async function openScene(sceneId: string): Promise<void> {
+  const session = await call('CreateSession', () => api.sessions.createSession({ sceneId }));
+  if (session) location.assign(`${location.pathname}?session=${session.sessionId}`);
+}
+
 async function start(): Promise<void> {
   const viewport = $('viewport');
   const viewer = new Viewer(viewport, $('overlay') as HTMLCanvasElement, $('labels'));
@@ -99,7 +106,10 @@ async function start(): Promise<void> {
   } catch (e) {
     status.setConnection({ kind: 'error', error: errorText('open session', e) });
     if (isUnauthenticated(e)) login.open(errorText('open session', e));
-    else notice(errorText('open session', e));
+    else {
+      notice(errorText('open session', e));
+      $('panels').append(new ScenePanel(api, '', openScene, document.body).element);
+    }
     return;
   }
   const sessionId = info.sessionId;
@@ -201,7 +211,9 @@ async function start(): Promise<void> {
   overlay.onEdit = updateProbe;
   const volumes = setupVolumes(tools);
   const emitters = setupEmitters(tools, () => setPlacing('emitter'));
-  $('panels').append(imagePanel.element, probePanel.element, volumes.panel.element, emitters.panel.element);
+  const scenePanel = new ScenePanel(api, info.sceneId, openScene, document.body);
+  $('panels').append(scenePanel.element, imagePanel.element, probePanel.element, volumes.panel.element,
+                     emitters.panel.element);
   const showProbes = () => overlay.setTools(knownDefs(store, probeIds, ['sphere', 'disc']), store.get().selected);
   store.subscribe((s, p) => { if (s.tools !== p.tools || s.selected !== p.selected) showProbes(); });
 

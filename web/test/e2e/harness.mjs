@@ -123,21 +123,22 @@ export const drawnFraction = (rgba) => {
 };
 export const meanDifference = (a, b) => a.reduce((s, v, i) => s + Math.abs(v - b[i]), 0) / a.length;
 
-// SessionService over native gRPC: `call(method, request)` resolves with the answer, `watch`
-// returns the server stream.
-export function grpcSessions(address) {
+// A lightscope.v1 service (SessionService, SceneService) over native gRPC: `call(method,
+// request)` resolves with the answer, `stream(method, request)` returns the server stream.
+export function grpcService(address, service = 'SessionService') {
   const require = createRequire(path.join(root, 'tests', 'server', 'node', 'package.json'));
   const grpc = require('@grpc/grpc-js');
   const loader = require('@grpc/proto-loader');
-  const pkg = grpc.loadPackageDefinition(loader.loadSync(['lightscope/v1/sessions.proto'], {
-    includeDirs: [path.join(root, 'proto')], keepCase: true, longs: Number, enums: String,
-    defaults: true, oneofs: true })).lightscope.v1;
-  const client = new pkg.SessionService(address, grpc.credentials.createInsecure());
+  const pkg = grpc.loadPackageDefinition(loader.loadSync(
+    ['lightscope/v1/sessions.proto', 'lightscope/v1/scenes.proto'], {
+      includeDirs: [path.join(root, 'proto')], keepCase: true, longs: Number, enums: String,
+      defaults: true, oneofs: true })).lightscope.v1;
+  const client = new pkg[service](address, grpc.credentials.createInsecure());
   return {
     call: (method, request) => new Promise((resolve, reject) => {
       client[method](request, { deadline: Date.now() + 30000 }, (e, r) => (e ? reject(e) : resolve(r)));
     }),
-    watch: (request) => client.Watch(request),
+    stream: (method, request) => client[method](request),
     close: () => client.close(),
   };
 }

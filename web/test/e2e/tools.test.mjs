@@ -8,6 +8,7 @@
 //   session, paused) at that pixel, within 1 % (3 digits shown);
 // - an emitter's particles move: each step by at most the emitter's speed, and the overlay
 //   changes between states;
+// - a scene file given to the page's upload field is uploaded and opens in a new session;
 // - on a server with --token-file, no token and a wrong token each show the login with a clear
 //   reason, the right one connects, and a ?token= link keeps it out of the address.
 //
@@ -18,7 +19,7 @@ import assert from 'node:assert/strict';
 import { writeFileSync } from 'node:fs';
 import path from 'node:path';
 import {
-  dataOf, drawnFraction, grpcSessions, halfValues, launchBrowser, meanDifference, openPage,
+  dataOf, drawnFraction, grpcService, halfValues, launchBrowser, meanDifference, openPage,
   overlayPixels, pauseSettled, shots, startPageServer, stopPageServer, waitFor,
 } from './harness.mjs';
 
@@ -27,7 +28,7 @@ let pageServer, browser, sessions, page, sessionId;
 before(async () => {
   pageServer = await startPageServer();
   browser = await launchBrowser();
-  sessions = grpcSessions(pageServer.server.address);
+  sessions = grpcService(pageServer.server.address);
 });
 
 after(async () => {
@@ -111,7 +112,7 @@ test('hovering a luminance image shows the HALF frame\'s value at that pixel', a
   const side = await page.evaluate(() => Math.max(document.getElementById('image').width,
                                                   document.getElementById('image').height));
   const frame = await new Promise((resolve, reject) => {
-    const call = sessions.watch({ session_id: sessionId, frames: {
+    const call = sessions.stream('Watch', { session_id: sessionId, frames: {
       kind: 'FRAME_KIND_BEAUTY', encoding: 'FRAME_ENCODING_HALF', max_width: side, max_height: side } });
     call.on('data', (e) => { if (e.frame) { resolve(e.frame); call.cancel(); } });
     call.on('error', (e) => { if (e.code !== 1) reject(e); });
@@ -151,6 +152,32 @@ test('an emitter\'s particles move, each step at most the emitter\'s speed', asy
   await page.screenshot({ path: path.join(shots, 'particles.png') });
   assert.deepEqual(page.errors, []);
   await page.close();
+});
+
+test('a scene uploaded from the page opens in a new session', async () => {
+  // The demo scene's file, as the server stores it (DownloadScene), uploaded again by the page.
+  const scenes = grpcService(pageServer.server.address, 'SceneService');
+  const { scene_id: sceneId } = await sessions.call('GetSession', { session_id: sessionId });
+  const chunks = [];
+  await new Promise((resolve, reject) => {
+    const call = scenes.stream('DownloadScene', { scene_id: sceneId });
+    call.on('data', (c) => chunks.push(c));
+    call.on('end', resolve);
+    call.on('error', reject);
+  });
+  scenes.close();
+  const file = path.join(pageServer.tmp, chunks[0].path);
+  writeFileSync(file, Buffer.concat(chunks.map((c) => c.data)));
+  const p = await openLoaded(`${pageServer.base}/?session=${sessionId}`);
+  await p.getByTestId('upload-input').setInputFiles(file);
+  await p.waitForURL((url) => url.searchParams.get('session') !== sessionId, { timeout: 60000 });
+  await p.getByTestId('connection').filter({ hasText: 'live' }).waitFor({ timeout: 60000 });
+  const opened = new URL(p.url()).searchParams.get('session');
+  const info = await sessions.call('GetSession', { session_id: opened });
+  assert.equal(info.scene_id, sceneId, 'the same content is the same stored scene');
+  assert.deepEqual(p.errors, []);
+  await p.close();
+  await sessions.call('CloseSession', { session_id: opened });
 });
 
 test('a server with --token-file: the login says why, a wrong token is refused, the right one works', async () => {
