@@ -156,7 +156,7 @@ async function start(): Promise<void> {
       const request: WatchInit = {
         sessionId, progress: true,
         frames: frameSubscription(s.falseColour, s.exposure, moving ? Math.max(96, Math.round(size / 4)) : size, moving),
-        probes: { plot: true, maxRateHz: 4 },
+        probes: { plot: true, cubeMap: true, maxRateHz: 4 },
         lightPaths: { epsilon: s.epsilon, maxRateHz: 2,
                       clusterBy: s.clusterBy === 'object' ? ClusterBy.OBJECT : ClusterBy.INTERACTION },
         volumes: { maxRateHz: 2 },

@@ -1,9 +1,12 @@
 // Owns the probe panel: placing sphere and disc probes, the session's probes (every viewer's),
-// the selected probe's readings (illuminance, irradiance, flux), size, gizmo mode, side and
-// selection, and its light paths as a list ("30 % Lamp → Mirror (S) → probe") with the ε
-// slider and clustering; hovering an entry highlights its arrow.
+// the selected probe's readings (illuminance, irradiance, flux) and cube map, size, gizmo mode,
+// side and selection, and its light paths as a list ("30 % Lamp → Mirror (S) → probe") with
+// the ε slider and clustering; hovering an entry highlights its arrow.
 import type { LightPaths, ProbeUpdate } from '../gen/lightscope/v1/events_pb';
 import { selectionLabel } from '../api/convert';
+import { cubeCross } from '../cubeMap';
+import { RadianceEncoding } from '../gen/lightscope/v1/events_pb';
+import { decodeHalf } from '../halfFloat';
 import { formatNumber, formatPercent, withUnit } from '../format';
 import { pathChain, type SceneNames } from '../lightPaths';
 import type { Store } from '../state/store';
@@ -29,6 +32,8 @@ export class ProbePanel {
   private list = h('ul', { class: 'tools', 'data-testid': 'probe-list' });
   private details = h('div');
   private readings = h('dl', { class: 'kv', 'data-testid': 'probe-readings' });
+  private cube = h('canvas', { class: 'cube-map', 'data-testid': 'probe-cube', width: 128, height: 96,
+                               title: 'the light arriving at the probe: -X +Z +X -Z, +Y above, -Y below' });
   private paths = h('ul', { class: 'paths', 'data-testid': 'light-paths' });
   private pathsNote = h('div', { class: 'muted' });
   private ids: number[] = [];
@@ -62,7 +67,7 @@ export class ProbePanel {
 
   setProbe(update: ProbeUpdate): void {
     this.latest.set(update.toolId, update);
-    if (update.toolId === this.store.get().selected) this.renderReadings();
+    if (update.toolId === this.store.get().selected) { this.renderReadings(); this.renderCube(update); }
     this.renderList();
   }
 
@@ -90,6 +95,15 @@ export class ProbePanel {
                reading: lux === undefined ? '' : withUnit(lux, 'lx') };
     }), selected, (id) => this.store.set({ selected: id }), (id) => this.actions.remove(id),
     'no probes: place one on a surface');
+  }
+
+  private renderCube(u: ProbeUpdate): void {
+    const n = u.resolution;
+    if (u.radianceEncoding !== RadianceEncoding.HALF || u.radiance.length !== 6 * n * n * 3 * 2) return;
+    const { width, height, rgba } = cubeCross(decodeHalf(u.radiance), n);
+    this.cube.width = width;
+    this.cube.height = height;
+    this.cube.getContext('2d')!.putImageData(new ImageData(rgba as Uint8ClampedArray<ArrayBuffer>, width, height), 0, 0);
   }
 
   private renderReadings(): void {
@@ -137,7 +151,7 @@ export class ProbePanel {
     const epsilonText = h('span', { class: 'num' }, formatPercent(state.epsilon));
     this.details.replaceChildren(
       h('h2', { style: 'margin-top:12px' }, `Probe #${id}`),
-      this.readings, ...shape,
+      this.readings, this.cube, ...shape,
       h('h2', { style: 'margin-top:12px' }, 'Light paths'),
       h('div', { class: 'row' }, h('label', { title: 'paths under this share of the flux are dropped' }, 'ε'),
         epsilon, epsilonText,

@@ -2,8 +2,9 @@
 // against a real lightscope-server (--demo, free loopback ports, --web-root web/dist, a scratch
 // data folder). It checks that the page opens the demo session and the image is not black and
 // refines, the iteration counter rises, a bad light-path expression shows the server's message
-// at its position, a placed probe lists light paths with shares in (0, 100] %, the URL carries
-// the state and a reload restores it, and a second page on the session sees the probe.
+// at its position, a placed probe lists light paths with shares in (0, 100] % and shows a lit
+// cube map, the URL carries the state and a reload restores it, and a second page on the
+// session sees the probe.
 //
 //   npm --prefix web run build
 //   LIGHTSCOPE_SERVER=build-test/server/lightscope-server node --test web/test/e2e/page.test.mjs
@@ -108,6 +109,15 @@ test('a probe placed on the floor lists light paths; the URL restores it; a seco
     assert.ok(/%$/.test(t) && percent > 0 && percent <= 100, `"${t}" is a percentage in (0, 100]`);
   }
   assert.match(await entry.textContent(), /→ probe$/);
+  // Its cube map (a 4 x 3 cross of faces of at least 8 texels): the light it gathers shows.
+  const cube = await page.getByTestId('probe-cube').evaluate((c) => {
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let lit = 0;
+    for (let i = 0; i < d.length; i += 4) lit += d[i + 3] && d[i] + d[i + 1] + d[i + 2] > 30 ? 1 : 0;
+    return { width: c.width, height: c.height, lit };
+  });
+  assert.ok(cube.width >= 32 && cube.height * 4 === cube.width * 3 && cube.lit > 0,
+            `the cube map cross shows light (${JSON.stringify(cube)})`);
   await page.getByTestId('light-paths').locator('li').first().hover();
   await page.screenshot({ path: path.join(shots, 'probe.png') });
 
