@@ -1,21 +1,24 @@
 // Owns the probe panel: placing sphere and disc probes, the session's probes (every viewer's),
-// the selected probe's readings (illuminance, irradiance, flux), size, gizmo mode, side and
-// selection, and its light paths as a list ("30 % Lamp → Mirror (S) → probe") with the ε
-// slider and clustering; hovering an entry highlights its arrow.
+// the selected probe's readings (illuminance, irradiance, flux) and cube map, size, gizmo mode,
+// side and selection, and its light paths as a list ("30 % Lamp → Mirror (S) → probe") with
+// the ε slider and clustering; hovering an entry highlights its arrow.
 import type { LightPaths, ProbeUpdate } from '../gen/lightscope/v1/events_pb';
 import { selectionLabel } from '../api/convert';
+import { cubeCross } from '../cubeMap';
+import { RadianceEncoding } from '../gen/lightscope/v1/events_pb';
+import { decodeHalf } from '../halfFloat';
 import { formatNumber, formatPercent, withUnit } from '../format';
 import { pathChain, type SceneNames } from '../lightPaths';
 import type { Store } from '../state/store';
-import type { ToolDef } from '../state/uiState';
-import type { GizmoMode } from '../view/probeOverlay';
-import { h, panel, segmented } from './dom';
+import { isProbe, type ProbeDef } from '../state/uiState';
+import type { GizmoMode } from '../view/toolGizmo';
+import { h, panel, renderToolList, segmented } from './dom';
 import { SelectionEditor, type SelectionContext } from './selectionEditor';
 
 export interface ProbeActions {
   place(kind: 'sphere' | 'disc'): void;
   remove(id: number): void;
-  update(id: number, def: ToolDef): void;
+  update(id: number, def: ProbeDef): void;
   setMode(mode: GizmoMode): void;
   highlight(id: number, index: number | null): void;
 }
@@ -29,6 +32,8 @@ export class ProbePanel {
   private list = h('ul', { class: 'tools', 'data-testid': 'probe-list' });
   private details = h('div');
   private readings = h('dl', { class: 'kv', 'data-testid': 'probe-readings' });
+  private cube = h('canvas', { class: 'cube-map', 'data-testid': 'probe-cube', width: 128, height: 96,
+                               title: 'the light arriving at the probe: -X +Z +X -Z, +Y above, -Y below' });
   private paths = h('ul', { class: 'paths', 'data-testid': 'light-paths' });
   private pathsNote = h('div', { class: 'muted' });
   private ids: number[] = [];
@@ -57,11 +62,12 @@ export class ProbePanel {
     if (ids.join() === this.ids.join()) return;
     this.ids = ids;
     this.renderList();
+    this.renderDetails();
   }
 
   setProbe(update: ProbeUpdate): void {
     this.latest.set(update.toolId, update);
-    if (update.toolId === this.store.get().selected) this.renderReadings();
+    if (update.toolId === this.store.get().selected) { this.renderReadings(); this.renderCube(update); }
     this.renderList();
   }
 
@@ -81,18 +87,23 @@ export class ProbePanel {
 
   private renderList(): void {
     const { selected, tools } = this.store.get();
-    this.list.replaceChildren(...this.ids.map((id) => {
+    renderToolList(this.list, this.ids.map((id) => {
       const def = tools[id];
       const lux = this.latest.get(id)?.illuminanceLux;
-      return h('li', { class: id === selected ? 'selected' : '', 'data-tool': id,
-                       onclick: () => this.store.set({ selected: id }) },
-        h('span', {}, `#${id}`),
-        h('span', { class: 'grow' }, def ? `${def.kind}, ${selectionLabel(def.selection)}`
-                                         : 'probe (placed by another viewer)'),
-        h('span', { class: 'muted' }, lux === undefined ? '' : withUnit(lux, 'lx')),
-        h('button', { title: 'remove', onclick: (e: Event) => { e.stopPropagation(); this.actions.remove(id); } }, '×'));
-    }));
-    if (!this.ids.length) this.list.append(h('li', { class: 'muted' }, 'no probes: place one on a surface'));
+      return { id, label: isProbe(def) ? `${def.kind}, ${selectionLabel(def.selection)}`
+                                       : 'probe (placed by another viewer)',
+               reading: lux === undefined ? '' : withUnit(lux, 'lx') };
+    }), selected, (id) => this.store.set({ selected: id }), (id) => this.actions.remove(id),
+    'no probes: place one on a surface');
+  }
+
+  private renderCube(u: ProbeUpdate): void {
+    const n = u.resolution;
+    if (u.radianceEncoding !== RadianceEncoding.HALF || u.radiance.length !== 6 * n * n * 3 * 2) return;
+    const { width, height, rgba } = cubeCross(decodeHalf(u.radiance), n);
+    this.cube.width = width;
+    this.cube.height = height;
+    this.cube.getContext('2d')!.putImageData(new ImageData(rgba as Uint8ClampedArray<ArrayBuffer>, width, height), 0, 0);
   }
 
   private renderReadings(): void {
@@ -109,11 +120,13 @@ export class ProbePanel {
   private renderDetails(): void {
     const state = this.store.get();
     const id = state.selected;
-    if (!id) { this.details.replaceChildren(); return; }
-    const def = state.tools[id];
-    const edit = (patch: Partial<ToolDef>) => {
+    const known = state.tools[id];
+    const def = isProbe(known) ? known : undefined;
+    // Details of a probe: one this page knows, or another viewer's (its shape unknown).
+    if (!id || (!def && (known || !this.ids.includes(id)))) { this.details.replaceChildren(); return; }
+    const edit = (patch: Partial<ProbeDef>) => {
       const current = this.store.get().tools[id];
-      if (current) this.actions.update(id, { ...current, ...patch } as ToolDef);
+      if (current) this.actions.update(id, { ...current, ...patch } as ProbeDef);
     };
     const shape = def ? [
       h('div', { class: 'row' }, h('label', {}, 'radius'),
@@ -138,7 +151,7 @@ export class ProbePanel {
     const epsilonText = h('span', { class: 'num' }, formatPercent(state.epsilon));
     this.details.replaceChildren(
       h('h2', { style: 'margin-top:12px' }, `Probe #${id}`),
-      this.readings, ...shape,
+      this.readings, this.cube, ...shape,
       h('h2', { style: 'margin-top:12px' }, 'Light paths'),
       h('div', { class: 'row' }, h('label', { title: 'paths under this share of the flux are dropped' }, 'ε'),
         epsilon, epsilonText,

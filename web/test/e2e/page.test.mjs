@@ -2,91 +2,39 @@
 // against a real lightscope-server (--demo, free loopback ports, --web-root web/dist, a scratch
 // data folder). It checks that the page opens the demo session and the image is not black and
 // refines, the iteration counter rises, a bad light-path expression shows the server's message
-// at its position, a placed probe lists light paths with shares in (0, 100] %, the URL carries
-// the state and a reload restores it, and a second page on the session sees the probe.
+// at its position, a placed probe lists light paths with shares in (0, 100] % and shows a lit
+// cube map, the URL carries the state and a reload restores it, and a second page on the
+// session sees the probe.
 //
 //   npm --prefix web run build
 //   LIGHTSCOPE_SERVER=build-test/server/lightscope-server node --test web/test/e2e/page.test.mjs
 //
-// CHROMIUM overrides /usr/bin/chromium; screenshots go to web/test-results/.
+// CHROMIUM overrides /usr/bin/chromium; screenshots go to web/test-results/. The tools the
+// page added later (volumes, emitters, the token login) are in tools.test.mjs.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync, mkdtempSync, rmSync, existsSync } from 'node:fs';
-import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
-import { requiredEnv, startServer, stopServer } from '../../../tests/server/node/server_process.mjs';
+import {
+  imageStats, launchBrowser, openPage as open, shots, startPageServer, stopPageServer, waitFor,
+} from './harness.mjs';
 
-const web = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-const dist = path.join(web, 'dist');
-const shots = path.join(web, 'test-results');
-const SERVER = requiredEnv('LIGHTSCOPE_SERVER');
-const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
-
-let tmp, server, browser, base;
+let pageServer, browser, base;
 
 before(async () => {
-  assert.ok(existsSync(path.join(dist, 'index.html')), 'web/dist is built (npm run build)');
-  mkdirSync(shots, { recursive: true });
-  tmp = mkdtempSync(path.join(tmpdir(), 'lightscope-webtest-'));
-  server = await startServer(SERVER, path.join(tmp, 'data'), {
-    http: true, args: ['--demo', '--web-root', dist, '--threads', '1'],
-  });
-  base = `http://127.0.0.1:${server.httpPort}`;
-  browser = await chromium.launch({
-    executablePath: CHROMIUM, headless: true, // a fresh profile each launch
-    args: ['--headless=new', '--no-sandbox', '--no-first-run', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync', '--disable-quic',
-           '--enable-unsafe-swiftshader', '--use-angle=swiftshader'],
-  });
+  pageServer = await startPageServer();
+  base = pageServer.base;
+  browser = await launchBrowser();
 });
 
 after(async () => {
   await browser?.close();
-  const code = server ? await stopServer(server) : 0;
-  if (tmp) rmSync(tmp, { recursive: true, force: true });
-  assert.equal(code, 0, 'lightscope-server exit code after SIGTERM');
+  await stopPageServer(pageServer);
 });
 
-async function openPage(url) {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(url);
-  page.errors = errors;
-  return page;
-}
-
-// Mean and spread of the image canvas's luminance (0..255), and its size.
-function imageStats(page) {
-  return page.evaluate(() => {
-    const c = document.getElementById('image');
-    if (!c.width) return { width: 0, mean: 0, spread: 0 };
-    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-    let sum = 0, sum2 = 0;
-    const n = d.length / 4;
-    for (let i = 0; i < d.length; i += 4) {
-      const y = 0.2126 * d[i] + 0.7152 * d[i + 1] + 0.0722 * d[i + 2];
-      sum += y; sum2 += y * y;
-    }
-    const mean = sum / n;
-    return { width: c.width, mean, spread: Math.sqrt(Math.max(0, sum2 / n - mean * mean)) };
-  });
-}
+const openPage = (url) => open(browser, url);
 
 const iterations = async (page) =>
   Number((await page.getByTestId('iterations').textContent()).match(/\d+/)?.[0] ?? -1);
-
-async function waitFor(what, fn, timeout = 30000) {
-  const start = Date.now();
-  for (;;) {
-    const value = await fn();
-    if (value) return value;
-    if (Date.now() - start > timeout) throw new Error(`timed out waiting for ${what}`);
-    await new Promise((r) => setTimeout(r, 200));
-  }
-}
 
 let sessionUrl;
 
@@ -161,6 +109,15 @@ test('a probe placed on the floor lists light paths; the URL restores it; a seco
     assert.ok(/%$/.test(t) && percent > 0 && percent <= 100, `"${t}" is a percentage in (0, 100]`);
   }
   assert.match(await entry.textContent(), /→ probe$/);
+  // Its cube map (a 4 x 3 cross of faces of at least 8 texels): the light it gathers shows.
+  const cube = await page.getByTestId('probe-cube').evaluate((c) => {
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let lit = 0;
+    for (let i = 0; i < d.length; i += 4) lit += d[i + 3] && d[i] + d[i + 1] + d[i + 2] > 30 ? 1 : 0;
+    return { width: c.width, height: c.height, lit };
+  });
+  assert.ok(cube.width >= 32 && cube.height * 4 === cube.width * 3 && cube.lit > 0,
+            `the cube map cross shows light (${JSON.stringify(cube)})`);
   await page.getByTestId('light-paths').locator('li').first().hover();
   await page.screenshot({ path: path.join(shots, 'probe.png') });
 
