@@ -21,9 +21,14 @@ export function pointLabel(path: LightPath, index: number, names: SceneNames): s
   return `${names.object(point.objectId)} (${letters[point.event] ?? '?'})`;
 }
 
-// "Lamp → Mirror (S) → probe".
+// "Lamp → Mirror (S) → probe"; a path longer than its stored interactions still names its
+// light: "Lamp → … → Shade (S) → Shade (T) → probe".
 export function pathChain(path: LightPath, names: SceneNames): string {
-  return path.points.map((_, i) => pointLabel(path, i, names)).join(' → ');
+  const labels = path.points.map((_, i) => pointLabel(path, i, names));
+  if (path.points.length > 0 && path.points[0].event !== InteractionEvent.EMISSION) {
+    labels.unshift(names.light(path.lightId), '…');
+  }
+  return labels.join(' → ');
 }
 
 export function pathLabel(path: LightPath, names: SceneNames): string {

@@ -5,7 +5,7 @@
 import type { LightPaths, ProbeUpdate } from '../gen/lightscope/v1/events_pb';
 import { selectionLabel } from '../api/convert';
 import { cubeCross } from '../cubeMap';
-import { RadianceEncoding } from '../gen/lightscope/v1/events_pb';
+import { IrradianceKind, RadianceEncoding } from '../gen/lightscope/v1/events_pb';
 import { decodeHalf } from '../halfFloat';
 import { formatNumber, formatPercent, withUnit } from '../format';
 import { pathChain, type SceneNames } from '../lightPaths';
@@ -108,9 +108,11 @@ export class ProbePanel {
 
   private renderReadings(): void {
     const u = this.latest.get(this.store.get().selected);
+    // A sphere gathers from all directions: flux over πr² is scalar irradiance (fluence rate).
+    const scalar = u?.irradianceKind === IrradianceKind.SCALAR ? 'scalar ' : '';
     const rows: Array<[string, string]> = u ? [
-      ['illuminance', withUnit(u.illuminanceLux, 'lx')],
-      ['irradiance', withUnit(((u.irradiance?.r ?? 0) + (u.irradiance?.g ?? 0) + (u.irradiance?.b ?? 0)) / 3, 'W/m²')],
+      [`${scalar}illuminance`, withUnit(u.illuminanceLux, 'lx')],
+      [`${scalar}irradiance`, withUnit(((u.irradiance?.r ?? 0) + (u.irradiance?.g ?? 0) + (u.irradiance?.b ?? 0)) / 3, 'W/m²')],
       ['flux', withUnit(((u.totalFlux?.r ?? 0) + (u.totalFlux?.g ?? 0) + (u.totalFlux?.b ?? 0)) / 3, 'W per pass')],
       ['iteration', `${u.iteration}`],
     ] : [['', 'waiting for the first update…']];

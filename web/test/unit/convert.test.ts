@@ -61,6 +61,16 @@ describe('light path labels', () => {
                     object: (id?: number) => (id === 2 ? 'Mirror' : '?') };
     expect(pathLabel(path, names)).toBe('30 % Lamp → Mirror (S) → probe');
   });
+
+  it('names the light of a path that starts past the stored interactions', () => {
+    const path = create(LightPathSchema, {
+      share: 0.1, lightId: 0,
+      points: [{ event: InteractionEvent.SPECULAR, objectId: 2 }, { event: InteractionEvent.PROBE }],
+    });
+    const names = { light: (id?: number) => (id === 0 ? 'Lamp' : '?'),
+                    object: (id?: number) => (id === 2 ? 'Mirror' : '?') };
+    expect(pathLabel(path, names)).toBe('10 % Lamp → … → Mirror (S) → probe');
+  });
 });
 
 describe('rates', () => {
