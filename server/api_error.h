@@ -16,7 +16,8 @@ enum class ApiCode : uint8_t {
     DataLoss,
     Unauthenticated,
     Unavailable,
-    Internal, // the server's fault; the message names no server path
+    Cancelled, // the client gave up (cancelled, or its deadline passed)
+    Internal,  // the server's fault; the message names no server path
 };
 
 class ApiError : public std::runtime_error {

@@ -28,6 +28,8 @@ grpc::StatusCode codeOf(ApiCode code) {
         return grpc::StatusCode::UNAUTHENTICATED;
     case ApiCode::Unavailable:
         return grpc::StatusCode::UNAVAILABLE;
+    case ApiCode::Cancelled:
+        return grpc::StatusCode::CANCELLED;
     case ApiCode::Internal:
         return grpc::StatusCode::INTERNAL;
     }
@@ -78,6 +80,16 @@ grpc::Status statusOf(std::exception_ptr error) {
     } catch (...) {
         return {grpc::StatusCode::INTERNAL, "unknown error"};
     }
+}
+
+grpc::Status stillWanted(grpc::CallbackServerContext& context) {
+    if (context.deadline() < std::chrono::system_clock::now()) {
+        return {grpc::StatusCode::DEADLINE_EXCEEDED, "the call's deadline passed before it ran"};
+    }
+    if (context.IsCancelled()) {
+        return {grpc::StatusCode::CANCELLED, "the client cancelled the call"};
+    }
+    return grpc::Status::OK;
 }
 
 void logCall(Metrics& metrics, std::string_view method, const grpc::ServerContextBase& context,

@@ -398,16 +398,8 @@ pb::ToolKind toProto(ToolKind kind) {
     return toProto(kToolKinds, kind);
 }
 
-void toProto(const StoredScene& s, pb::SceneInfo& out) {
-    const Scene& scene = *s.scene;
-    out.set_scene_id(s.id);
-    out.set_name(s.name);
-    for (const StoredFile& f : s.files) {
-        pb::UploadFile* file = out.add_files();
-        file->set_path(f.path);
-        file->set_size(f.size);
-        file->set_sha256(f.sha256);
-    }
+pb::SceneInfo sceneSummary(const Scene& scene) {
+    pb::SceneInfo out;
     out.set_triangles(scene.triangleCount());
     toProto(scene.bounds.lo, *out.mutable_bounds_min());
     toProto(scene.bounds.hi, *out.mutable_bounds_max());
@@ -463,6 +455,20 @@ void toProto(const StoredScene& s, pb::SceneInfo& out) {
     }
     for (const std::string& w : scene.warnings) {
         out.add_warnings(w);
+    }
+    return out;
+}
+
+void toProto(const StoredScene& s, pb::SceneInfo& out) {
+    out = *s.summary;
+    out.set_scene_id(s.id);
+    out.set_name(s.name);
+    out.clear_files();
+    for (const StoredFile& f : s.files) {
+        pb::UploadFile* file = out.add_files();
+        file->set_path(f.path);
+        file->set_size(f.size);
+        file->set_sha256(f.sha256);
     }
     out.set_uploaded_unix_seconds(s.uploadedUnixSeconds);
 }

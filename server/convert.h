@@ -51,6 +51,11 @@ pb::LightType toProto(LightType type);
 pb::InteractionEvent toProto(Event event); // Event::None: the probe a light path ends at
 pb::ToolKind toProto(ToolKind kind);
 
+// What a parsed scene holds (triangles, bounds, objects, lights, materials, cameras, warnings):
+// the part of a SceneInfo that the store keeps beside the files, so that listing scenes needs no
+// parsing.
+pb::SceneInfo sceneSummary(const Scene& scene);
+// The summary with the stored scene's id, name, files and upload time.
 void toProto(const StoredScene& scene, pb::SceneInfo& out);
 void toProto(const SessionProgress& progress, uint64_t sceneVersion, pb::Progress& out);
 

@@ -41,6 +41,11 @@ void addServerOptions(CLI::App& app, ServerOptions& o) {
                  "Allow bearer tokens over plaintext on a non-loopback --listen address");
     app.add_option("--threads", o.threads, "Render threads shared by all sessions; 0 = all cores")
         ->capture_default_str();
+    app.add_option("--call-threads", o.callThreads,
+                   "Threads for heavy calls (parsing, hashing, accelerator builds); 0 = half the "
+                   "cores, at least 2")
+        ->capture_default_str()
+        ->check(CLI::Range(0u, 256u));
     app.add_option("--devices", o.devices, "Render devices; 'cpu' (Embree) is the one backend")
         ->capture_default_str()
         ->check(CLI::IsMember({"cpu"}));
@@ -53,6 +58,24 @@ void addServerOptions(CLI::App& app, ServerOptions& o) {
     Limits& l = o.limits;
     app.add_option("--max-upload-bytes", l.maxUploadBytes, "Largest upload (bytes, all files)")
         ->capture_default_str();
+    app.add_option("--max-upload-files", l.maxUploadFiles, "Files per upload")
+        ->capture_default_str()
+        ->check(CLI::Range(1u, 1000000u));
+    app.add_option("--max-open-uploads", l.maxOpenUploads, "Uploads in progress at once")
+        ->capture_default_str()
+        ->check(CLI::Range(1u, 1000000u));
+    app.add_option("--upload-expiry", l.uploadExpirySeconds,
+                   "Seconds after which an upload that received no part is discarded")
+        ->capture_default_str()
+        ->check(CLI::Range(0.5, 1e7));
+    app.add_option("--max-store-bytes", l.maxStoreBytes,
+                   "Bytes of stored scenes and open uploads together; uploads past it are refused")
+        ->capture_default_str();
+    app.add_option("--scene-cache", l.sceneCache,
+                   "Parsed scenes kept in memory (least recently used go first; others are read "
+                   "from the data directory when a session opens on them)")
+        ->capture_default_str()
+        ->check(CLI::Range(1u, 4096u));
     app.add_option("--max-triangles", l.maxTriangles, "Largest scene (triangles)")
         ->capture_default_str();
     app.add_option("--max-sessions", l.maxSessions, "Sessions open at once")->capture_default_str();

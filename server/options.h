@@ -13,13 +13,18 @@ class App;
 namespace ls::server {
 
 struct Limits {
-    uint64_t maxUploadBytes = 512ull << 20;   // bytes per upload, all files together
-    uint64_t maxTriangles = 20'000'000;       // per scene
-    uint32_t maxSessions = 16;                // open at once
-    uint32_t maxToolsPerSession = 64;         // probes + volumes + emitters
-    uint32_t maxVolumeResolution = 128;       // voxels per edge
-    uint32_t maxParticles = 10'000;           // per emitter
-    float maxStreamRateHz = 30;               // events per second per subscription
+    uint64_t maxUploadBytes = 512ull << 20; // bytes per upload, all files together
+    uint32_t maxUploadFiles = 4096;         // files per upload
+    uint32_t maxOpenUploads = 64;           // uploads in progress at once
+    double uploadExpirySeconds = 3600;      // an upload without parts for this long is dropped
+    uint64_t maxStoreBytes = 64ull << 30;   // stored scenes and open uploads together
+    uint32_t sceneCache = 8;                // parsed scenes kept in memory (LRU)
+    uint64_t maxTriangles = 20'000'000;     // per scene
+    uint32_t maxSessions = 16;              // open at once
+    uint32_t maxToolsPerSession = 64;       // probes + volumes + emitters
+    uint32_t maxVolumeResolution = 128;     // voxels per edge
+    uint32_t maxParticles = 10'000;         // per emitter
+    float maxStreamRateHz = 30;             // events per second per subscription
     uint64_t maxPhotonsPerIteration = 100'000'000;
     uint32_t maxWatchers = 1000;                 // open Watch streams, all sessions together
     uint64_t maxSessionMemoryBytes = 8ull << 30; // estimated, per session (memory_estimate.h)
@@ -44,7 +49,8 @@ struct ServerOptions {
     std::string tlsCert, tlsKey;
     std::string tlsClientCa; // CAs client certificates must chain to; set = mutual TLS
     bool insecure = false;
-    unsigned threads = 0; // 0 = every core
+    unsigned threads = 0;     // 0 = every core
+    unsigned callThreads = 0; // heavy call handlers at once; 0 = half the cores, at least 2
     std::string devices = "cpu";
     double sessionIdleSeconds = 1800; // a session nobody watches or calls closes after this
     bool demo = false;                // store the demo scene and open a session on it

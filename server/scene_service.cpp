@@ -107,14 +107,14 @@ grpc::ServerUnaryReactor* SceneServiceImpl::GetUpload(grpc::CallbackServerContex
 grpc::ServerUnaryReactor* SceneServiceImpl::CommitUpload(grpc::CallbackServerContext* c,
                                                          const pb::CommitUploadRequest* r,
                                                          pb::SceneInfo* out) {
-    return guardUnary(env_, "CommitUpload", c,
-                      [&] { toProto(store_.commit(r->upload_id()), *out); });
+    return guardHeavy(env_, "CommitUpload", c,
+                      [=, this] { toProto(store_.commit(r->upload_id()), *out); });
 }
 
 grpc::ServerUnaryReactor* SceneServiceImpl::ListScenes(grpc::CallbackServerContext* c,
                                                        const pb::ListScenesRequest*,
                                                        pb::ListScenesResponse* out) {
-    return guardUnary(env_, "ListScenes", c, [&] {
+    return guardHeavy(env_, "ListScenes", c, [=, this] {
         for (const StoredScene& s : store_.list()) {
             toProto(s, *out->add_scenes());
         }
@@ -124,7 +124,7 @@ grpc::ServerUnaryReactor* SceneServiceImpl::ListScenes(grpc::CallbackServerConte
 grpc::ServerUnaryReactor* SceneServiceImpl::GetScene(grpc::CallbackServerContext* c,
                                                      const pb::GetSceneRequest* r,
                                                      pb::SceneInfo* out) {
-    return guardUnary(env_, "GetScene", c, [&] { toProto(store_.get(r->scene_id()), *out); });
+    return guardHeavy(env_, "GetScene", c, [=, this] { toProto(store_.get(r->scene_id()), *out); });
 }
 
 grpc::ServerUnaryReactor* SceneServiceImpl::DeleteScene(grpc::CallbackServerContext* c,

@@ -4,6 +4,7 @@
 #include "core/sha256.h"
 #include "scene/gltf_loader.h"
 #include "server/api_error.h"
+#include "server/convert.h"
 #include "server/durable_files.h"
 #include "server/storage_error.h"
 
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 #include <spdlog/spdlog.h>
 
@@ -23,57 +25,13 @@ struct SceneStore::Upload {
     std::vector<StoredFile> files;
     std::vector<std::vector<std::pair<uint64_t, uint64_t>>> received;
     uint64_t receivedBytes = 0;
+    uint64_t bytes = 0; // all files, as listed at begin (counted against --max-store-bytes)
+    std::chrono::steady_clock::time_point lastPart;
+    int writing = 0;         // parts being written now (unlocked)
     bool committing = false; // a CommitUpload is checking it: no parts, no second commit
 };
 
 namespace {
-
-bool isSceneFile(const std::string& path) {
-    const auto dot = path.find_last_of('.');
-    std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return std::tolower(c); });
-    return ext == "glb" || ext == "gltf";
-}
-
-void checkPath(const std::string& path, size_t index) {
-    const std::string field = "files[" + std::to_string(index) + "].path";
-    if (path.empty() || path.size() > 255 || path.front() == '/') {
-        throw invalidArgument(field, "must be a relative path of 1 to 255 characters");
-    }
-    for (char c : path) {
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-' ||
-              c == '/' || c == ' ')) {
-            throw invalidArgument(field,
-                                  "may hold only letters, digits, '.', '_', '-', ' ' and '/'");
-        }
-    }
-    if (path.back() == '/' || path.find("//") != std::string::npos) {
-        throw invalidArgument(field, "must not contain empty components ('//' or a trailing '/')");
-    }
-    for (const auto& part : fs::path(path)) {
-        if (part == ".." || part == ".") {
-            throw invalidArgument(field, "must not contain '.' or '..' components");
-        }
-    }
-}
-
-// Two paths of one upload must name two different files: neither the same path nor a file that
-// another path would need as a folder ('a' and 'a/b').
-void checkDistinct(const std::string& earlier, const std::string& path, size_t index) {
-    const std::string field = "files[" + std::to_string(index) + "].path";
-    if (earlier == path) {
-        throw invalidArgument(field, "'" + path + "' is listed twice");
-    }
-    const auto inside = [](const std::string& folder, const std::string& p) {
-        return p.size() > folder.size() && p.compare(0, folder.size(), folder) == 0 &&
-               p[folder.size()] == '/';
-    };
-    if (inside(earlier, path) || inside(path, earlier)) {
-        throw invalidArgument(field, "'" + path + "' and '" + earlier +
-                                         "' cannot both be files: one is the other's folder");
-    }
-}
 
 // Merges [start, end) into sorted, disjoint ranges; returns the bytes newly covered.
 uint64_t addRange(std::vector<std::pair<uint64_t, uint64_t>>& ranges, uint64_t start,
@@ -141,12 +99,29 @@ nlohmann::json toJson(const StoredScene& s) {
             {"uploaded_unix_seconds", s.uploadedUnixSeconds}};
 }
 
+uint64_t bytesOf(const std::vector<StoredFile>& files) {
+    uint64_t bytes = 0;
+    for (const StoredFile& f : files) {
+        bytes += f.size;
+    }
+    return bytes;
+}
+
+void removeFolders(const std::vector<fs::path>& folders) {
+    for (const fs::path& folder : folders) {
+        std::error_code ignored;
+        fs::remove_all(folder, ignored);
+    }
+}
+
 } // namespace
 
 SceneStore::SceneStore(fs::path dataDir, const Limits& limits, Metrics& metrics)
-    : root_(std::move(dataDir)), limits_(limits), metrics_(metrics) {
+    : root_(std::move(dataDir)), limits_(limits), metrics_(metrics), parsed_(limits.sceneCache) {
     fs::remove_all(root_ / "uploads");
+    fs::remove_all(root_ / "trash");
     fs::create_directories(root_ / "uploads");
+    fs::create_directories(root_ / "trash");
     fs::create_directories(root_ / "scenes");
     std::vector<fs::path> folders;
     for (const auto& entry : fs::directory_iterator(root_ / "scenes")) {
@@ -155,6 +130,7 @@ SceneStore::SceneStore(fs::path dataDir, const Limits& limits, Metrics& metrics)
     for (const fs::path& folder : folders) {
         try {
             StoredScene s = readStored(folder);
+            storedBytes_ += bytesOf(s.files);
             scenes_.emplace(s.id, std::move(s));
         } catch (const nlohmann::json::exception& e) { // scene.json missing or cut short
             spdlog::warn("removing half-written scene folder {}: {}", folder.string(), e.what());
@@ -163,10 +139,18 @@ SceneStore::SceneStore(fs::path dataDir, const Limits& limits, Metrics& metrics)
             spdlog::warn("skipping stored scene {}: {}", folder.string(), e.what());
         }
     }
-    spdlog::info("scene store {}: {} scene(s)", root_.string(), scenes_.size());
+    spdlog::info("scene store {}: {} scene(s), {} bytes", root_.string(), scenes_.size(),
+                 storedBytes_);
+    janitor_ = std::thread([this] { janitorLoop(); });
 }
 
 SceneStore::~SceneStore() {
+    {
+        std::lock_guard lock(mutex_);
+        stopping_ = true;
+    }
+    janitorWake_.notify_all();
+    janitor_.join();
     discardUploads();
 }
 
@@ -180,42 +164,44 @@ StoredScene SceneStore::readStored(const fs::path& folder) const {
         s.files.push_back({f.at("path").get<std::string>(), f.at("size").get<uint64_t>(),
                            f.at("sha256").get<std::string>()});
     }
-    s.scene = std::make_shared<const Scene>(loadGltfFile((folder / "files" / s.name).string()));
+    // A size check, not a parse: starting stays fast however many scenes are stored.
+    for (const StoredFile& f : s.files) {
+        const uint64_t size = fs::file_size(folder / "files" / f.path);
+        if (size != f.size) {
+            throw std::runtime_error(f.path + " has " + std::to_string(size) + " bytes, not the " +
+                                     std::to_string(f.size) + " stored");
+        }
+    }
+    auto summary = std::make_shared<pb::SceneInfo>();
+    if (summary->ParseFromString(readAll(folder / "summary.binpb"))) {
+        s.summary = std::move(summary);
+    } // else (a store from before summaries): made when the scene is first asked for
     return s;
 }
 
 std::string SceneStore::begin(std::vector<StoredFile> files) {
-    if (files.empty()) {
-        throw invalidArgument("files", "an upload needs at least one file");
-    }
-    uint64_t total = 0;
-    bool hasScene = false;
-    for (size_t i = 0; i < files.size(); ++i) {
-        checkPath(files[i].path, i);
-        for (size_t j = 0; j < i; ++j) {
-            checkDistinct(files[j].path, files[i].path, i);
+    const uint64_t total = checkUploadFiles(files, limits_);
+    std::string id;
+    {
+        std::lock_guard lock(mutex_);
+        if (uploads_.size() + beginning_ >= limits_.maxOpenUploads) {
+            throw limitExceeded("--max-open-uploads", limits_.maxOpenUploads,
+                                "the number of uploads in progress");
         }
-        const std::string& h = files[i].sha256;
-        if (h.size() != 64 || h.find_first_not_of("0123456789abcdef") != std::string::npos) {
-            throw invalidArgument("files[" + std::to_string(i) + "].sha256",
-                                  "must be 64 lower-case hex digits");
+        if (storedBytes_ + uploadBytes_ + total > limits_.maxStoreBytes) {
+            throw limitExceeded("--max-store-bytes", limits_.maxStoreBytes,
+                                "the stored scenes and uploads in progress with this upload's " +
+                                    std::to_string(total) + " bytes");
         }
-        if (files[i].size > limits_.maxUploadBytes ||
-            total + files[i].size > limits_.maxUploadBytes) {
-            throw limitExceeded("--max-upload-bytes", limits_.maxUploadBytes, "the upload's size");
-        }
-        total += files[i].size;
-        hasScene = hasScene || isSceneFile(files[i].path);
+        ++beginning_;
+        uploadBytes_ += total;
+        std::random_device random;
+        id = std::to_string(nextUpload_++) + "-" + std::to_string(random());
     }
-    if (!hasScene) {
-        throw invalidArgument("files", "no .glb or .gltf file among the files");
-    }
-    std::lock_guard lock(mutex_);
-    std::random_device random;
-    const std::string id = std::to_string(nextUpload_++) + "-" + std::to_string(random());
     auto upload = std::make_shared<Upload>();
     upload->folder = root_ / "uploads" / id;
     upload->received.resize(files.size());
+    upload->bytes = total;
     try {
         for (const StoredFile& f : files) {
             const fs::path p = upload->folder / f.path;
@@ -223,11 +209,16 @@ std::string SceneStore::begin(std::vector<StoredFile> files) {
             createFile(p, f.size, "start the upload");
         }
     } catch (...) { // e.g. a full disk: leave nothing behind
-        std::error_code ignored;
-        fs::remove_all(upload->folder, ignored);
+        removeFolders({upload->folder});
+        std::lock_guard lock(mutex_);
+        --beginning_;
+        uploadBytes_ -= total;
         throw;
     }
     upload->files = std::move(files);
+    upload->lastPart = std::chrono::steady_clock::now();
+    std::lock_guard lock(mutex_);
+    --beginning_;
     uploads_.emplace(id, std::move(upload));
     ++metrics_.uploadsOpen;
     return id;
@@ -235,31 +226,49 @@ std::string SceneStore::begin(std::vector<StoredFile> files) {
 
 uint64_t SceneStore::part(const std::string& uploadId, uint32_t file, uint64_t offset,
                           std::string_view data) {
+    std::shared_ptr<Upload> upload;
+    {
+        std::lock_guard lock(mutex_);
+        const auto it = uploads_.find(uploadId);
+        if (it == uploads_.end()) {
+            throw notFound("upload '" + uploadId + "'");
+        }
+        const Upload& u = *it->second;
+        if (u.committing) {
+            throw ApiError(ApiCode::FailedPrecondition,
+                           "upload '" + uploadId + "' is being committed");
+        }
+        if (file >= u.files.size()) {
+            throw invalidArgument("file_index",
+                                  std::to_string(file) + " is not a file of the upload");
+        }
+        if (data.empty() || data.size() > kMaxPartBytes) {
+            throw invalidArgument("data",
+                                  "a part holds 1 to " + std::to_string(kMaxPartBytes) + " bytes");
+        }
+        if (offset > u.files[file].size || data.size() > u.files[file].size - offset) {
+            throw invalidArgument("offset", "part [" + std::to_string(offset) + ", " +
+                                                std::to_string(offset + data.size()) +
+                                                ") lies outside the file's " +
+                                                std::to_string(u.files[file].size) + " bytes");
+        }
+        upload = it->second;
+        ++upload->writing; // no commit and no expiry until the bytes are in
+    }
+    struct Written {
+        const SceneStore& store;
+        Upload& upload;
+        ~Written() {
+            std::lock_guard lock(store.mutex_);
+            --upload.writing;
+            upload.lastPart = std::chrono::steady_clock::now();
+        }
+    };
+    Written written{*this, *upload};
+    writeAt(upload->folder / upload->files[file].path, offset, data, "store the part");
     std::lock_guard lock(mutex_);
-    const auto it = uploads_.find(uploadId);
-    if (it == uploads_.end()) {
-        throw notFound("upload '" + uploadId + "'");
-    }
-    Upload& u = *it->second;
-    if (u.committing) {
-        throw ApiError(ApiCode::FailedPrecondition, "upload '" + uploadId + "' is being committed");
-    }
-    if (file >= u.files.size()) {
-        throw invalidArgument("file_index", std::to_string(file) + " is not a file of the upload");
-    }
-    if (data.empty() || data.size() > kMaxPartBytes) {
-        throw invalidArgument("data",
-                              "a part holds 1 to " + std::to_string(kMaxPartBytes) + " bytes");
-    }
-    if (offset > u.files[file].size || data.size() > u.files[file].size - offset) {
-        throw invalidArgument("offset", "part [" + std::to_string(offset) + ", " +
-                                            std::to_string(offset + data.size()) +
-                                            ") lies outside the file's " +
-                                            std::to_string(u.files[file].size) + " bytes");
-    }
-    writeAt(u.folder / u.files[file].path, offset, data, "store the part");
-    u.receivedBytes += addRange(u.received[file], offset, offset + data.size());
-    return u.receivedBytes;
+    upload->receivedBytes += addRange(upload->received[file], offset, offset + data.size());
+    return upload->receivedBytes;
 }
 
 UploadProgress SceneStore::progress(const std::string& uploadId) const {
@@ -274,9 +283,10 @@ UploadProgress SceneStore::progress(const std::string& uploadId) const {
 StoredScene SceneStore::commit(const std::string& uploadId) {
     const std::shared_ptr<Upload> upload = claim(uploadId);
     StoredScene s;
+    std::shared_ptr<const Scene> scene;
     try {
         verify(*upload);
-        s = load(*upload);
+        std::tie(s, scene) = load(*upload);
     } catch (const SceneError&) {
         discard(uploadId); // complete and intact but no scene: the same bytes would fail again
         throw;
@@ -285,6 +295,7 @@ StoredScene SceneStore::commit(const std::string& uploadId) {
         // missing (GetUpload lists what arrived) and commit again.
         std::lock_guard lock(mutex_);
         upload->committing = false;
+        upload->lastPart = std::chrono::steady_clock::now();
         throw;
     }
     struct Discard {
@@ -292,7 +303,9 @@ StoredScene SceneStore::commit(const std::string& uploadId) {
         const std::string& id;
         ~Discard() { store.discard(id); }
     } discardAfterwards{*this, uploadId}; // stored (its files moved) or failed half-way
-    return persist(uploadId, *upload, std::move(s));
+    s = persist(uploadId, *upload, std::move(s));
+    parsed_.put(s.id, std::move(scene));
+    return s;
 }
 
 std::shared_ptr<SceneStore::Upload> SceneStore::claim(const std::string& uploadId) {
@@ -301,23 +314,30 @@ std::shared_ptr<SceneStore::Upload> SceneStore::claim(const std::string& uploadI
     if (it == uploads_.end()) {
         throw notFound("upload '" + uploadId + "'");
     }
-    if (it->second->committing) {
-        throw ApiError(ApiCode::FailedPrecondition, "upload '" + uploadId + "' is being committed");
+    if (it->second->committing || it->second->writing > 0) {
+        throw ApiError(ApiCode::FailedPrecondition,
+                       "upload '" + uploadId +
+                           (it->second->committing ? "' is being committed"
+                                                   : "' has parts being written; commit again"));
     }
     it->second->committing = true;
     return it->second;
 }
 
 void SceneStore::discard(const std::string& uploadId) {
-    std::lock_guard lock(mutex_);
-    const auto it = uploads_.find(uploadId);
-    if (it == uploads_.end()) {
-        return; // discarded meanwhile (shutdown)
+    fs::path folder;
+    {
+        std::lock_guard lock(mutex_);
+        const auto it = uploads_.find(uploadId);
+        if (it == uploads_.end()) {
+            return; // discarded meanwhile (shutdown)
+        }
+        folder = it->second->folder;
+        uploadBytes_ -= it->second->bytes;
+        uploads_.erase(it);
+        --metrics_.uploadsOpen;
     }
-    std::error_code ignored;
-    fs::remove_all(it->second->folder, ignored);
-    uploads_.erase(it);
-    --metrics_.uploadsOpen;
+    removeFolders({folder});
 }
 
 void SceneStore::verify(const Upload& upload) const {
@@ -339,7 +359,7 @@ void SceneStore::verify(const Upload& upload) const {
     }
 }
 
-StoredScene SceneStore::load(const Upload& upload) const {
+std::pair<StoredScene, std::shared_ptr<const Scene>> SceneStore::load(const Upload& upload) const {
     StoredScene s;
     s.files = upload.files;
     s.id = contentAddress(s.files);
@@ -352,37 +372,45 @@ StoredScene SceneStore::load(const Upload& upload) const {
         throw limitExceeded("--max-triangles", limits_.maxTriangles,
                             "the scene's " + std::to_string(scene->triangleCount()) + " triangles");
     }
-    s.scene = std::move(scene);
+    s.summary = std::make_shared<const pb::SceneInfo>(sceneSummary(*scene));
     s.uploadedUnixSeconds = std::chrono::duration_cast<std::chrono::seconds>(
                                 std::chrono::system_clock::now().time_since_epoch())
                                 .count();
-    return s;
+    return {std::move(s), std::move(scene)};
 }
 
 StoredScene SceneStore::persist(const std::string& uploadId, const Upload& upload, StoredScene s) {
-    std::lock_guard lock(mutex_);
-    if (const auto it = scenes_.find(s.id); it != scenes_.end()) {
-        return it->second; // the same files again
+    if (auto stored = find(s.id)) {
+        return *stored; // the same files again
     }
     const fs::path folder = root_ / "scenes" / s.id;
     const fs::path staging = root_ / "uploads" / (uploadId + ".staging");
     try {
+        // Written and synced unlocked: every byte is on disk before the rename shows it.
         fs::create_directories(staging);
         fs::rename(upload.folder, staging / "files");
         writeFile(staging / "scene.json", toJson(s).dump(2) + "\n", "store the scene");
-        syncTree(staging, "store the scene"); // every byte on disk before the rename shows it
-        if (fs::exists(folder)) {             // a copy that did not load at start: replaced
-            fs::remove_all(folder);
+        writeFile(staging / "summary.binpb", s.summary->SerializeAsString(), "store the scene");
+        syncTree(staging, "store the scene");
+        std::unique_lock lock(mutex_);
+        if (const auto it = scenes_.find(s.id); it != scenes_.end()) {
+            StoredScene stored = it->second; // stored meanwhile by a commit of the same files
+            lock.unlock();
+            removeFolders({staging});
+            return stored;
+        }
+        if (fs::exists(folder)) { // a copy that did not load: replaced
+            fs::rename(folder, root_ / "trash" / (s.id + "-" + std::to_string(nextTrash_++)));
         }
         fs::rename(staging, folder); // atomic: a crash leaves no half-stored scene
-        syncPath(folder.parent_path(), "store the scene"); // the rename itself
+        scenes_.emplace(s.id, s);
+        storedBytes_ += bytesOf(s.files);
     } catch (...) {
-        std::error_code ignored;
-        fs::remove_all(staging, ignored);
+        removeFolders({staging});
         throw;
     }
-    scenes_.emplace(s.id, s);
-    spdlog::info("stored scene {} ({}, {} triangles)", s.id, s.name, s.scene->triangleCount());
+    syncPath(folder.parent_path(), "store the scene"); // the rename itself
+    spdlog::info("stored scene {} ({}, {} triangles)", s.id, s.name, s.summary->triangles());
     return s;
 }
 
@@ -395,10 +423,19 @@ StoredScene SceneStore::importFile(const std::string& path, std::string_view byt
 }
 
 std::vector<StoredScene> SceneStore::list() const {
-    std::lock_guard lock(mutex_);
+    std::vector<StoredScene> all;
+    {
+        std::lock_guard lock(mutex_);
+        for (const auto& [id, s] : scenes_) {
+            all.push_back(s);
+        }
+    }
     std::vector<StoredScene> out;
-    for (const auto& [id, s] : scenes_) {
-        out.push_back(s);
+    for (StoredScene& s : all) {
+        try {
+            out.push_back(s.summary ? std::move(s) : get(s.id));
+        } catch (const ApiError&) { // deleted meanwhile, or its files no longer load
+        }
     }
     std::sort(out.begin(), out.end(), [](const StoredScene& a, const StoredScene& b) {
         return a.uploadedUnixSeconds != b.uploadedUnixSeconds
@@ -408,36 +445,146 @@ std::vector<StoredScene> SceneStore::list() const {
     return out;
 }
 
+std::optional<StoredScene> SceneStore::find(const std::string& sceneId) const {
+    std::lock_guard lock(mutex_);
+    const auto it = scenes_.find(sceneId);
+    return it == scenes_.end() ? std::nullopt : std::optional(it->second);
+}
+
 StoredScene SceneStore::get(const std::string& sceneId) const {
+    if (auto s = find(sceneId); s && s->summary) {
+        return *s;
+    }
+    // Stored before summaries were kept: parsed once, and its summary remembered.
+    auto summary = std::make_shared<const pb::SceneInfo>(sceneSummary(*scene(sceneId)));
     std::lock_guard lock(mutex_);
     const auto it = scenes_.find(sceneId);
     if (it == scenes_.end()) {
         throw notFound("scene '" + sceneId + "'");
     }
+    it->second.summary = std::move(summary);
     return it->second;
 }
 
-void SceneStore::remove(const std::string& sceneId) {
-    std::lock_guard lock(mutex_);
-    if (scenes_.erase(sceneId) == 0) {
+std::shared_ptr<const Scene> SceneStore::scene(const std::string& sceneId) const {
+    const auto s = find(sceneId);
+    if (!s) {
         throw notFound("scene '" + sceneId + "'");
     }
-    fs::remove_all(root_ / "scenes" / sceneId);
+    if (auto cached = parsed_.find(sceneId)) {
+        return cached;
+    }
+    auto scene = parse(*s);
+    parsed_.put(sceneId, scene);
+    return scene;
+}
+
+std::shared_ptr<const Scene> SceneStore::parse(const StoredScene& s) const {
+    try {
+        auto scene =
+            std::make_shared<Scene>(loadUploaded(root_ / "scenes" / s.id / "files", s.name));
+        scene->source = s.name;
+        return scene;
+    } catch (const SceneError& e) {
+        spdlog::error("stored scene {} no longer loads, dropping it: {}", s.id, e.what());
+        forget(s.id);
+        throw ApiError(ApiCode::DataLoss, "stored scene '" + s.id + "' no longer loads (" +
+                                              e.what() + "); upload its files again");
+    }
+}
+
+void SceneStore::forget(const std::string& sceneId) const {
+    std::lock_guard lock(mutex_);
+    if (const auto it = scenes_.find(sceneId); it != scenes_.end()) {
+        storedBytes_ -= bytesOf(it->second.files);
+        scenes_.erase(it);
+    }
+}
+
+void SceneStore::remove(const std::string& sceneId) {
+    {
+        std::lock_guard lock(mutex_);
+        const auto it = scenes_.find(sceneId);
+        if (it == scenes_.end()) {
+            throw notFound("scene '" + sceneId + "'");
+        }
+        fs::rename(root_ / "scenes" / sceneId,
+                   root_ / "trash" / (sceneId + "-" + std::to_string(nextTrash_++)));
+        storedBytes_ -= bytesOf(it->second.files);
+        scenes_.erase(it);
+    }
+    parsed_.erase(sceneId);
+    janitorWake_.notify_all(); // the files go on the janitor's thread, not the caller's
 }
 
 fs::path SceneStore::sceneFolder(const std::string& sceneId) const {
-    get(sceneId);
+    std::lock_guard lock(mutex_);
+    if (scenes_.count(sceneId) == 0) {
+        throw notFound("scene '" + sceneId + "'");
+    }
     return root_ / "scenes" / sceneId / "files";
 }
 
 void SceneStore::discardUploads() {
-    std::lock_guard lock(mutex_);
-    for (const auto& [id, upload] : uploads_) {
-        std::error_code ignored;
-        fs::remove_all(upload->folder, ignored);
+    std::vector<fs::path> folders;
+    {
+        std::lock_guard lock(mutex_);
+        for (const auto& [id, upload] : uploads_) {
+            folders.push_back(upload->folder);
+            uploadBytes_ -= upload->bytes;
+        }
+        metrics_.uploadsOpen -= int64_t(uploads_.size());
+        uploads_.clear();
     }
-    metrics_.uploadsOpen -= int64_t(uploads_.size());
-    uploads_.clear();
+    removeFolders(folders);
+}
+
+void SceneStore::janitorLoop() {
+    const auto interval =
+        std::chrono::duration<double>(std::clamp(limits_.uploadExpirySeconds / 4, 0.05, 1.0));
+    std::unique_lock lock(mutex_);
+    while (!stopping_) {
+        janitorWake_.wait_for(lock, interval);
+        if (stopping_) {
+            break;
+        }
+        lock.unlock();
+        expireUploads();
+        emptyTrash();
+        lock.lock();
+    }
+}
+
+void SceneStore::expireUploads() {
+    const auto now = std::chrono::steady_clock::now();
+    const std::chrono::duration<double> expiry(limits_.uploadExpirySeconds);
+    std::vector<fs::path> folders;
+    {
+        std::lock_guard lock(mutex_);
+        for (auto it = uploads_.begin(); it != uploads_.end();) {
+            const Upload& u = *it->second;
+            if (u.committing || u.writing > 0 || now - u.lastPart < expiry) {
+                ++it;
+                continue;
+            }
+            spdlog::info("upload {} expired: no part for {:.0f} s (--upload-expiry)", it->first,
+                         limits_.uploadExpirySeconds);
+            folders.push_back(u.folder);
+            uploadBytes_ -= u.bytes;
+            --metrics_.uploadsOpen;
+            it = uploads_.erase(it);
+        }
+    }
+    removeFolders(folders);
+}
+
+void SceneStore::emptyTrash() {
+    std::vector<fs::path> folders;
+    std::error_code ignored;
+    for (const auto& entry : fs::directory_iterator(root_ / "trash", ignored)) {
+        folders.push_back(entry.path());
+    }
+    removeFolders(folders);
 }
 
 } // namespace ls::server

@@ -8,6 +8,7 @@
 #include "server/http_server.h"
 #include "server/server_credentials.h"
 #include "server/services.h"
+#include "server/session_restore.h"
 
 #include <csignal>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include <grpcpp/health_check_service_interface.h>
 #include <grpcpp/server_builder.h>
 #include <spdlog/spdlog.h>
+#include <thread>
 
 namespace ls::server {
 
@@ -23,6 +25,7 @@ namespace {
 // Message limits of the gRPC port; the bridge's in-process channel mirrors them.
 constexpr int kMaxReceiveBytes = int(SceneStore::kMaxPartBytes) + (64 << 10);
 constexpr int kMaxSendBytes = 256 << 20;
+constexpr size_t kMaxQueuedCalls = 1024; // heavy calls waiting for a call worker
 
 // Waits for SIGTERM or SIGINT (blocked in every thread, so only this wait sees them).
 int waitForSignal() {
@@ -44,6 +47,7 @@ struct ServerApp::State {
     std::unique_ptr<CallAdmissions> admissions;
     std::unique_ptr<SceneStore> store;
     std::unique_ptr<SessionManager> sessions;
+    std::unique_ptr<WorkerPool> workers;
     std::unique_ptr<SceneServiceImpl> sceneService;
     std::unique_ptr<SessionServiceImpl> sessionService;
     std::unique_ptr<grpc::Server> server;
@@ -71,8 +75,12 @@ int ServerApp::run() {
     }
     s.store = std::make_unique<SceneStore>(o.dataDir, o.limits, s.metrics);
     s.sessions = std::make_unique<SessionManager>(o, s.metrics);
+    restoreSessions(*s.store, *s.sessions, o.limits); // before any client can call
     s.admissions = std::make_unique<CallAdmissions>(s.auth);
-    const CallEnvironment env{*s.admissions, s.metrics};
+    s.workers = std::make_unique<WorkerPool>(
+        o.callThreads > 0 ? o.callThreads : std::max(2u, std::thread::hardware_concurrency() / 2),
+        kMaxQueuedCalls);
+    const CallEnvironment env{*s.admissions, s.metrics, *s.workers};
     s.sceneService = std::make_unique<SceneServiceImpl>(env, *s.store, *s.sessions);
     s.sessionService = std::make_unique<SessionServiceImpl>(env, o.limits, *s.store, *s.sessions);
 
@@ -137,8 +145,9 @@ int ServerApp::run() {
         const StoredScene demo = s.store->importFile(
             "cornell_area.glb",
             std::string_view(reinterpret_cast<const char*>(glb.data()), glb.size()));
-        auto [engine, filled] = settingsFromProto({}, *demo.scene, o.limits);
-        const auto session = s.sessions->create(demo.id, *demo.scene, engine, filled, {}, false);
+        const auto scene = s.store->scene(demo.id);
+        auto [engine, filled] = settingsFromProto({}, *scene, o.limits);
+        const auto session = s.sessions->create(demo.id, *scene, engine, filled, {}, false);
         std::printf("lightscope-server: demo scene %s, session %s rendering\n", demo.id.c_str(),
                     session->id().c_str());
     }
@@ -152,6 +161,7 @@ int ServerApp::run() {
         s.http->stop(); // bridged calls cancelled, HTTP workers joined
     }
     s.server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(5));
+    s.workers->stop(); // after the server: queued calls still finish (UNAVAILABLE)
     s.store->discardUploads();
     spdlog::info("stopped");
     return 0;

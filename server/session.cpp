@@ -21,9 +21,10 @@ constexpr size_t kRatePasses = 8; // photons/s is measured over this many recent
 
 Session::Session(std::string id, std::string sceneId, const Scene& scene,
                  const RenderSettings& engine, pb::RenderSettings settings,
-                 std::optional<Camera> camera, bool paused, ThreadPool& pool, const Limits& limits)
-    : id_(std::move(id)), sceneId_(std::move(sceneId)), pool_(pool), limits_(limits),
-      live_(std::make_unique<LiveSession>(scene, engine, camera, pool)),
+                 std::optional<Camera> camera, bool paused, ThreadPool& pool, WorkerPool& encoders,
+                 const Limits& limits)
+    : id_(std::move(id)), sceneId_(std::move(sceneId)), pool_(pool), encoders_(encoders),
+      limits_(limits), live_(std::make_unique<LiveSession>(scene, engine, camera, pool)),
       settings_(std::move(settings)),
       state_(paused ? pb::SESSION_STATE_PAUSED : pb::SESSION_STATE_RUNNING),
       resetTime_(std::chrono::steady_clock::now()), lastActivity_(nowTicks()) {}
@@ -47,18 +48,20 @@ double Session::idleSeconds() const {
 void Session::setCamera(const Camera& camera) {
     std::lock_guard lock(mutex_);
     pendingCamera_ = camera;
+    changesPending_ = true;
 }
 
 void Session::setSettings(const RenderSettings& engine, pb::RenderSettings settings) {
     std::lock_guard lock(mutex_);
     checkSessionMemory(live_->estimatedBytes(engine), limits_.maxSessionMemoryBytes, "settings");
     pendingSettings_.emplace(engine, std::move(settings));
+    changesPending_ = true;
     if (state_ == pb::SESSION_STATE_FINISHED) {
         state_ = pb::SESSION_STATE_RUNNING; // a new max_iterations may allow more passes
     }
 }
 
-void Session::edit(SceneEdits edits) {
+void Session::edit(SceneEdits edits, const pb::EditSceneRequest& request) {
     std::lock_guard lock(mutex_);
     SceneEdits all = pendingEdits_.value_or(SceneEdits{});
     all.transforms.insert(all.transforms.end(), edits.transforms.begin(), edits.transforms.end());
@@ -66,6 +69,9 @@ void Session::edit(SceneEdits edits) {
     all.lights.insert(all.lights.end(), edits.lights.begin(), edits.lights.end());
     editedScene(live_->scene(), all); // validates every field before anything is queued
     pendingEdits_ = std::move(all);
+    changesPending_ = true;
+    editLog_.push_back(request);
+    editLog_.back().clear_session_id();
     if (state_ == pb::SESSION_STATE_FINISHED) {
         state_ = pb::SESSION_STATE_RUNNING;
     }
@@ -88,18 +94,21 @@ void Session::close(bool shuttingDown) {
     forEachWatcher([&](SessionWatcher* w) { w->sessionClosed(shuttingDown); });
 }
 
-uint32_t Session::addTool(const std::function<uint32_t(LiveSession&)>& add) {
+uint32_t Session::addTool(const std::function<uint32_t(LiveSession&)>& add,
+                          const ToolDefinitionProto& definition) {
     std::lock_guard lock(mutex_);
     if (live_->tools().size() >= limits_.maxToolsPerSession) {
         throw limitExceeded("--max-tools", limits_.maxToolsPerSession,
                             "the session's number of probes, volumes and emitters");
     }
     const uint32_t id = add(*live_);
+    toolLog_[id] = definition;
     ++version_;
     return id;
 }
 
-void Session::updateProbe(uint32_t id, ProbeDefinition definition) {
+void Session::updateProbe(uint32_t id, ProbeDefinition definition,
+                          const pb::ProbeDefinition& proto) {
     std::lock_guard lock(mutex_);
     if (!live_->probe(id)) {
         throw notFound("probe " + std::to_string(id) + " in session " + id_);
@@ -109,6 +118,7 @@ void Session::updateProbe(uint32_t id, ProbeDefinition definition) {
                            estimatedToolBytes(definition, settings),
                        limits_.maxSessionMemoryBytes, "probe " + std::to_string(id));
     live_->updateProbe(id, std::move(definition));
+    toolLog_[id] = proto;
     ++version_;
 }
 
@@ -117,7 +127,27 @@ void Session::removeTool(uint32_t id) {
     if (!live_->removeTool(id)) {
         throw notFound("tool " + std::to_string(id) + " in session " + id_);
     }
+    toolLog_.erase(id);
     ++version_;
+}
+
+void Session::continueToolIdsFrom(uint32_t next) {
+    std::lock_guard lock(mutex_);
+    live_->continueToolIdsFrom(next);
+}
+
+SessionRecord Session::record() const {
+    SessionRecord r;
+    r.id = id_;
+    r.sceneId = sceneId_;
+    r.paused = state_ == pb::SESSION_STATE_PAUSED;
+    std::lock_guard lock(mutex_);
+    r.settings = pendingSettings_ ? pendingSettings_->second : settings_;
+    toProto(pendingCamera_.value_or(live_->camera()), r.camera);
+    r.edits = editLog_;
+    r.tools = toolLog_;
+    r.nextToolId = live_->nextToolId();
+    return r;
 }
 
 pb::SessionInfo Session::info() const {
@@ -158,12 +188,13 @@ SessionProgress Session::progress() const {
 }
 
 bool Session::runnable() const {
-    if (state_ == pb::SESSION_STATE_CLOSED) {
-        return false;
-    }
-    std::lock_guard lock(mutex_);
-    return state_ == pb::SESSION_STATE_RUNNING || pendingCamera_ || pendingSettings_ ||
-           pendingEdits_;
+    const pb::SessionState state = state_;
+    return state != pb::SESSION_STATE_CLOSED &&
+           (state == pb::SESSION_STATE_RUNNING || changesPending_.load());
+}
+
+void Session::settled() {
+    changesPending_ = pendingCamera_ || pendingSettings_ || pendingEdits_;
 }
 
 void Session::applyPending(std::unique_lock<std::mutex>& lock) {
@@ -195,6 +226,7 @@ void Session::applyPending(std::unique_lock<std::mutex>& lock) {
         sceneChanged(pb::SCENE_CHANGE_REASON_CAMERA);
         ++version_;
     }
+    settled();
 }
 
 void Session::sceneChanged(pb::SceneChangeReason reason) {
@@ -212,7 +244,7 @@ void Session::step() {
     std::unique_lock lock(mutex_);
     uint64_t before = version_;
     applyPending(lock);
-    if (version_ != before) { // a new view or scene: its first frame goes out before the next pass
+    if (version_ != before) { // a new view or scene: watchers hear of it before the next pass ends
         before = version_;
         lock.unlock();
         wakeWatchers();
@@ -226,6 +258,7 @@ void Session::step() {
             live_->setCamera(*pendingCamera_, false);
             pendingCamera_.reset();
             sceneChanged(pb::SCENE_CHANGE_REASON_CAMERA);
+            settled();
         }
         const IterationStats stats = live_->consume();
         recentPasses_.emplace_back(stats.photons, stats.traceSeconds + stats.gatherSeconds);
@@ -280,7 +313,16 @@ void Session::forEachWatcher(const std::function<void(SessionWatcher*)>& f) {
 }
 
 void Session::wakeWatchers() {
-    forEachWatcher([](SessionWatcher* w) { w->wake(); });
+    if (wakeQueued_.exchange(true)) {
+        return; // the queued wake has not run yet: it will see this state
+    }
+    const auto wakeAll = [](Session& s) {
+        s.wakeQueued_ = false;
+        s.forEachWatcher([](SessionWatcher* w) { w->wake(); });
+    };
+    if (!encoders_.post([self = shared_from_this(), wakeAll] { wakeAll(*self); })) {
+        wakeAll(*this); // the encoders are stopping or flooded: wake them here
+    }
 }
 
 std::shared_ptr<const pb::Event>

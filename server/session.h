@@ -4,11 +4,15 @@
 // a cache of encoded events shared by all watchers (a hundred reviewers cost one PNG encode).
 //
 // Locking: `mutex_` guards the LiveSession and the pending changes. The scheduler holds it while a
-// pass is consumed, not while it is traced, so readers wait at most one gather.
+// pass is consumed, not while it is traced, so readers wait at most one gather. Whether a pass is
+// due is read without it (atomics), so the scheduler never waits for a reader to pick a session.
+// Watchers are woken on the event encoders (worker_pool.h), never on the scheduler's thread.
 #pragma once
 
 #include "lightscope/v1/sessions.pb.h"
 #include "server/options.h"
+#include "server/session_record.h"
+#include "server/worker_pool.h"
 #include "session/live_session.h"
 
 #include <atomic>
@@ -59,12 +63,13 @@ struct SessionProgress {
     double elapsedSeconds = 0;
 };
 
-class Session {
+class Session : public std::enable_shared_from_this<Session> {
 public:
     // `settings` must be validated (convert.h). Builds the pipeline (the accelerator) at once.
+    // Always owned by a shared_ptr (wakes hold one until they have run).
     Session(std::string id, std::string sceneId, const Scene& scene, const RenderSettings& engine,
             pb::RenderSettings settings, std::optional<Camera> camera, bool paused,
-            ThreadPool& pool, const Limits& limits);
+            ThreadPool& pool, WorkerPool& encoders, const Limits& limits);
     ~Session();
 
     const std::string& id() const { return id_; }
@@ -73,13 +78,21 @@ public:
     // Client requests (any thread). Camera, settings and edits take effect before the next pass.
     void setCamera(const Camera& camera);
     void setSettings(const RenderSettings& engine, pb::RenderSettings settings);
-    void edit(SceneEdits edits); // validated now (throws std::invalid_argument), applied later
+    // Validated now (throws std::invalid_argument), applied later; `request` is what the record
+    // keeps of it.
+    void edit(SceneEdits edits, const pb::EditSceneRequest& request);
     void pause();
     void resume();
     void close(bool shuttingDown = false);
-    uint32_t addTool(const std::function<uint32_t(LiveSession&)>& add);
-    void updateProbe(uint32_t id, ProbeDefinition definition); // NOT_FOUND for an unknown probe
-    void removeTool(uint32_t id);                              // NOT_FOUND for an unknown tool
+    // `add` adds the tool that `definition` describes and returns its id.
+    uint32_t addTool(const std::function<uint32_t(LiveSession&)>& add,
+                     const ToolDefinitionProto& definition);
+    // NOT_FOUND for an unknown probe.
+    void updateProbe(uint32_t id, ProbeDefinition definition, const pb::ProbeDefinition& proto);
+    void removeTool(uint32_t id);            // NOT_FOUND for an unknown tool
+    void continueToolIdsFrom(uint32_t next); // a restored session: ids as before the restart
+    // What survives a restart: the settings and camera asked for last, edits, tools, paused.
+    SessionRecord record() const;
 
     // Reads the live state under the session's lock.
     template <class F> auto read(F&& f) const {
@@ -104,6 +117,7 @@ public:
     void addWatcher(SessionWatcher* watcher);
     void removeWatcher(SessionWatcher* watcher);
     size_t watcherCount() const;
+    // Queues one wake of every watcher on the encoders (one queued wake covers later calls).
     void wakeWatchers();
     // Seconds since the last call or watcher activity.
     double idleSeconds() const;
@@ -117,10 +131,12 @@ public:
 private:
     void applyPending(std::unique_lock<std::mutex>& lock);
     void sceneChanged(pb::SceneChangeReason reason); // with mutex_ held
+    void settled();                                  // with mutex_ held: changesPending_ again
     void forEachWatcher(const std::function<void(SessionWatcher*)>& f);
 
     const std::string id_, sceneId_;
     ThreadPool& pool_;
+    WorkerPool& encoders_;
     const Limits& limits_;
     mutable std::mutex mutex_;
     std::unique_ptr<LiveSession> live_;
@@ -129,6 +145,10 @@ private:
     std::optional<Camera> pendingCamera_;
     std::optional<std::pair<RenderSettings, pb::RenderSettings>> pendingSettings_;
     std::optional<SceneEdits> pendingEdits_;
+    std::atomic<bool> changesPending_{false};         // any of the three above
+    std::vector<pb::EditSceneRequest> editLog_;       // every edit, for the record
+    std::map<uint32_t, ToolDefinitionProto> toolLog_; // every tool's definition, for the record
+    std::atomic<bool> wakeQueued_{false};
     std::atomic<uint64_t> version_{1}, sceneVersion_{1};
     pb::SceneChangeReason sceneChangeReason_ = pb::SCENE_CHANGE_REASON_UNSPECIFIED;
     std::deque<std::pair<uint64_t, double>> recentPasses_; // photons and seconds of recent passes

@@ -4,6 +4,7 @@
 #include "server/api_error.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <random>
 #include <spdlog/spdlog.h>
 
@@ -12,6 +13,8 @@ namespace ls::server {
 namespace {
 
 constexpr auto kTick = std::chrono::milliseconds(25);
+constexpr unsigned kEncoderThreads = 2;
+constexpr size_t kMaxQueuedWakes = 4096; // one per session at most, so never reached in practice
 
 std::string newSessionId(uint64_t n) {
     std::random_device random;
@@ -23,7 +26,10 @@ std::string newSessionId(uint64_t n) {
 } // namespace
 
 SessionManager::SessionManager(const ServerOptions& options, Metrics& metrics)
-    : options_(options), metrics_(metrics), pool_(options.threads) {
+    : options_(options), metrics_(metrics),
+      records_(std::filesystem::path(options.dataDir) / "sessions"), pool_(options.threads),
+      encoders_(kEncoderThreads, kMaxQueuedWakes) {
+    std::filesystem::create_directories(records_);
     scheduler_ = std::thread([this] { schedulerLoop(); });
     ticker_ = std::thread([this] { tickerLoop(); });
 }
@@ -58,16 +64,21 @@ SessionManager::Reservation SessionManager::reserve(const std::string& sceneId) 
 std::shared_ptr<Session> SessionManager::create(Reservation place, const Scene& scene,
                                                 const RenderSettings& engine,
                                                 pb::RenderSettings settings,
-                                                std::optional<Camera> camera, bool paused) {
-    std::string id;
+                                                std::optional<Camera> camera, bool paused,
+                                                const std::string& restoredId) {
+    std::string id = restoredId;
     {
         std::lock_guard lock(mutex_);
-        id = newSessionId(nextId_++);
+        if (id.empty()) {
+            id = newSessionId(nextId_++);
+        } else { // "s<n>-...": later ids start past n
+            nextId_ = std::max<uint64_t>(nextId_, std::strtoull(id.c_str() + 1, nullptr, 10) + 1);
+        }
     }
     // The accelerator builds here, outside the lock, on the caller's thread.
     auto session =
         std::make_shared<Session>(id, place.sceneId(), scene, engine, std::move(settings), camera,
-                                  paused, pool_, options_.limits);
+                                  paused, pool_, encoders_, options_.limits);
     {
         std::lock_guard lock(mutex_);
         if (stopping_) {
@@ -118,7 +129,7 @@ void SessionManager::close(const std::string& id) {
         session = it->second;
         sessions_.erase(it);
     }
-    session->close();
+    closed(*session);
     spdlog::info("session {} closed", id);
 }
 
@@ -132,6 +143,47 @@ void SessionManager::removeScene(const std::string& sceneId, const std::function
                        "scene '" + sceneId + "' is rendered by an open session; close it first");
     }
     remove();
+}
+
+void SessionManager::closed(Session& session) {
+    session.close();
+    std::lock_guard lock(recordsMutex_);
+    std::error_code ignored;
+    std::filesystem::remove(sessionRecordPath(records_, session.id()), ignored);
+}
+
+void SessionManager::save(const Session& session) {
+    std::lock_guard lock(recordsMutex_);
+    unsaved_.insert(session.id());
+}
+
+void SessionManager::saveRecords() {
+    std::set<std::string> ids;
+    {
+        std::lock_guard lock(recordsMutex_);
+        ids.swap(unsaved_);
+    }
+    for (const std::string& id : ids) {
+        std::shared_ptr<Session> session;
+        {
+            std::lock_guard lock(mutex_);
+            const auto it = sessions_.find(id);
+            if (it == sessions_.end()) {
+                continue;
+            }
+            session = it->second;
+        }
+        std::lock_guard lock(recordsMutex_);
+        if (session->closed()) {
+            continue; // closed meanwhile: its record is gone and stays gone
+        }
+        try {
+            writeSessionRecord(records_, session->record());
+        } catch (const std::exception& e) {
+            spdlog::warn("session {}: cannot save its record, it will not survive a restart: {}",
+                         id, e.what());
+        }
+    }
 }
 
 void SessionManager::notify() {
@@ -207,6 +259,7 @@ void SessionManager::tickerLoop() {
         if (now - lastIdleCheck > std::chrono::seconds(1)) {
             lastIdleCheck = now;
             closeIdle();
+            saveRecords();
         }
     }
 }
@@ -228,7 +281,7 @@ void SessionManager::closeIdle() {
     }
     for (const auto& s : idle) {
         spdlog::info("session {} idle for {:.0f} s: closing it", s->id(), s->idleSeconds());
-        s->close();
+        closed(*s);
     }
 }
 
@@ -247,6 +300,7 @@ void SessionManager::shutdown() {
     if (ticker_.joinable()) {
         ticker_.join();
     }
+    saveRecords(); // the last changes, before the sessions close
     std::map<std::string, std::shared_ptr<Session>> sessions;
     {
         std::lock_guard lock(mutex_);

@@ -4,8 +4,8 @@
 #include "server/convert.h"
 #include "server/event_builder.h"
 #include "server/services.h"
+#include "server/session_tools.h"
 #include "server/watch_reactor.h"
-#include "session/memory_estimate.h"
 
 namespace ls::server {
 
@@ -30,34 +30,12 @@ void toolInfo(uint32_t id, ToolKind kind, pb::ToolInfo& out) {
     out.set_kind(toProto(kind));
 }
 
-uint32_t addDefinition(LiveSession& live, ProbeDefinition d) {
-    return live.addProbe(std::move(d));
-}
-uint32_t addDefinition(LiveSession& live, VolumeDefinition d) {
-    return live.addVolume(std::move(d));
-}
-uint32_t addDefinition(LiveSession& live, EmitterDefinition d) {
-    return live.addEmitter(std::move(d));
-}
-
-// Adds the tool that `define(live)` describes, when the session's estimated memory allows it.
-template <class Define>
-uint32_t addTool(Session& session, const Limits& limits, const char* what, Define&& define) {
-    return session.addTool([&](LiveSession& live) {
-        auto definition = define(live);
-        const RenderSettings& settings = live.settings();
-        checkSessionMemory(live.estimatedBytes(settings) + estimatedToolBytes(definition, settings),
-                           limits.maxSessionMemoryBytes, std::string("the new ") + what);
-        return addDefinition(live, std::move(definition));
-    });
-}
-
 } // namespace
 
 grpc::ServerUnaryReactor* SessionServiceImpl::CreateSession(grpc::CallbackServerContext* c,
                                                             const pb::CreateSessionRequest* r,
                                                             pb::SessionInfo* out) {
-    return guardUnary(env_, "CreateSession", c, [&] {
+    return guardHeavy(env_, "CreateSession", c, [=, this] {
         if (r->scene_id().empty()) {
             throw invalidArgument("scene_id", "is required");
         }
@@ -65,14 +43,19 @@ grpc::ServerUnaryReactor* SessionServiceImpl::CreateSession(grpc::CallbackServer
         // Then the place: parallel calls cannot all pass --max-sessions, and DeleteScene cannot
         // remove the scene between the look-up below and the session's start.
         auto place = sessions_.reserve(r->scene_id());
-        const StoredScene scene = store_.get(r->scene_id());
-        auto [engine, filled] = settingsFromProto(r->settings(), *scene.scene, limits_);
+        const std::shared_ptr<const Scene> scene = store_.scene(r->scene_id());
+        auto [engine, filled] = settingsFromProto(r->settings(), *scene, limits_);
         std::optional<Camera> camera;
         if (r->has_camera()) {
             camera = cameraFromProto(r->camera(), "camera");
         }
-        auto session = sessions_.create(std::move(place), *scene.scene, engine, std::move(filled),
-                                        camera, r->start_paused());
+        auto session = sessions_.create(std::move(place), *scene, engine, std::move(filled), camera,
+                                        r->start_paused());
+        if (const grpc::Status gone = stillWanted(*c); !gone.ok()) {
+            sessions_.close(session->id()); // nobody will use it: its --max-sessions place is free
+            throw ApiError(ApiCode::Cancelled, gone.error_message());
+        }
+        sessions_.save(*session);
         *out = session->info();
     });
 }
@@ -109,6 +92,7 @@ grpc::ServerUnaryReactor* SessionServiceImpl::PauseSession(grpc::CallbackServerC
     return guardUnary(env_, "PauseSession", c, [&] {
         auto session = sessionOf(sessions_, *r);
         session->pause();
+        sessions_.save(*session);
         *out = session->info();
     });
 }
@@ -120,6 +104,7 @@ grpc::ServerUnaryReactor* SessionServiceImpl::ResumeSession(grpc::CallbackServer
         auto session = sessionOf(sessions_, *r);
         session->resume();
         sessions_.notify();
+        sessions_.save(*session);
         *out = session->info();
     });
 }
@@ -134,6 +119,7 @@ grpc::ServerUnaryReactor* SessionServiceImpl::SetCamera(grpc::CallbackServerCont
         }
         session->setCamera(cameraFromProto(r->camera(), "camera"));
         sessions_.notify();
+        sessions_.save(*session);
         *out = session->info();
     });
 }
@@ -148,6 +134,7 @@ SessionServiceImpl::SetRenderSettings(grpc::CallbackServerContext* c,
         });
         session->setSettings(engine, std::move(filled));
         sessions_.notify();
+        sessions_.save(*session);
         *out = session->info();
     });
 }
@@ -155,10 +142,11 @@ SessionServiceImpl::SetRenderSettings(grpc::CallbackServerContext* c,
 grpc::ServerUnaryReactor* SessionServiceImpl::EditScene(grpc::CallbackServerContext* c,
                                                         const pb::EditSceneRequest* r,
                                                         pb::SessionInfo* out) {
-    return guardUnary(env_, "EditScene", c, [&] {
+    return guardHeavy(env_, "EditScene", c, [=, this] {
         auto session = sessionOf(sessions_, *r);
-        session->edit(editsFromProto(*r));
+        session->edit(editsFromProto(*r), *r);
         sessions_.notify();
+        sessions_.save(*session);
         *out = session->info();
     });
 }
@@ -168,9 +156,8 @@ grpc::ServerUnaryReactor* SessionServiceImpl::AddProbe(grpc::CallbackServerConte
                                                        pb::ToolInfo* out) {
     return guardUnary(env_, "AddProbe", c, [&] {
         auto session = sessionOf(sessions_, *r);
-        const uint32_t id = addTool(*session, limits_, "probe", [&](const LiveSession& live) {
-            return probeFromProto(r->probe(), live.scene());
-        });
+        const uint32_t id = addTool(*session, limits_, ToolDefinitionProto(r->probe()));
+        sessions_.save(*session);
         toolInfo(id, ToolKind::Probe, *out);
     });
 }
@@ -180,9 +167,8 @@ grpc::ServerUnaryReactor* SessionServiceImpl::AddVolume(grpc::CallbackServerCont
                                                         pb::ToolInfo* out) {
     return guardUnary(env_, "AddVolume", c, [&] {
         auto session = sessionOf(sessions_, *r);
-        const uint32_t id = addTool(*session, limits_, "volume", [&](const LiveSession& live) {
-            return volumeFromProto(r->volume(), live.scene(), limits_);
-        });
+        const uint32_t id = addTool(*session, limits_, ToolDefinitionProto(r->volume()));
+        sessions_.save(*session);
         toolInfo(id, ToolKind::Volume, *out);
     });
 }
@@ -192,9 +178,8 @@ grpc::ServerUnaryReactor* SessionServiceImpl::AddEmitter(grpc::CallbackServerCon
                                                          pb::ToolInfo* out) {
     return guardUnary(env_, "AddEmitter", c, [&] {
         auto session = sessionOf(sessions_, *r);
-        const uint32_t id = addTool(*session, limits_, "emitter", [&](const LiveSession& live) {
-            return emitterFromProto(r->emitter(), live.scene(), limits_);
-        });
+        const uint32_t id = addTool(*session, limits_, ToolDefinitionProto(r->emitter()));
+        sessions_.save(*session);
         toolInfo(id, ToolKind::Emitter, *out);
     });
 }
@@ -206,7 +191,8 @@ grpc::ServerUnaryReactor* SessionServiceImpl::UpdateProbe(grpc::CallbackServerCo
         auto session = sessionOf(sessions_, *r);
         const ProbeDefinition probe = session->read(
             [&](const LiveSession& live) { return probeFromProto(r->probe(), live.scene()); });
-        session->updateProbe(r->tool_id(), probe);
+        session->updateProbe(r->tool_id(), probe, r->probe());
+        sessions_.save(*session);
         toolInfo(r->tool_id(), ToolKind::Probe, *out);
     });
 }
@@ -214,14 +200,17 @@ grpc::ServerUnaryReactor* SessionServiceImpl::UpdateProbe(grpc::CallbackServerCo
 grpc::ServerUnaryReactor* SessionServiceImpl::RemoveTool(grpc::CallbackServerContext* c,
                                                          const pb::ToolRef* r,
                                                          pb::RemoveToolResponse*) {
-    return guardUnary(env_, "RemoveTool", c,
-                      [&] { sessionOf(sessions_, *r)->removeTool(r->tool_id()); });
+    return guardUnary(env_, "RemoveTool", c, [&] {
+        auto session = sessionOf(sessions_, *r);
+        session->removeTool(r->tool_id());
+        sessions_.save(*session);
+    });
 }
 
 grpc::ServerUnaryReactor* SessionServiceImpl::QueryLightPaths(grpc::CallbackServerContext* c,
                                                               const pb::QueryLightPathsRequest* r,
                                                               pb::LightPaths* out) {
-    return guardUnary(env_, "QueryLightPaths", c, [&] {
+    return guardHeavy(env_, "QueryLightPaths", c, [=, this] {
         sessionOf(sessions_, *r)->read([&](const LiveSession& live) {
             *out = buildLightPaths(live, r->tool_id(), probeOf(live, r->tool_id()),
                                    r->has_epsilon() ? std::optional(r->epsilon()) : std::nullopt,
@@ -259,7 +248,7 @@ SessionServiceImpl::ValidateSelection(grpc::CallbackServerContext* c,
 grpc::ServerUnaryReactor* SessionServiceImpl::ExportProbe(grpc::CallbackServerContext* c,
                                                           const pb::ToolRef* r,
                                                           pb::ProbeUpdate* out) {
-    return guardUnary(env_, "ExportProbe", c, [&] {
+    return guardHeavy(env_, "ExportProbe", c, [=, this] {
         sessionOf(sessions_, *r)->read([&](const LiveSession& live) {
             *out = buildProbeUpdate(live, r->tool_id(), probeOf(live, r->tool_id()), {},
                                     Precision::Export);
@@ -270,7 +259,7 @@ grpc::ServerUnaryReactor* SessionServiceImpl::ExportProbe(grpc::CallbackServerCo
 grpc::ServerUnaryReactor* SessionServiceImpl::ExportVolume(grpc::CallbackServerContext* c,
                                                            const pb::ToolRef* r,
                                                            pb::VolumeUpdate* out) {
-    return guardUnary(env_, "ExportVolume", c, [&] {
+    return guardHeavy(env_, "ExportVolume", c, [=, this] {
         sessionOf(sessions_, *r)->read([&](const LiveSession& live) {
             const Volume* volume = live.volume(r->tool_id());
             if (!volume) {

@@ -10,6 +10,7 @@
 #include "inspect/volume.h"
 #include "sppm/render_job.h"
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <optional>
@@ -103,6 +104,10 @@ public:
     void updateProbe(uint32_t id, ProbeDefinition definition);
     // Returns false when there is no such tool.
     bool removeTool(uint32_t id);
+    // The id the next tool gets. A session restored after a restart continues from its saved one,
+    // so that ids of removed tools are not handed out again.
+    uint32_t nextToolId() const { return nextToolId_; }
+    void continueToolIdsFrom(uint32_t next) { nextToolId_ = std::max(nextToolId_, next); }
 
     const Scene& scene() const;
     // The memory this session would hold with `settings` and its tools, but for the tool

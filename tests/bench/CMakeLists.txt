@@ -7,3 +7,6 @@ add_executable(server_bench server_bench.cpp)
 target_link_libraries(server_bench PRIVATE lightscope_server_test_support lightscope_server_core
   CLI11::CLI11 PkgConfig::httplib)
 add_dependencies(server_bench lightscope-server)
+add_executable(soak_bench soak_bench.cpp)
+target_link_libraries(soak_bench PRIVATE lightscope_server_test_support CLI11::CLI11)
+add_dependencies(soak_bench lightscope-server)

@@ -19,37 +19,11 @@ grpc::Status beginUpload(pb::SceneService::Stub& stub, const std::string& path, 
     return stub.BeginUpload(&c, r, out);
 }
 
-grpc::Status part(pb::SceneService::Stub& stub, const std::string& id, uint64_t offset,
-                  const std::string& data) {
-    pb::UploadPartRequest r;
-    r.set_upload_id(id);
-    r.set_offset(offset);
-    r.set_data(data);
-    pb::UploadPartResponse out;
-    grpc::ClientContext c;
-    return stub.UploadPart(&c, r, &out);
-}
-
-grpc::Status commit(pb::SceneService::Stub& stub, const std::string& id, pb::SceneInfo* info) {
-    pb::CommitUploadRequest r;
-    r.set_upload_id(id);
-    grpc::ClientContext c;
-    return stub.CommitUpload(&c, r, info);
-}
-
 // Sends `bytes` as file 0 of the upload in 1 MiB parts.
 void sendAll(pb::SceneService::Stub& stub, const std::string& id, const std::string& bytes) {
     for (size_t o = 0; o < bytes.size(); o += 1 << 20) {
-        ASSERT_TRUE(part(stub, id, o, bytes.substr(o, 1 << 20)).ok());
+        ASSERT_TRUE(uploadPart(stub, id, o, bytes.substr(o, 1 << 20)).ok());
     }
-}
-
-grpc::Status getUpload(pb::SceneService::Stub& stub, const std::string& id) {
-    pb::GetUploadRequest g;
-    g.set_upload_id(id);
-    pb::UploadStatus status;
-    grpc::ClientContext c;
-    return stub.GetUpload(&c, g, &status);
 }
 
 grpc::Status beginFiles(pb::SceneService::Stub& stub, const std::vector<std::string>& paths) {
@@ -114,8 +88,8 @@ TEST(SceneUpload, ProgressListsReceivedRangesSoAnUploadCanResume) {
     pb::BeginUploadResponse begun;
     ASSERT_TRUE(beginUpload(*stub, "cornell.glb", glb.size(), sha256Hex(glb), &begun).ok());
     const size_t half = glb.size() / 2;
-    ASSERT_TRUE(part(*stub, begun.upload_id(), half, glb.substr(half, 1000)).ok());
-    ASSERT_TRUE(part(*stub, begun.upload_id(), 0, glb.substr(0, 1000)).ok());
+    ASSERT_TRUE(uploadPart(*stub, begun.upload_id(), half, glb.substr(half, 1000)).ok());
+    ASSERT_TRUE(uploadPart(*stub, begun.upload_id(), 0, glb.substr(0, 1000)).ok());
     pb::GetUploadRequest g;
     g.set_upload_id(begun.upload_id());
     pb::UploadStatus status;
@@ -128,19 +102,20 @@ TEST(SceneUpload, ProgressListsReceivedRangesSoAnUploadCanResume) {
     EXPECT_EQ(status.files(0).received_ranges(3), half + 1000);
     // Committing now: incomplete. The upload stays, as the message says, and can be resumed.
     pb::SceneInfo info;
-    const grpc::Status incomplete = commit(*stub, begun.upload_id(), &info);
+    const grpc::Status incomplete = commitUpload(*stub, begun.upload_id(), &info);
     EXPECT_EQ(incomplete.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
     EXPECT_NE(incomplete.error_message().find("GetUpload"), std::string::npos);
-    EXPECT_EQ(commit(*stub, begun.upload_id(), &info).error_code(),
+    EXPECT_EQ(commitUpload(*stub, begun.upload_id(), &info).error_code(),
               grpc::StatusCode::FAILED_PRECONDITION);
     EXPECT_TRUE(getUpload(*stub, begun.upload_id()).ok());
     sendAll(*stub, begun.upload_id(), glb);
-    const grpc::Status done = commit(*stub, begun.upload_id(), &info);
+    const grpc::Status done = commitUpload(*stub, begun.upload_id(), &info);
     ASSERT_TRUE(done.ok()) << done.error_message();
     EXPECT_EQ(info.triangles(), 16166u);
     // Stored: now the upload is gone.
     EXPECT_EQ(getUpload(*stub, begun.upload_id()).error_code(), grpc::StatusCode::NOT_FOUND);
-    EXPECT_EQ(commit(*stub, begun.upload_id(), &info).error_code(), grpc::StatusCode::NOT_FOUND);
+    EXPECT_EQ(commitUpload(*stub, begun.upload_id(), &info).error_code(),
+              grpc::StatusCode::NOT_FOUND);
 }
 
 TEST(SceneUpload, ACorruptPartCanBeSentAgainAfterDataLoss) {
@@ -153,10 +128,11 @@ TEST(SceneUpload, ACorruptPartCanBeSentAgainAfterDataLoss) {
     ASSERT_TRUE(beginUpload(*stub, "cornell.glb", glb.size(), sha256Hex(glb), &begun).ok());
     sendAll(*stub, begun.upload_id(), corrupt);
     pb::SceneInfo info;
-    EXPECT_EQ(commit(*stub, begun.upload_id(), &info).error_code(), grpc::StatusCode::DATA_LOSS);
+    EXPECT_EQ(commitUpload(*stub, begun.upload_id(), &info).error_code(),
+              grpc::StatusCode::DATA_LOSS);
     EXPECT_TRUE(getUpload(*stub, begun.upload_id()).ok());
     sendAll(*stub, begun.upload_id(), glb);
-    const grpc::Status s = commit(*stub, begun.upload_id(), &info);
+    const grpc::Status s = commitUpload(*stub, begun.upload_id(), &info);
     EXPECT_TRUE(s.ok()) << s.error_message();
 }
 
@@ -168,7 +144,7 @@ TEST(SceneUpload, AnUploadOverALimitStaysForGetUpload) {
     ASSERT_TRUE(beginUpload(*stub, "cornell.glb", glb.size(), sha256Hex(glb), &begun).ok());
     sendAll(*stub, begun.upload_id(), glb);
     pb::SceneInfo info;
-    const grpc::Status s = commit(*stub, begun.upload_id(), &info);
+    const grpc::Status s = commitUpload(*stub, begun.upload_id(), &info);
     EXPECT_EQ(s.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
     EXPECT_NE(s.error_message().find("--max-triangles = 100"), std::string::npos)
         << s.error_message();
@@ -184,10 +160,11 @@ TEST(SceneUpload, BadUploadsGetTheirStatusAndTheServerKeepsServing) {
     // Wrong checksum: DATA_LOSS at commit.
     ASSERT_TRUE(beginUpload(*stub, "a.glb", glb.size(), std::string(64, 'a'), &begun).ok());
     for (size_t o = 0; o < glb.size(); o += 1 << 20) {
-        ASSERT_TRUE(part(*stub, begun.upload_id(), o, glb.substr(o, 1 << 20)).ok());
+        ASSERT_TRUE(uploadPart(*stub, begun.upload_id(), o, glb.substr(o, 1 << 20)).ok());
     }
     pb::SceneInfo info;
-    EXPECT_EQ(commit(*stub, begun.upload_id(), &info).error_code(), grpc::StatusCode::DATA_LOSS);
+    EXPECT_EQ(commitUpload(*stub, begun.upload_id(), &info).error_code(),
+              grpc::StatusCode::DATA_LOSS);
 
     // Malformed glTF: INVALID_ARGUMENT with the loader's message.
     const std::string junk = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
@@ -208,12 +185,13 @@ TEST(SceneUpload, BadUploadsGetTheirStatusAndTheServerKeepsServing) {
 
     // A part outside the file, a path leaving the upload, an unknown upload id.
     ASSERT_TRUE(beginUpload(*stub, "b.glb", 10, std::string(64, 'a'), &begun).ok());
-    EXPECT_EQ(part(*stub, begun.upload_id(), 8, "abcd").error_code(),
+    EXPECT_EQ(uploadPart(*stub, begun.upload_id(), 8, "abcd").error_code(),
               grpc::StatusCode::INVALID_ARGUMENT);
     EXPECT_EQ(
         beginUpload(*stub, "../../etc/passwd.glb", 10, std::string(64, 'a'), &begun).error_code(),
         grpc::StatusCode::INVALID_ARGUMENT);
-    EXPECT_EQ(part(*stub, "no-such-upload", 0, "x").error_code(), grpc::StatusCode::NOT_FOUND);
+    EXPECT_EQ(uploadPart(*stub, "no-such-upload", 0, "x").error_code(),
+              grpc::StatusCode::NOT_FOUND);
 
     // A file and a folder of the same name, either way round, or an empty path component: the
     // paths are refused by name, and no message names a path on the server.

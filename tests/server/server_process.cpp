@@ -46,6 +46,31 @@ int printedPort(const std::string& output, const std::string& prefix) {
     return std::stoi(output.substr(at + prefix.size()));
 }
 
+// The scratch folders this test process made, removed when it exits (all servers are gone by
+// then; a later server of the same test may reuse an earlier one's data directory) unless
+// LIGHTSCOPE_KEEP_TEST_DATA is set.
+class ScratchFolders {
+public:
+    ~ScratchFolders() {
+        if (std::getenv("LIGHTSCOPE_KEEP_TEST_DATA") != nullptr) {
+            return;
+        }
+        for (const fs::path& folder : folders_) {
+            std::error_code ignored;
+            fs::remove_all(folder, ignored);
+        }
+    }
+    void add(fs::path folder) { folders_.push_back(std::move(folder)); }
+
+private:
+    std::vector<fs::path> folders_;
+};
+
+ScratchFolders& scratchFolders() {
+    static ScratchFolders folders;
+    return folders;
+}
+
 } // namespace
 
 ServerProcess::ServerProcess(std::vector<std::string> flags, fs::path dataDir) {
@@ -57,6 +82,7 @@ ServerProcess::ServerProcess(std::vector<std::string> flags, fs::path dataDir) {
                                  fs::temp_directory_path().string());
     }
     const fs::path scratch = pattern;
+    scratchFolders().add(scratch);
     dataDir_ = dataDir.empty() ? scratch / "data" : dataDir;
     log_ = scratch / "server.log";
     const auto has = [&](const std::string& flag) {
@@ -264,6 +290,34 @@ grpc::Status upload(pb::SceneService::Stub& stub,
     grpc::ClientContext c2;
     pb::SceneInfo ignored;
     return stub.CommitUpload(&c2, commit, info ? info : &ignored);
+}
+
+grpc::Status uploadPart(pb::SceneService::Stub& stub, const std::string& uploadId, uint64_t offset,
+                        const std::string& data) {
+    pb::UploadPartRequest r;
+    r.set_upload_id(uploadId);
+    r.set_offset(offset);
+    r.set_data(data);
+    pb::UploadPartResponse out;
+    grpc::ClientContext c;
+    return stub.UploadPart(&c, r, &out);
+}
+
+grpc::Status commitUpload(pb::SceneService::Stub& stub, const std::string& uploadId,
+                          pb::SceneInfo* info) {
+    pb::CommitUploadRequest r;
+    r.set_upload_id(uploadId);
+    pb::SceneInfo ignored;
+    grpc::ClientContext c;
+    return stub.CommitUpload(&c, r, info ? info : &ignored);
+}
+
+grpc::Status getUpload(pb::SceneService::Stub& stub, const std::string& uploadId) {
+    pb::GetUploadRequest r;
+    r.set_upload_id(uploadId);
+    pb::UploadStatus out;
+    grpc::ClientContext c;
+    return stub.GetUpload(&c, r, &out);
 }
 
 } // namespace ls::test

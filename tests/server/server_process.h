@@ -1,6 +1,7 @@
 // A real `lightscope-server` process for tests (LIGHTSCOPE_SERVER is its path): started on free
 // loopback ports with a scratch data directory, ready when it prints "ready", stopped with
-// SIGTERM; plus gRPC stubs on a real socket and the process's resident memory.
+// SIGTERM; plus gRPC stubs on a real socket and the process's resident memory. The scratch
+// folders are removed when the test process exits (kept with LIGHTSCOPE_KEEP_TEST_DATA=1).
 #pragma once
 
 #include "lightscope/v1/scenes.grpc.pb.h"
@@ -63,5 +64,12 @@ std::string demoSceneGlb();
 grpc::Status upload(pb::SceneService::Stub& stub,
                     const std::vector<std::pair<std::string, std::string>>& files,
                     pb::SceneInfo* info);
+
+// One UploadPart of file 0, one CommitUpload, one GetUpload.
+grpc::Status uploadPart(pb::SceneService::Stub& stub, const std::string& uploadId, uint64_t offset,
+                        const std::string& data);
+grpc::Status commitUpload(pb::SceneService::Stub& stub, const std::string& uploadId,
+                          pb::SceneInfo* info);
+grpc::Status getUpload(pb::SceneService::Stub& stub, const std::string& uploadId);
 
 } // namespace ls::test

@@ -51,6 +51,24 @@ pb::SessionInfo waitForState(const ServerProcess& server, const std::string& ses
     return info;
 }
 
+pb::SetCameraRequest newView(const std::string& sessionId) {
+    pb::SetCameraRequest r;
+    r.set_session_id(sessionId);
+    auto* cam = r.mutable_camera();
+    cam->mutable_position()->set_y(1);
+    cam->mutable_position()->set_z(3);
+    cam->mutable_forward()->set_z(-1);
+    cam->mutable_up()->set_y(1);
+    return r;
+}
+
+void setCamera(const ServerProcess& server, const pb::SetCameraRequest& request) {
+    pb::SessionInfo info;
+    grpc::ClientContext c;
+    const grpc::Status s = server.sessions()->SetCamera(&c, request, &info);
+    EXPECT_TRUE(s.ok()) << s.error_message();
+}
+
 uint32_t addSphereProbe(const ServerProcess& server, const std::string& sessionId, float x, float y,
                         float z, float radius, int resolution) {
     pb::AddProbeRequest r;

@@ -22,6 +22,10 @@ pb::SessionInfo sessionInfo(const ServerProcess& server, const std::string& sess
 pb::SessionInfo waitForState(const ServerProcess& server, const std::string& sessionId,
                              pb::SessionState state, double seconds = 60);
 
+// A camera change to another view of the demo scene: at (0, 1, 3) looking down -z.
+pb::SetCameraRequest newView(const std::string& sessionId);
+void setCamera(const ServerProcess& server, const pb::SetCameraRequest& request);
+
 uint32_t addSphereProbe(const ServerProcess& server, const std::string& sessionId, float x, float y,
                         float z, float radius, int resolution = 32);
 

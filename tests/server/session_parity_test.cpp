@@ -150,23 +150,6 @@ TEST(SessionParity, ProbeEqualsTheEngineRunDirectlyAndEditsChangeItsPaths) {
     EXPECT_EQ(pathsThroughMirror(), 0);
 }
 
-pb::SetCameraRequest newView(const std::string& session) {
-    pb::SetCameraRequest r;
-    r.set_session_id(session);
-    auto* cam = r.mutable_camera();
-    cam->mutable_position()->set_y(1);
-    cam->mutable_position()->set_z(3);
-    cam->mutable_forward()->set_z(-1);
-    cam->mutable_up()->set_y(1);
-    return r;
-}
-
-void setCamera(const ServerProcess& server, const pb::SetCameraRequest& r) {
-    pb::SessionInfo info;
-    grpc::ClientContext c;
-    EXPECT_TRUE(server.sessions()->SetCamera(&c, r, &info).ok());
-}
-
 // Small settings with no end: the session renders until it is paused.
 pb::RenderSettings endlessSettings() {
     pb::RenderSettings settings = smallSettings();

@@ -1,0 +1,138 @@
+// Heavy calls run on the call workers (--call-threads), not on gRPC's callback threads, against a
+// real server: while clients loop on scene copies and accelerator builds, another client's
+// GetSession stays quick; and a CreateSession whose client gave up while it waited for a worker
+// opens no session, so it holds no --max-sessions place.
+#include "core/sha256.h"
+#include "server/session_helpers.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <gtest/gtest.h>
+#include <thread>
+
+namespace ls::test {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+pb::RenderSettings smallSettings() {
+    pb::RenderSettings s;
+    s.set_width(32);
+    s.set_height(32);
+    s.set_photons_per_iteration(2000);
+    return s;
+}
+
+grpc::Status createSession(const ServerProcess& server, const std::string& sceneId,
+                           pb::SessionInfo* info, double deadlineSeconds = 120) {
+    pb::CreateSessionRequest r;
+    r.set_scene_id(sceneId);
+    *r.mutable_settings() = smallSettings();
+    r.set_start_paused(true);
+    grpc::ClientContext c;
+    c.set_deadline(std::chrono::system_clock::now() +
+                   std::chrono::microseconds(int64_t(deadlineSeconds * 1e6)));
+    return server.sessions()->CreateSession(&c, r, info);
+}
+
+int openSessions(const ServerProcess& server) {
+    pb::ListSessionsResponse list;
+    grpc::ClientContext c;
+    EXPECT_TRUE(server.sessions()->ListSessions(&c, {}, &list).ok());
+    return list.sessions_size();
+}
+
+TEST(HeavyCalls, ClientsLoopingHeavyCallsDoNotStallAnotherClientsGetSession) {
+    ServerProcess server({"--call-threads=2"});
+    const DemoSession demo = openDemoSession(server, smallSettings(), true);
+    std::atomic<bool> stop{false};
+    std::atomic<int> heavyCalls{0};
+    std::vector<std::thread> heavy;
+    for (int t = 0; t < 6; ++t) {
+        heavy.emplace_back([&] {
+            auto sessions = server.sessions();
+            while (!stop) {
+                pb::SessionInfo info;
+                if (createSession(server, demo.sceneId, &info).ok()) {
+                    pb::SessionRef ref;
+                    ref.set_session_id(info.session_id());
+                    grpc::ClientContext c;
+                    sessions->CloseSession(&c, ref, &info);
+                }
+                pb::ListScenesResponse scenes;
+                grpc::ClientContext c;
+                server.scenes()->ListScenes(&c, {}, &scenes);
+                heavyCalls += 2;
+            }
+        });
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500)); // the loops are going
+    auto sessions = server.sessions();
+    pb::SessionRef ref;
+    ref.set_session_id(demo.sessionId);
+    std::vector<double> ms;
+    for (int i = 0; i < 200; ++i) {
+        const auto start = Clock::now();
+        pb::SessionInfo info;
+        grpc::ClientContext c;
+        ASSERT_TRUE(sessions->GetSession(&c, ref, &info).ok());
+        ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    stop = true;
+    for (auto& t : heavy) {
+        t.join();
+    }
+    std::sort(ms.begin(), ms.end());
+    const double p99 = ms[ms.size() * 99 / 100];
+    EXPECT_GT(heavyCalls.load(), 20); // the heavy calls did run meanwhile
+    // Generous for a loaded 2-core machine; a GetSession queued behind accelerator builds would
+    // wait for several of them.
+    EXPECT_LT(p99, 1000.0) << "median " << ms[ms.size() / 2] << " ms";
+}
+
+TEST(HeavyCalls, ACreateSessionWhoseClientGaveUpOpensNoSession) {
+    ServerProcess server({"--call-threads=1", "--max-sessions=1"});
+    const std::string glb = demoSceneGlb();
+    pb::SceneInfo scene;
+    ASSERT_TRUE(upload(*server.scenes(), {{"cornell.glb", glb}}, &scene).ok());
+    // A backlog on the one worker: commits that each hash and parse the scene.
+    constexpr int kCommits = 16;
+    std::vector<std::string> uploads;
+    for (int i = 0; i < kCommits; ++i) {
+        pb::BeginUploadRequest b;
+        auto* f = b.add_files();
+        f->set_path("cornell.glb");
+        f->set_size(glb.size());
+        f->set_sha256(sha256Hex(glb));
+        pb::BeginUploadResponse begun;
+        grpc::ClientContext bc;
+        ASSERT_TRUE(server.scenes()->BeginUpload(&bc, b, &begun).ok());
+        for (size_t o = 0; o < glb.size(); o += 1 << 20) {
+            ASSERT_TRUE(
+                uploadPart(*server.scenes(), begun.upload_id(), o, glb.substr(o, 1 << 20)).ok());
+        }
+        uploads.push_back(begun.upload_id());
+    }
+    std::vector<std::thread> commits;
+    for (const std::string& id : uploads) {
+        commits.emplace_back(
+            [&server, id] { EXPECT_TRUE(commitUpload(*server.scenes(), id, nullptr).ok()); });
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50)); // the commits are queued
+    pb::SessionInfo info;
+    const grpc::Status gaveUp = createSession(server, scene.scene_id(), &info, 0.02);
+    EXPECT_EQ(gaveUp.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED) << gaveUp.error_message();
+    for (auto& t : commits) {
+        t.join();
+    }
+    // The worker reached the CreateSession after its deadline and did not run it.
+    EXPECT_EQ(openSessions(server), 0);
+    const grpc::Status created = createSession(server, scene.scene_id(), &info);
+    EXPECT_TRUE(created.ok()) << created.error_message();
+    EXPECT_NE(server.output().find("deadline passed before it ran"), std::string::npos);
+}
+
+} // namespace
+} // namespace ls::test
