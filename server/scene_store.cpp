@@ -172,10 +172,12 @@ StoredScene SceneStore::readStored(const fs::path& folder) const {
                                      std::to_string(f.size) + " stored");
         }
     }
-    auto summary = std::make_shared<pb::SceneInfo>();
-    if (summary->ParseFromString(readAll(folder / "summary.binpb"))) {
+    // A store from before summaries has none: made when the scene is first asked for.
+    if (auto summary = std::make_shared<pb::SceneInfo>();
+        fs::exists(folder / "summary.binpb") &&
+        summary->ParseFromString(readAll(folder / "summary.binpb"))) {
         s.summary = std::move(summary);
-    } // else (a store from before summaries): made when the scene is first asked for
+    }
     return s;
 }
 

@@ -40,9 +40,8 @@ public:
             stubs_.push_back(pb::SessionService::NewStub(grpc::CreateCustomChannel(
                 server.address(), grpc::InsecureChannelCredentials(), args)));
         }
-        streams_.resize(size_t(count));
         for (int i = 0; i < count; ++i) {
-            Stream& s = streams_[size_t(i)];
+            Stream& s = *streams_.emplace_back(std::make_unique<Stream>());
             pb::WatchRequest r;
             r.set_session_id(sessionId);
             auto* frames = r.mutable_frames();
@@ -57,8 +56,8 @@ public:
         thread_ = std::thread([this] { readAll(); });
     }
     ~Watchers() {
-        for (Stream& s : streams_) {
-            s.context.TryCancel();
+        for (auto& s : streams_) {
+            s->context.TryCancel();
         }
         thread_.join();
     }
@@ -100,7 +99,7 @@ private:
 
     std::vector<std::unique_ptr<pb::SessionService::Stub>> stubs_;
     grpc::CompletionQueue queue_;
-    std::vector<Stream> streams_;
+    std::vector<std::unique_ptr<Stream>> streams_;
     std::atomic<uint64_t> events_{0};
     std::thread thread_;
 };
