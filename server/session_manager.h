@@ -91,7 +91,7 @@ private:
     const ServerOptions& options_;
     Metrics& metrics_;
     const std::filesystem::path records_;
-    std::mutex recordsMutex_; // one record written at a time; none after its session closed
+    std::mutex recordsMutex_;       // one record written at a time; none after its session closed
     std::set<std::string> unsaved_; // ids of sessions changed since their record was written
     ThreadPool pool_;
     WorkerPool encoders_; // before sessions_: queued wakes may hold the last reference to one
