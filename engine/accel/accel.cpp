@@ -1,6 +1,8 @@
 // Embree 3 implementation of Accel; see accel.h.
 #include "accel/accel.h"
 
+#include "accel/alpha_coverage.h"
+#include "accel/normal_map.h"
 #include "core/packed_normal.h"
 
 #include <cstring>
@@ -13,6 +15,7 @@ namespace ls {
 struct Accel::Impl {
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
+    std::vector<AlphaSurface> alphaSurfaces; // one per shape; Embree user data of filtered ones
 };
 
 namespace {
@@ -35,8 +38,10 @@ Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()
     impl_->scene = rtcNewScene(impl_->device);
     rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+    impl_->alphaSurfaces.resize(scene.shapes.size());
     for (uint32_t shapeIndex = 0; shapeIndex < scene.shapes.size(); ++shapeIndex) {
         const Shape& shape = scene.shapes[shapeIndex];
+        const Material& material = scene.materials[shape.material];
         RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
         auto* vertices = static_cast<float*>(
             rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -46,6 +51,12 @@ Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()
             rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                     3 * sizeof(uint32_t), shape.triangleCount()));
         std::memcpy(indices, shape.indices.data(), shape.indices.size() * sizeof(uint32_t));
+        if (needsAlphaFilter(material)) {
+            impl_->alphaSurfaces[shapeIndex] = {&scene, &shape, &material};
+            rtcSetGeometryUserData(geometry, &impl_->alphaSurfaces[shapeIndex]);
+            rtcSetGeometryIntersectFilterFunction(geometry, &alphaFilter);
+            rtcSetGeometryOccludedFilterFunction(geometry, &alphaFilter);
+        }
         rtcCommitGeometry(geometry);
         rtcAttachGeometryByID(impl_->scene, geometry, shapeIndex);
         rtcReleaseGeometry(geometry);
@@ -98,15 +109,15 @@ bool Accel::intersect(const Ray& ray, Hit& hit) const {
 
 void Accel::buildShadingRecords() {
     needsUv_.resize(scene_.shapes.size());
+    normalMapped_.resize(scene_.shapes.size());
     firstTriangle_.resize(scene_.shapes.size());
     shading_.resize(scene_.triangleCount());
     uint32_t next = 0;
     for (size_t s = 0; s < scene_.shapes.size(); ++s) {
         const Shape& shape = scene_.shapes[s];
         const Material& m = scene_.materials[shape.material];
-        needsUv_[s] =
-            !shape.uvs.empty() &&
-            (m.baseColorTexture >= 0 || m.metallicRoughnessTexture >= 0 || m.emissiveTexture >= 0);
+        needsUv_[s] = m.isTextured() && (!shape.uvs.empty() || !shape.uvs1.empty());
+        normalMapped_[s] = m.normalTexture.present() && !shape.tangents.empty();
         firstTriangle_[s] = next;
         for (size_t t = 0; t < shape.triangleCount(); ++t) {
             const uint32_t* tri = &shape.indices[3 * t];
@@ -144,8 +155,12 @@ SurfaceInteraction Accel::surface(const Ray& ray, const Hit& hit) const {
     }
     const Shape& shape = scene_.shapes[hit.shape];
     if (needsUv_[hit.shape]) {
-        const uint32_t* tri = &shape.indices[3 * size_t(hit.triangle)];
-        si.uv = shape.uvs[tri[0]] * b0 + shape.uvs[tri[1]] * hit.u + shape.uvs[tri[2]] * hit.v;
+        si.uv = shape.texCoord(0, hit.triangle, hit.u, hit.v);
+        si.uv1 = shape.texCoord(1, hit.triangle, hit.u, hit.v);
+    }
+    if (normalMapped_[hit.shape]) {
+        si.shadingNormal = mappedNormal(scene_, shape, hit.triangle, hit.u, hit.v, si.shadingNormal,
+                                        si.geometricNormal, si.uv, si.uv1);
     }
     si.object = shape.object;
     si.material = shape.material;

@@ -1,5 +1,6 @@
-// Ray queries against the scene: an Embree 3 BVH over every shape in world space. Maps each hit to
-// the object id, material, geometric and shading normal and texture coordinates of the surface.
+// Ray queries against the scene: an Embree 3 BVH over every shape in world space, with glTF's
+// alpha modes applied. Maps each hit to the object id, material, geometric and shading normal
+// (normal-mapped) and texture coordinates of the surface.
 #pragma once
 
 #include "core/packed_normal.h"
@@ -31,8 +32,10 @@ struct Hit {
 struct SurfaceInteraction {
     Vec3 position;
     Vec3 geometricNormal; // unit, front side by the triangle's counter-clockwise winding
-    Vec3 shadingNormal;   // unit, interpolated vertex normal, on the geometric normal's side
-    Vec2 uv;
+    Vec3 shadingNormal;   // unit, interpolated vertex normal (normal-mapped where the material
+                          // has a map), on the geometric normal's side
+    Vec2 uv;              // TEXCOORD_0
+    Vec2 uv1;             // TEXCOORD_1
     ObjectId object = kNoId;
     MaterialId material = 0;
     uint32_t shape = kNoId;
@@ -46,7 +49,8 @@ public:
     Accel(const Accel&) = delete;
     Accel& operator=(const Accel&) = delete;
 
-    // Closest hit along the ray within [tmin, tmax]; false when the ray escapes.
+    // Closest hit along the ray within [tmin, tmax]; false when the ray escapes. Surfaces that
+    // alphaMode MASK cuts away, or BLEND lets the ray through, are not hit (alpha_coverage.h).
     bool intersect(const Ray& ray, Hit& hit) const;
     SurfaceInteraction surface(const Ray& ray, const Hit& hit) const;
 
@@ -70,6 +74,7 @@ private:
     std::vector<TriangleShading> shading_; // all triangles, shape after shape
     std::vector<uint32_t> firstTriangle_;  // per shape: index of its first record
     std::vector<bool> needsUv_;            // per shape: its material has textures
+    std::vector<bool> normalMapped_;       // per shape: it has a normal map and tangents
 };
 
 // Ray origin nudged off a surface to the side of `towards`, so the next ray does not hit it again.

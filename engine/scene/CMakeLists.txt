@@ -4,6 +4,7 @@ add_library(lightscope_scene STATIC
   gltf_builder.cpp
   demo_scenes.cpp
   texture.cpp
+  tangents.cpp
   gltf_loader.cpp
   gltf_parse.cpp
   gltf_diagnostics.cpp
@@ -11,7 +12,9 @@ add_library(lightscope_scene STATIC
   gltf_accessor.cpp
   gltf_transform.cpp
   gltf_mesh.cpp
+  gltf_instancing.cpp
   gltf_material.cpp
+  gltf_texture_ref.cpp
   gltf_image.cpp
   gltf_lights.cpp
   gltf_camera.cpp)

@@ -2,6 +2,7 @@
 #include "scene/gltf_accessor.h"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <fmt/format.h>
 #include <limits>
@@ -160,7 +161,10 @@ View viewAccessor(const tinygltf::Model& model, int index, int type,
 }
 
 template <class T> T vectorAt(const View& view, size_t i) {
-    if constexpr (std::is_same_v<T, Vec3>) {
+    if constexpr (std::is_same_v<T, std::array<float, 4>>) {
+        return {view.component(i, 0), view.component(i, 1), view.component(i, 2),
+                view.component(i, 3)};
+    } else if constexpr (std::is_same_v<T, Vec3>) {
         return {view.component(i, 0), view.component(i, 1), view.component(i, 2)};
     } else {
         return {view.component(i, 0), view.component(i, 1)};
@@ -215,6 +219,14 @@ std::vector<Vec2> readVec2Accessor(const tinygltf::Model& model, int accessor,
                                    std::string_view attribute, const Diagnostics& diag,
                                    std::string_view where) {
     return readVectors<Vec2>(model, accessor, TINYGLTF_TYPE_VEC2, attribute, diag, where);
+}
+
+std::vector<std::array<float, 4>> readVec4Accessor(const tinygltf::Model& model, int accessor,
+                                                   std::string_view attribute,
+                                                   const Diagnostics& diag,
+                                                   std::string_view where) {
+    return readVectors<std::array<float, 4>>(model, accessor, TINYGLTF_TYPE_VEC4, attribute, diag,
+                                             where);
 }
 
 std::vector<uint32_t> readIndexAccessor(const tinygltf::Model& model, int accessor,

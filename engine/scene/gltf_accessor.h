@@ -5,6 +5,7 @@
 #include "core/vec.h"
 #include "scene/gltf_diagnostics.h"
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -28,6 +29,9 @@ std::vector<Vec3> readVec3Accessor(const tinygltf::Model& model, int accessor,
 std::vector<Vec2> readVec2Accessor(const tinygltf::Model& model, int accessor,
                                    std::string_view attribute, const Diagnostics& diag,
                                    std::string_view where);
+std::vector<std::array<float, 4>> readVec4Accessor(const tinygltf::Model& model, int accessor,
+                                                   std::string_view attribute,
+                                                   const Diagnostics& diag, std::string_view where);
 
 // Vertex indices (unsigned byte, short or int scalars).
 std::vector<uint32_t> readIndexAccessor(const tinygltf::Model& model, int accessor,

@@ -5,6 +5,7 @@
 
 #include "scene/gltf_camera.h"
 #include "scene/gltf_diagnostics.h"
+#include "scene/gltf_instancing.h"
 #include "scene/gltf_lights.h"
 #include "scene/gltf_material.h"
 #include "scene/gltf_mesh.h"
@@ -15,6 +16,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <new>
 #include <string_view>
 
@@ -26,10 +28,14 @@ using gltf::describe;
 using gltf::Diagnostics;
 using gltf::Transform;
 
+// The one list of the extensions the loader applies. KHR_mesh_quantization needs nothing more than
+// the accessor reader's integer and normalized components (gltf_accessor.h).
 constexpr std::string_view kSupportedExtensions[] = {
     "KHR_lights_punctual",        "KHR_materials_emissive_strength",
     "KHR_materials_transmission", "KHR_materials_ior",
     "KHR_materials_volume",       "KHR_materials_specular",
+    "KHR_texture_transform",      "KHR_mesh_quantization",
+    "EXT_mesh_gpu_instancing",
 };
 
 bool isSupported(std::string_view extension) {
@@ -37,18 +43,28 @@ bool isSupported(std::string_view extension) {
            std::end(kSupportedExtensions);
 }
 
-void checkExtensions(const tinygltf::Model& model, const Diagnostics& diag) {
-    for (const std::string& name : model.extensionsRequired) {
-        if (!isSupported(name)) {
-            diag.fail(fmt::format("requires the unsupported extension {}", name),
-                      "extensionsRequired");
+// The unsupported names of `names`, each once, in file order.
+std::vector<std::string> unsupported(const std::vector<std::string>& names) {
+    std::vector<std::string> out;
+    for (const std::string& name : names) {
+        if (!isSupported(name) && std::find(out.begin(), out.end(), name) == out.end()) {
+            out.push_back(name);
         }
     }
-    for (const std::string& name : model.extensionsUsed) {
-        if (!isSupported(name)) {
-            diag.warn(fmt::format("extension {} is not supported; ignored", name),
-                      "extensionsUsed");
-        }
+    return out;
+}
+
+// Refuses a file that requires what the loader cannot apply (one line naming every such
+// extension) and warns once per unsupported extension it merely uses.
+void checkExtensions(const tinygltf::Model& model, const Diagnostics& diag) {
+    if (const std::vector<std::string> required = unsupported(model.extensionsRequired);
+        !required.empty()) {
+        diag.fail(fmt::format("requires the unsupported extension{} {}",
+                              required.size() == 1 ? "" : "s", fmt::join(required, ", ")),
+                  "extensionsRequired");
+    }
+    for (const std::string& name : unsupported(model.extensionsUsed)) {
+        diag.warn(fmt::format("extension {} is not supported; ignored", name), "extensionsUsed");
     }
 }
 
@@ -161,6 +177,7 @@ private:
         }
     }
 
+    // One Object for a mesh node, or one per instance of EXT_mesh_gpu_instancing ("name [i]").
     void addObject(const tinygltf::Node& node, int index, const Transform& world,
                    const std::string& where) {
         const auto mesh = static_cast<size_t>(node.mesh);
@@ -170,13 +187,31 @@ private:
         if (node.skin >= 0) {
             diag_.warn("skinning is not supported; the mesh is used as is", where);
         }
+        const std::string& meshName = model_.meshes[mesh].name;
+        const std::string name = !node.name.empty() ? node.name
+                                 : !meshName.empty()
+                                     ? meshName
+                                     : fmt::format("object {}", scene_.objects.size());
+        const auto instances = gltf::instanceTransforms(model_, node, diag_, where);
+        if (!instances) {
+            addInstance(name, index, mesh, world, where);
+            return;
+        }
+        for (size_t i = 0; i < instances->size(); ++i) {
+            addInstance(fmt::format("{} [{}]", name, i), index, mesh, world * (*instances)[i],
+                        fmt::format("instance {} of {}", i, where));
+        }
+    }
+
+    void addInstance(std::string name, int node, size_t mesh, const Transform& world,
+                     const std::string& where) {
+        if (!world.isFinite()) {
+            diag_.fail("world transform is not finite", where);
+        }
         const auto id = static_cast<ObjectId>(scene_.objects.size());
         Object object;
-        const std::string& meshName = model_.meshes[mesh].name;
-        object.name = !node.name.empty()  ? node.name
-                      : !meshName.empty() ? meshName
-                                          : fmt::format("object {}", id);
-        object.gltfNode = index;
+        object.name = std::move(name);
+        object.gltfNode = node;
         scene_.objects.push_back(std::move(object));
         gltf::appendMeshShapes(model_, mesh, world, id, defaultMaterial_, diag_, where, scene_);
     }

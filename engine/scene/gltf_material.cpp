@@ -2,6 +2,7 @@
 #include "scene/gltf_material.h"
 
 #include "scene/gltf_image.h"
+#include "scene/gltf_texture_ref.h"
 #include "scene/gltf_values.h"
 
 #include <algorithm>
@@ -25,19 +26,18 @@ public:
                  std::vector<Texture>& textures)
         : model_(model), diag_(diag), textures_(textures) {}
 
-    // Index into Scene::textures for `info` in the given colour space; -1 when there is no
-    // texture or it cannot be used.
-    int add(const tinygltf::TextureInfo& info, bool srgb, std::string_view slot,
-            std::string_view where) {
+    // The TextureRef of `info` (a glTF textureInfo of any kind) in the given colour space; one
+    // without a texture when there is none or it cannot be used.
+    template <class Info>
+    TextureRef add(const Info& info, bool srgb, std::string_view slot, std::string_view where) {
         if (info.index < 0) {
-            return -1;
+            return {};
         }
         const std::string at = fmt::format("{} of {}", slot, where);
-        if (info.texCoord != 0) {
-            diag_.warn(fmt::format("texCoord {} is not supported (only 0); texture ignored",
-                                   info.texCoord),
-                       at);
-            return -1;
+        std::optional<TextureRef> ref =
+            textureCoordinates(info.texCoord, info.extensions, diag_, at);
+        if (!ref) {
+            return {};
         }
         const auto [it, added] = known_.try_emplace({info.index, srgb}, -1);
         if (added) {
@@ -47,7 +47,8 @@ public:
                 textures_.push_back(std::move(*texture));
             }
         }
-        return it->second;
+        ref->texture = it->second;
+        return *ref;
     }
 
 private:
@@ -92,6 +93,21 @@ void warnIfTextured(const tinygltf::Value* extension, const std::string& key,
     }
 }
 
+// alphaMode, alphaCutoff and the alpha of baseColorFactor.
+void readAlpha(const tinygltf::Material& material, const Diagnostics& diag, std::string_view where,
+               Material& out) {
+    out.alpha = factor(material.pbrMetallicRoughness.baseColorFactor[3], 0, 1,
+                       "baseColorFactor alpha", diag, where);
+    if (material.alphaMode == "MASK") {
+        out.alphaMode = AlphaMode::Mask;
+    } else if (material.alphaMode == "BLEND") {
+        out.alphaMode = AlphaMode::Blend;
+    } else if (material.alphaMode != "OPAQUE") {
+        diag.fail(fmt::format("unknown alphaMode '{}'", oneLine(material.alphaMode)), where);
+    }
+    out.alphaCutoff = factor(material.alphaCutoff, 0, kUnbounded, "alphaCutoff", diag, where);
+}
+
 Material convertMaterial(const tinygltf::Material& material, size_t index, TextureTable& table,
                          const Diagnostics& diag) {
     const std::string where = describe("material", index, material.name);
@@ -123,9 +139,12 @@ Material convertMaterial(const tinygltf::Material& material, size_t index, Textu
         extensionNumber(material, "KHR_materials_volume", "thicknessFactor", 0.0, diag, where);
     out.thinWalled = !(thickness > 0);
     out.doubleSided = material.doubleSided;
-    if (material.normalTexture.index >= 0) {
-        diag.warn("normalTexture is not supported; ignored", where);
+    out.normalTexture = table.add(material.normalTexture, false, "normalTexture", where);
+    out.normalScale = static_cast<float>(material.normalTexture.scale);
+    if (!std::isfinite(out.normalScale)) {
+        diag.fail("normalTexture scale is not finite", where);
     }
+    readAlpha(material, diag, where, out);
     return out;
 }
 

@@ -1,5 +1,6 @@
 // glTF materials to Materials: metallic-roughness factors and textures, emission with
-// KHR_materials_emissive_strength, KHR_materials_transmission, KHR_materials_ior, doubleSided.
+// KHR_materials_emissive_strength, KHR_materials_transmission, KHR_materials_ior, doubleSided,
+// the normal map and the alpha mode; every texture with its coordinates (gltf_texture_ref.h).
 #pragma once
 
 #include "scene/gltf_diagnostics.h"

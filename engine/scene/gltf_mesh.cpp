@@ -2,7 +2,9 @@
 #include "scene/gltf_mesh.h"
 
 #include "scene/gltf_accessor.h"
+#include "scene/tangents.h"
 
+#include <array>
 #include <fmt/format.h>
 #include <numeric>
 #include <optional>
@@ -65,6 +67,55 @@ void repairNormals(const Shape& shape, std::vector<Vec3>& normals) {
         }
         const Vec3 smooth = normalize(sums[i]);
         normals[i] = isUnitVector(smooth) ? smooth : Vec3{0, 0, 1};
+    }
+}
+
+// Flat normals, as glTF asks for when NORMAL is absent: every corner gets its triangle's normal.
+// A vertex shared by triangles facing different ways is copied once per direction; coplanar
+// neighbours keep sharing it. Degenerate triangles face +Z.
+void makeFlat(Shape& shape) {
+    constexpr uint32_t kNone = 0xFFFFFFFFu;
+    const size_t original = shape.positions.size();
+    shape.normals.assign(original, Vec3{});
+    std::vector<uint32_t> nextCopy(original, kNone); // chains of copies of one vertex
+    std::vector<bool> assigned(original, false);
+    const auto copyVertex = [&](uint32_t v) {
+        const auto copy = static_cast<uint32_t>(shape.positions.size());
+        shape.positions.push_back(shape.positions[v]);
+        if (!shape.uvs.empty()) {
+            shape.uvs.push_back(shape.uvs[v]);
+        }
+        if (!shape.uvs1.empty()) {
+            shape.uvs1.push_back(shape.uvs1[v]);
+        }
+        shape.normals.emplace_back();
+        nextCopy.push_back(kNone);
+        return copy;
+    };
+    for (size_t t = 0; t + 2 < shape.indices.size(); t += 3) {
+        uint32_t* tri = &shape.indices[t];
+        const Vec3 n = normalize(cross(shape.positions[tri[1]] - shape.positions[tri[0]],
+                                       shape.positions[tri[2]] - shape.positions[tri[0]]));
+        const Vec3 face = isUnitVector(n) ? n : Vec3{0, 0, 1};
+        for (int k = 0; k < 3; ++k) {
+            uint32_t v = tri[k];
+            if (!assigned[v]) {
+                assigned[v] = true;
+                shape.normals[v] = face;
+                continue;
+            }
+            uint32_t last = v;
+            while (v != kNone && dot(shape.normals[v], face) < 1 - 1e-6f) {
+                last = v;
+                v = nextCopy[v];
+            }
+            if (v == kNone) {
+                v = copyVertex(tri[k]);
+                nextCopy[last] = v;
+                shape.normals[v] = face;
+            }
+            tri[k] = v;
+        }
     }
 }
 
@@ -143,21 +194,86 @@ std::optional<Shape> convertPrimitive(const tinygltf::Model& model,
                 where);
         }
     };
-    shape.normals.assign(vertexCount, Vec3{});
-    if (const int normal = attribute(primitive, "NORMAL"); normal >= 0) {
-        const std::vector<Vec3> local = readVec3Accessor(model, normal, "NORMAL", diag, where);
-        checkCount("NORMAL", local.size());
-        const Mat3d normalMatrix = world.normalMatrix();
-        for (size_t i = 0; i < vertexCount; ++i) {
-            shape.normals[i] = normalize(normalMatrix(local[i]));
-        }
-    }
-    repairNormals(shape, shape.normals);
     if (const int uv = attribute(primitive, "TEXCOORD_0"); uv >= 0) {
         shape.uvs = readVec2Accessor(model, uv, "TEXCOORD_0", diag, where);
         checkCount("TEXCOORD_0", shape.uvs.size());
     }
+    if (const int uv = attribute(primitive, "TEXCOORD_1"); uv >= 0) {
+        shape.uvs1 = readVec2Accessor(model, uv, "TEXCOORD_1", diag, where);
+        checkCount("TEXCOORD_1", shape.uvs1.size());
+    }
+    const int normal = attribute(primitive, "NORMAL");
+    if (normal < 0) {
+        makeFlat(shape);
+        return shape;
+    }
+    const std::vector<Vec3> local = readVec3Accessor(model, normal, "NORMAL", diag, where);
+    checkCount("NORMAL", local.size());
+    const Mat3d normalMatrix = world.normalMatrix();
+    shape.normals.resize(vertexCount);
+    for (size_t i = 0; i < vertexCount; ++i) {
+        shape.normals[i] = normalize(normalMatrix(local[i]));
+    }
+    repairNormals(shape, shape.normals);
     return shape;
+}
+
+// The file's TANGENT in world space (a mirroring transform flips the bitangent sign), or nothing
+// when the primitive has none or its normals were computed (glTF then ignores TANGENT).
+std::optional<std::vector<Tangent>> fileTangents(const tinygltf::Model& model,
+                                                 const tinygltf::Primitive& primitive,
+                                                 const Transform& world, const Shape& shape,
+                                                 const Diagnostics& diag, std::string_view where) {
+    const int tangent = attribute(primitive, "TANGENT");
+    if (tangent < 0 || attribute(primitive, "NORMAL") < 0) {
+        return std::nullopt;
+    }
+    const std::vector<std::array<float, 4>> local =
+        readVec4Accessor(model, tangent, "TANGENT", diag, where);
+    if (local.size() != shape.positions.size()) {
+        diag.fail(fmt::format("TANGENT has {} elements but POSITION has {}", local.size(),
+                              shape.positions.size()),
+                  where);
+    }
+    const Mat3d linear = world.linear();
+    const float mirror = world.determinant() < 0 ? -1.0f : 1.0f;
+    std::vector<Tangent> out(local.size());
+    for (size_t i = 0; i < local.size(); ++i) {
+        const Vec3 n = shape.normals[i];
+        const Vec3 t = linear(Vec3{local[i][0], local[i][1], local[i][2]});
+        // Gram-Schmidt: quantised or transformed tangents need not be orthogonal to the normal.
+        out[i].direction = normalize(t - n * dot(n, t));
+        if (!isUnitVector(out[i].direction)) {
+            out[i].direction = Frame(n).t;
+        }
+        out[i].sign = (local[i][3] < 0 ? -1.0f : 1.0f) * mirror;
+    }
+    return out;
+}
+
+// The shape's tangents: the file's whenever it has them (normal maps and anisotropy read them),
+// else computed from the texture coordinates a normal map reads. Without those the map cannot
+// be used (warned; no tangents).
+void addTangents(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
+                 const Transform& world, const Material& material, const Diagnostics& diag,
+                 std::string_view where, Shape& shape) {
+    if (auto tangents = fileTangents(model, primitive, world, shape, diag, where)) {
+        shape.tangents = std::move(*tangents);
+        return;
+    }
+    if (!material.normalTexture.present()) {
+        return;
+    }
+    const int set = material.normalTexture.texCoord;
+    const std::vector<Vec2>& uvs = set == 1 ? shape.uvs1 : shape.uvs;
+    if (uvs.empty()) {
+        diag.warn(fmt::format("normalTexture reads TEXCOORD_{}, which the primitive lacks; "
+                              "normal map ignored",
+                              set),
+                  where);
+        return;
+    }
+    shape.tangents = computeTangents(shape.positions, shape.normals, uvs, shape.indices);
 }
 
 } // namespace
@@ -188,6 +304,10 @@ void appendMeshShapes(const tinygltf::Model& model, size_t mesh, const Transform
         shape->object = object;
         shape->material =
             primitive.material < 0 ? defaultMaterial : static_cast<MaterialId>(primitive.material);
+        const Material none;
+        addTangents(model, primitive, world,
+                    primitive.material >= 0 ? scene.materials[shape->material] : none, diag, at,
+                    *shape);
         scene.objects[object].shapes.push_back(static_cast<uint32_t>(scene.shapes.size()));
         scene.shapes.push_back(std::move(*shape));
     }

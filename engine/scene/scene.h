@@ -5,6 +5,7 @@
 
 #include "core/vec.h"
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -38,24 +39,63 @@ struct Texture {
     Rgb average() const;
 };
 
+// A material's use of a texture (glTF textureInfo): the image, the TEXCOORD set it reads and the
+// KHR_texture_transform of those coordinates.
+struct TextureRef {
+    int texture = -1; // index into Scene::textures; -1: no texture
+    int texCoord = 0; // 0: TEXCOORD_0, 1: TEXCOORD_1
+    // Affine map of the coordinates, row-major 2 x 3: u' = m[0] u + m[1] v + m[2],
+    // v' = m[3] u + m[4] v + m[5] (KHR_texture_transform's offset * rotation * scale).
+    std::array<float, 6> transform{1, 0, 0, 0, 1, 0};
+
+    bool present() const { return texture >= 0; }
+    // The transformed coordinates of the set this texture reads.
+    Vec2 coordinates(Vec2 uv0, Vec2 uv1) const;
+};
+
+enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
+
 // glTF metallic-roughness material with the KHR extensions the engine supports.
 // Factors are multiplied by their texture (if any) at the shading point.
 struct Material {
     std::string name;
-    Rgb baseColor{1, 1, 1};            // linear
-    int baseColorTexture = -1;         // index into Scene::textures, sRGB
-    float metallic = 1.0f;             // [0, 1]
-    float roughness = 1.0f;            // [0, 1], perceptual (alpha = roughness^2)
-    int metallicRoughnessTexture = -1; // G = roughness, B = metallic
-    Rgb emission{0, 0, 0};             // emissiveFactor x KHR_materials_emissive_strength, nits
-    int emissiveTexture = -1;          // sRGB
-    float transmission = 0.0f;         // KHR_materials_transmission, [0, 1]
-    float ior = 1.5f;                  // KHR_materials_ior
+    Rgb baseColor{1, 1, 1};              // linear
+    TextureRef baseColorTexture;         // sRGB; its alpha multiplies `alpha`
+    float metallic = 1.0f;               // [0, 1]
+    float roughness = 1.0f;              // [0, 1], perceptual (alpha = roughness^2)
+    TextureRef metallicRoughnessTexture; // G = roughness, B = metallic
+    Rgb emission{0, 0, 0};               // emissiveFactor x KHR_materials_emissive_strength, nits
+    TextureRef emissiveTexture;          // sRGB
+    float transmission = 0.0f;           // KHR_materials_transmission, [0, 1]
+    float ior = 1.5f;                    // KHR_materials_ior
     bool thinWalled = true; // no KHR_materials_volume (or thickness 0): transmission does
                             // not bend light; a solid volume refracts
     bool doubleSided = false;
+    // The normal map and glTF's alpha coverage.
+    TextureRef normalTexture; // tangent-space normal map (linear)
+    float normalScale = 1.0f; // scales the map's X and Y
+    float alpha = 1.0f;       // baseColorFactor's A
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f; // Mask: where alpha is below this there is no surface
 
     bool isEmissive() const { return maxComponent(emission) > 0; }
+    // True when some texture needs texture coordinates at a hit.
+    bool isTextured() const {
+        return baseColorTexture.present() || metallicRoughnessTexture.present() ||
+               emissiveTexture.present() || normalTexture.present();
+    }
+};
+
+// The texel of `ref` at a surface point with texture coordinates uv0 (TEXCOORD_0) and uv1
+// (TEXCOORD_1); {1, 1, 1, 1} when `ref` has no texture.
+Texture::Sample sampleTexture(const std::vector<Texture>& textures, const TextureRef& ref, Vec2 uv0,
+                              Vec2 uv1);
+
+// A vertex tangent of a normal-mapped mesh: the unit direction of increasing u, and the sign that
+// gives the bitangent (direction of decreasing v, up in the image) as sign * cross(normal, t).
+struct Tangent {
+    Vec3 direction;
+    float sign = 1.0f;
 };
 
 // One triangle primitive of one mesh node, in world space.
@@ -65,9 +105,15 @@ struct Shape {
     std::vector<Vec3> positions;   // world space
     std::vector<Vec3> normals;     // world space, unit length, one per position
     std::vector<Vec2> uvs;         // TEXCOORD_0, empty when the primitive has none
+    std::vector<Vec2> uvs1;        // TEXCOORD_1, empty when the primitive has none
+    std::vector<Tangent> tangents; // world space, one per position: the file's TANGENT, else
+                                   // computed for a normal map; empty when neither
     std::vector<uint32_t> indices; // three per triangle, into positions
 
     size_t triangleCount() const { return indices.size() / 3; }
+    // Texture coordinates of set `set` (0 or 1) at barycentrics (b1, b2) of `triangle`; (0, 0)
+    // when the shape has none.
+    Vec2 texCoord(int set, uint32_t triangle, float b1, float b2) const;
 };
 
 // A node that holds a mesh.

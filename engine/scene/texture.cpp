@@ -1,4 +1,5 @@
-// Texture lookups (bilinear sampling with the glTF wrap modes, mean colour); see scene.h.
+// Texture lookups (bilinear sampling with the glTF wrap modes, mean colour, the coordinates a
+// TextureRef reads); see scene.h.
 #include "scene/scene.h"
 
 #include <algorithm>
@@ -66,6 +67,20 @@ Texture::Sample Texture::sample(Vec2 uv) const {
         }
     }
     return {out[0], out[1], out[2], out[3]};
+}
+
+Vec2 TextureRef::coordinates(Vec2 uv0, Vec2 uv1) const {
+    const Vec2 uv = texCoord == 1 ? uv1 : uv0;
+    const auto& m = transform;
+    return {m[0] * uv.x + m[1] * uv.y + m[2], m[3] * uv.x + m[4] * uv.y + m[5]};
+}
+
+Texture::Sample sampleTexture(const std::vector<Texture>& textures, const TextureRef& ref, Vec2 uv0,
+                              Vec2 uv1) {
+    if (!ref.present()) {
+        return {1, 1, 1, 1};
+    }
+    return textures[static_cast<size_t>(ref.texture)].sample(ref.coordinates(uv0, uv1));
 }
 
 Rgb Texture::average() const {

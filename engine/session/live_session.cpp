@@ -75,6 +75,12 @@ void applyTransform(Scene& scene, const ObjectTransformEdit& edit) {
         for (Vec3& n : shape.normals) {
             n = transformNormal(m, n);
         }
+        // Tangents are directions; a mirroring matrix turns the bitangent, so its sign flips.
+        const float mirror = dot(c0, cross(c1, c2)) < 0 ? -1.0f : 1.0f;
+        for (Tangent& t : shape.tangents) {
+            t.direction = normalize(c0 * t.direction.x + c1 * t.direction.y + c2 * t.direction.z);
+            t.sign *= mirror;
+        }
     }
 }
 

@@ -14,17 +14,17 @@ ShadingParams evaluateMaterial(const Scene& scene, const SurfaceInteraction& si)
     p.thinWalled = m.thinWalled;
     p.emission = m.emission;
     p.doubleSided = m.doubleSided;
-    if (m.baseColorTexture >= 0) {
-        const auto t = scene.textures[size_t(m.baseColorTexture)].sample(si.uv);
+    if (m.baseColorTexture.present()) {
+        const auto t = sampleTexture(scene.textures, m.baseColorTexture, si.uv, si.uv1);
         p.baseColor *= Rgb{t.r, t.g, t.b};
     }
-    if (m.metallicRoughnessTexture >= 0) {
-        const auto t = scene.textures[size_t(m.metallicRoughnessTexture)].sample(si.uv);
+    if (m.metallicRoughnessTexture.present()) {
+        const auto t = sampleTexture(scene.textures, m.metallicRoughnessTexture, si.uv, si.uv1);
         p.roughness *= t.g;
         p.metallic *= t.b;
     }
-    if (m.emissiveTexture >= 0 && m.isEmissive()) {
-        const auto t = scene.textures[size_t(m.emissiveTexture)].sample(si.uv);
+    if (m.emissiveTexture.present() && m.isEmissive()) {
+        const auto t = sampleTexture(scene.textures, m.emissiveTexture, si.uv, si.uv1);
         p.emission *= Rgb{t.r, t.g, t.b};
     }
     p.baseColor = min(max(p.baseColor, Rgb{}), Rgb{1, 1, 1});

@@ -31,8 +31,8 @@ float triangleArea(const Shape& shape, uint32_t triangle) {
 // Mean emitted radiance of a material (nits), with the texture's mean for textured emission.
 Rgb meanEmission(const Scene& scene, const Material& m) {
     Rgb e = m.emission;
-    if (m.emissiveTexture >= 0) {
-        e *= scene.textures[size_t(m.emissiveTexture)].average();
+    if (m.emissiveTexture.present()) {
+        e *= scene.textures[size_t(m.emissiveTexture.texture)].average();
     }
     return e;
 }
@@ -92,7 +92,7 @@ LightSampler::LightSampler(const Scene& scene) : scene_(scene) {
                 e.e2 = shape.positions[tri[2]] - e.p0;
                 e.normal = normalize(cross(e.e1, e.e2));
                 e.doubleSided = m.doubleSided;
-                if (m.emissiveTexture < 0) {
+                if (!m.emissiveTexture.present()) {
                     e.uniformPower =
                         m.emission / kLumensPerWatt * (kPi * sides * triangleArea(shape, t));
                 }
@@ -167,14 +167,11 @@ PhotonEmission LightSampler::sampleTriangle(const Emitter& e, const float u[6]) 
     if (maxComponent(e.uniformPower) <= 0) {
         // Textured emission: the radiance at this point, over the triangle's area and sides.
         const Shape& shape = scene_.shapes[e.shape];
-        const uint32_t* t = &shape.indices[3 * size_t(e.triangle)];
         SurfaceInteraction si;
         si.position = out.origin;
         si.geometricNormal = si.shadingNormal = e.normal;
-        if (!shape.uvs.empty()) {
-            si.uv = shape.uvs[t[0]] * (1.0f - b.x - b.y) + shape.uvs[t[1]] * b.x +
-                    shape.uvs[t[2]] * b.y;
-        }
+        si.uv = shape.texCoord(0, e.triangle, b.x, b.y);
+        si.uv1 = shape.texCoord(1, e.triangle, b.x, b.y);
         si.material = shape.material;
         const float sides = e.doubleSided ? 2.0f : 1.0f;
         out.flux = evaluateMaterial(scene_, si).emission / kLumensPerWatt *

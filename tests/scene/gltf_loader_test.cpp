@@ -2,270 +2,20 @@
 // (JSON with a base64 buffer, or GLB) for geometry, hierarchy, materials, textures, lights and
 // cameras, malformed inputs that must fail with a clear SceneError, and the shared test scenes.
 #include "scene/gltf_loader.h"
+#include "scene/test_gltf.h"
 
-#include <array>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <gtest/gtest.h>
-#include <initializer_list>
-#include <nlohmann/json.hpp>
-#include <span>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace ls {
 namespace {
 
-using nlohmann::json;
-
-constexpr int kFloat = 5126;
-constexpr int kUnsignedByte = 5121;
-constexpr int kUnsignedShort = 5123;
-constexpr int kUnsignedInt = 5125;
-constexpr double kSqrtHalf = 0.70710678118654752;
-
-std::string base64(std::span<const uint8_t> bytes) {
-    static constexpr char kAlphabet[] =
-        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (size_t i = 0; i < bytes.size(); i += 3) {
-        const size_t n = std::min<size_t>(3, bytes.size() - i);
-        uint32_t v = 0;
-        for (size_t k = 0; k < 3; ++k) {
-            v = v << 8 | (k < n ? bytes[i + k] : 0u);
-        }
-        for (size_t k = 0; k < 4; ++k) {
-            out += k <= n ? kAlphabet[(v >> (18 - 6 * k)) & 63] : '=';
-        }
-    }
-    return out;
-}
-
-template <class T> void append(std::vector<uint8_t>& out, const T& value) {
-    const auto* p = reinterpret_cast<const uint8_t*>(&value);
-    out.insert(out.end(), p, p + sizeof value);
-}
-
-void appendU32(std::vector<uint8_t>& out, uint32_t value) {
-    append(out, value);
-}
-
-// A glTF document under construction: its JSON and one binary buffer.
-class TestGltf {
-public:
-    json doc = {{"asset", {{"version", "2.0"}}}, {"scenes", {{{"nodes", json::array()}}}}};
-    std::vector<uint8_t> bin;
-
-    // Appends `bytes` as a new bufferView (4-byte aligned); returns its index.
-    int addView(std::span<const uint8_t> bytes, size_t stride = 0) {
-        bin.resize((bin.size() + 3) / 4 * 4);
-        json view = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", bytes.size()}};
-        if (stride != 0) {
-            view["byteStride"] = stride;
-        }
-        bin.insert(bin.end(), bytes.begin(), bytes.end());
-        return push("bufferViews", view);
-    }
-
-    // An accessor of `count` elements of `type` over a new bufferView holding `values`.
-    template <class T>
-    int addAccessor(const std::vector<T>& values, int componentType, const std::string& type,
-                    size_t count, bool normalized = false) {
-        const auto* p = reinterpret_cast<const uint8_t*>(values.data());
-        const int view = addView({p, values.size() * sizeof(T)});
-        json accessor = {{"bufferView", view},
-                         {"componentType", componentType},
-                         {"type", type},
-                         {"count", count}};
-        if (normalized) {
-            accessor["normalized"] = true;
-        }
-        return push("accessors", accessor);
-    }
-
-    int addVec3(const std::vector<float>& xyz) {
-        return addAccessor(xyz, kFloat, "VEC3", xyz.size() / 3);
-    }
-
-    template <class T> int addIndices(const std::vector<T>& indices, int componentType) {
-        return addAccessor(indices, componentType, "SCALAR", indices.size());
-    }
-
-    // A mesh of one primitive with POSITION `positions` plus the members of `primitive`.
-    int addMesh(const std::vector<float>& positions, json primitive = json::object(),
-                const std::string& name = "") {
-        primitive["attributes"]["POSITION"] = addVec3(positions);
-        json mesh = {{"primitives", {primitive}}};
-        if (!name.empty()) {
-            mesh["name"] = name;
-        }
-        return push("meshes", mesh);
-    }
-
-    int addNode(const json& node) { return push("nodes", node); }
-
-    // A node that is a root of scene 0.
-    int addRoot(const json& node) {
-        const int index = addNode(node);
-        doc["scenes"][0]["nodes"].push_back(index);
-        return index;
-    }
-
-    int push(const std::string& array, const json& value) {
-        doc[array].push_back(value);
-        return static_cast<int>(doc[array].size()) - 1;
-    }
-
-    // The document as .gltf JSON with the buffer as a base64 data URI.
-    std::vector<uint8_t> gltf() const {
-        json out = doc;
-        if (!bin.empty()) {
-            out["buffers"] = {{{"byteLength", bin.size()},
-                               {"uri", "data:application/octet-stream;base64," + base64(bin)}}};
-        }
-        return bytes(out.dump());
-    }
-
-    // The document as GLB with the buffer in the BIN chunk.
-    std::vector<uint8_t> glb() const {
-        json out = doc;
-        std::vector<uint8_t> payload = bin;
-        payload.resize((payload.size() + 3) / 4 * 4);
-        if (!bin.empty()) {
-            out["buffers"] = {{{"byteLength", bin.size()}}};
-        }
-        std::string text = out.dump();
-        text.resize((text.size() + 3) / 4 * 4, ' ');
-        std::vector<uint8_t> glb;
-        const size_t binChunk = payload.empty() ? 0 : 8 + payload.size();
-        append(glb, std::array<char, 4>{'g', 'l', 'T', 'F'});
-        appendU32(glb, 2);
-        appendU32(glb, static_cast<uint32_t>(20 + text.size() + binChunk));
-        appendU32(glb, static_cast<uint32_t>(text.size()));
-        appendU32(glb, 0x4E4F534A);
-        glb.insert(glb.end(), text.begin(), text.end());
-        if (!payload.empty()) {
-            appendU32(glb, static_cast<uint32_t>(payload.size()));
-            appendU32(glb, 0x004E4942);
-            glb.insert(glb.end(), payload.begin(), payload.end());
-        }
-        return glb;
-    }
-
-    Scene load() const { return loadGltfMemory(gltf(), "test.gltf"); }
-
-    static std::vector<uint8_t> bytes(const std::string& text) {
-        return {text.begin(), text.end()};
-    }
-};
-
-// The SceneError message of loading `bytes`; fails the test when they load.
-std::string loadError(const std::vector<uint8_t>& bytes, const std::string& name = "test.gltf") {
-    try {
-        loadGltfMemory(bytes, name);
-    } catch (const SceneError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "loaded without error";
-    return "";
-}
-
-void expectContains(const std::string& text, std::initializer_list<const char*> parts) {
-    for (const char* part : parts) {
-        EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in: " << text;
-    }
-    EXPECT_EQ(text.find('\n'), std::string::npos) << text;
-}
-
-void expectNear(Vec3 a, Vec3 b, float tolerance = 1e-5f) {
-    EXPECT_NEAR(a.x, b.x, tolerance);
-    EXPECT_NEAR(a.y, b.y, tolerance);
-    EXPECT_NEAR(a.z, b.z, tolerance);
-}
-
-bool hasWarning(const Scene& scene, const std::string& part) {
-    for (const std::string& warning : scene.warnings) {
-        if (warning.find(part) != std::string::npos) {
-            return true;
-        }
-    }
-    return false;
-}
-
-const std::vector<float> kTriangle = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-
-// A minimal PNG (8-bit RGBA, uncompressed deflate) for texture tests.
-std::vector<uint8_t> png(uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba) {
-    const auto crc32 = [](std::span<const uint8_t> data) {
-        uint32_t crc = 0xFFFFFFFFu;
-        for (const uint8_t byte : data) {
-            crc ^= byte;
-            for (int k = 0; k < 8; ++k) {
-                crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
-            }
-        }
-        return ~crc;
-    };
-    const auto bigEndian = [](std::vector<uint8_t>& out, uint32_t v) {
-        out.insert(out.end(), {static_cast<uint8_t>(v >> 24), static_cast<uint8_t>(v >> 16),
-                               static_cast<uint8_t>(v >> 8), static_cast<uint8_t>(v)});
-    };
-    std::vector<uint8_t> out = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
-    const auto chunk = [&](const char* type, const std::vector<uint8_t>& data) {
-        bigEndian(out, static_cast<uint32_t>(data.size()));
-        std::vector<uint8_t> typed(type, type + 4);
-        typed.insert(typed.end(), data.begin(), data.end());
-        out.insert(out.end(), typed.begin(), typed.end());
-        bigEndian(out, crc32(typed));
-    };
-    std::vector<uint8_t> header;
-    bigEndian(header, width);
-    bigEndian(header, height);
-    header.insert(header.end(), {8, 6, 0, 0, 0});
-    chunk("IHDR", header);
-    std::vector<uint8_t> raw;
-    for (uint32_t y = 0; y < height; ++y) {
-        raw.push_back(0); // filter: none
-        raw.insert(raw.end(), rgba.begin() + y * width * 4, rgba.begin() + (y + 1) * width * 4);
-    }
-    uint32_t a = 1, b = 0;
-    for (const uint8_t byte : raw) {
-        a = (a + byte) % 65521;
-        b = (b + a) % 65521;
-    }
-    const auto size = static_cast<uint16_t>(raw.size());
-    std::vector<uint8_t> zlib = {0x78,
-                                 0x01,
-                                 0x01,
-                                 static_cast<uint8_t>(size),
-                                 static_cast<uint8_t>(size >> 8),
-                                 static_cast<uint8_t>(~size),
-                                 static_cast<uint8_t>(~size >> 8)};
-    zlib.insert(zlib.end(), raw.begin(), raw.end());
-    bigEndian(zlib, b << 16 | a);
-    chunk("IDAT", zlib);
-    chunk("IEND", {});
-    return out;
-}
-
-// A fresh directory for files of one test.
-std::filesystem::path tempDir(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("lightscope_gltf_" + std::to_string(getpid())) / name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
-
-void writeFile(const std::filesystem::path& path, std::span<const uint8_t> bytes) {
-    std::ofstream(path, std::ios::binary)
-        .write(reinterpret_cast<const char*>(bytes.data()),
-               static_cast<std::streamsize>(bytes.size()));
-}
+using namespace test;
 
 // --- geometry -----------------------------------------------------------------------------------
 
@@ -408,19 +158,32 @@ TEST(GltfLoader, NormalsUseTheInverseTranspose) {
     expectNear(scene.shapes.at(0).normals[0], {0.5f / len, 1.0f / len, 0});
 }
 
-TEST(GltfLoader, ComputedNormalsAreAreaWeighted) {
+// glTF: without NORMAL, normals are flat. A cube of 8 shared corners (no normals) gets one normal
+// per face, not the corner average that would tilt them by up to 55 degrees.
+TEST(GltfLoader, MissingNormalsAreFlatFaceNormals) {
     TestGltf t;
-    // Vertex 0 is shared by a +Z triangle of area 0.5 and a +Y triangle of area 2.
-    const std::vector<float> positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 2, 2, 0, 0};
-    t.addRoot(
-        {{"mesh", t.addMesh(positions, {{"indices", t.addIndices<uint8_t>({0, 1, 2, 0, 3, 4},
-                                                                          kUnsignedByte)}})}});
+    std::vector<float> corners;
+    for (int i = 0; i < 8; ++i) {
+        corners.insert(corners.end(), {float(i & 1), float((i >> 1) & 1), float((i >> 2) & 1)});
+    }
+    // Two counter-clockwise (seen from outside) triangles per face.
+    const std::vector<uint8_t> indices = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
+                                          2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+    t.addRoot({{"mesh", t.addMesh(corners, {{"indices", t.addIndices(indices, kUnsignedByte)}})}});
     const Scene scene = t.load();
-    const auto& n = scene.shapes.at(0).normals;
-    const float len = std::sqrt(17.0f);
-    expectNear(n[0], {0, 4 / len, 1 / len});
-    expectNear(n[1], {0, 0, 1});
-    expectNear(n[3], {0, 1, 0});
+    const Shape& shape = scene.shapes.at(0);
+    ASSERT_EQ(shape.triangleCount(), 12u);
+    EXPECT_EQ(shape.positions.size(), 24u); // each corner once per face; a face shares its own
+    ASSERT_EQ(shape.normals.size(), shape.positions.size());
+    for (size_t tri = 0; tri < shape.triangleCount(); ++tri) {
+        const uint32_t* v = &shape.indices[3 * tri];
+        const Vec3 face = normalize(cross(shape.positions[v[1]] - shape.positions[v[0]],
+                                          shape.positions[v[2]] - shape.positions[v[0]]));
+        EXPECT_NEAR(std::abs(face.x) + std::abs(face.y) + std::abs(face.z), 1.0f, 1e-6f);
+        for (int k = 0; k < 3; ++k) {
+            expectNear(shape.normals[v[k]], face);
+        }
+    }
 }
 
 TEST(GltfLoader, InterleavedStrideAndNormalizedTexcoords) {
@@ -474,6 +237,36 @@ TEST(GltfLoader, InstancedMeshGivesOneObjectPerNode) {
     expectNear(scene.shapes[1].positions[0], {5, 0, 0});
     expectNear(scene.bounds.lo, {-5, 0, 0});
     expectNear(scene.bounds.hi, {6, 1, 0});
+}
+
+// EXT_mesh_gpu_instancing: each instance is an object placed by node * T * R * S of its own.
+TEST(GltfLoader, GpuInstancesBecomeObjects) {
+    TestGltf t;
+    const int translation = t.addVec3({1, 0, 0, 0, 2, 0});
+    const int scale = t.addVec3({1, 1, 1, 2, 2, 2});
+    const std::vector<float> quarterTurnsAboutZ = {0, 0, 0, 1, 0, 0, 0.70710678f, 0.70710678f};
+    const int rotation = t.addAccessor(quarterTurnsAboutZ, kFloat, "VEC4", 2);
+    const json instancing = {
+        {"attributes", {{"TRANSLATION", translation}, {"ROTATION", rotation}, {"SCALE", scale}}}};
+    t.addRoot({{"name", "tri"},
+               {"translation", {0, 0, 5}},
+               {"mesh", t.addMesh(kTriangle)},
+               {"extensions", {{"EXT_mesh_gpu_instancing", instancing}}}});
+    t.doc["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
+    const Scene scene = t.load();
+    EXPECT_TRUE(scene.warnings.empty());
+    ASSERT_EQ(scene.objects.size(), 2u);
+    EXPECT_EQ(scene.objects[0].name, "tri [0]");
+    EXPECT_EQ(scene.objects[1].name, "tri [1]");
+    const Shape& first = scene.shapes.at(scene.objects[0].shapes.at(0));
+    const Shape& second = scene.shapes.at(scene.objects[1].shapes.at(0));
+    expectNear(first.positions[1], {2, 0, 5});
+    // (1, 0, 0) scaled by 2, turned a quarter about Z, moved by (0, 2, 0) and the node's (0, 0, 5).
+    expectNear(second.positions[1], {0, 4, 5});
+
+    t.doc["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"]["SCALE"] =
+        t.addVec3({1, 1, 1});
+    expectContains(loadError(t.gltf()), {"SCALE has 1 instances where another attribute has 2"});
 }
 
 TEST(GltfLoader, WithoutScenesEveryRootNodeIsLoaded) {
@@ -571,18 +364,19 @@ TEST(GltfLoader, TexturesAreDecodedLinearisedAndWrapped) {
     t.push("materials",
            {{"pbrMetallicRoughness",
              {{"baseColorTexture", {{"index", 0}}}, {"metallicRoughnessTexture", {{"index", 0}}}}},
-            {"emissiveTexture", {{"index", 0}, {"texCoord", 1}}}});
+            {"emissiveTexture", {{"index", 0}, {"texCoord", 2}}}});
     t.addRoot({{"mesh", t.addMesh(kTriangle, {{"material", 0}})}});
     const Scene scene = t.load();
     ASSERT_EQ(scene.textures.size(), 2u); // once as sRGB, once linear
     const Material& material = scene.materials[0];
-    ASSERT_GE(material.baseColorTexture, 0);
-    ASSERT_GE(material.metallicRoughnessTexture, 0);
-    EXPECT_EQ(material.emissiveTexture, -1); // texCoord 1 is not supported
-    EXPECT_TRUE(hasWarning(scene, "texCoord 1"));
+    ASSERT_TRUE(material.baseColorTexture.present());
+    ASSERT_TRUE(material.metallicRoughnessTexture.present());
+    EXPECT_FALSE(material.emissiveTexture.present()); // only TEXCOORD_0 and _1 exist
+    EXPECT_TRUE(hasWarning(scene, "texCoord 2"));
 
-    const Texture& colour = scene.textures[static_cast<size_t>(material.baseColorTexture)];
-    const Texture& linear = scene.textures[static_cast<size_t>(material.metallicRoughnessTexture)];
+    const Texture& colour = scene.textures[static_cast<size_t>(material.baseColorTexture.texture)];
+    const Texture& linear =
+        scene.textures[static_cast<size_t>(material.metallicRoughnessTexture.texture)];
     EXPECT_TRUE(colour.srgb);
     EXPECT_FALSE(linear.srgb);
     EXPECT_EQ(colour.width, 2);
@@ -607,7 +401,7 @@ TEST(GltfLoader, UndecodableImagesAreWarnedAboutAndIgnored) {
     t.addRoot({{"mesh", t.addMesh(kTriangle, {{"material", 0}})}});
     const Scene scene = t.load();
     EXPECT_TRUE(scene.textures.empty());
-    EXPECT_EQ(scene.materials.at(0).baseColorTexture, -1);
+    EXPECT_FALSE(scene.materials.at(0).baseColorTexture.present());
     EXPECT_TRUE(hasWarning(scene, "not PNG or JPEG"));
 }
 
@@ -742,16 +536,28 @@ TEST(GltfLoader, PerspectiveCamerasAreLoadedAndOrthographicOnesSkipped) {
 TEST(GltfLoader, RequiredUnsupportedExtensionsAreRefused) {
     TestGltf t;
     t.addRoot({{"mesh", t.addMesh(kTriangle)}});
-    t.doc["extensionsUsed"] = {"KHR_materials_volume", "KHR_texture_transform", "EXT_unknown"};
-    t.doc["extensionsRequired"] = {"KHR_materials_volume"};
-    const Scene scene = t.load();
-    EXPECT_TRUE(hasWarning(scene, "KHR_texture_transform"));
-    EXPECT_TRUE(hasWarning(scene, "EXT_unknown"));
-    EXPECT_FALSE(hasWarning(scene, "KHR_materials_volume"));
-
+    t.doc["extensionsUsed"] = {"KHR_materials_volume",  "KHR_texture_transform",
+                               "KHR_mesh_quantization", "EXT_unknown",
+                               "KHR_materials_sheen",   "EXT_unknown"};
     t.doc["extensionsRequired"] = {"KHR_materials_volume", "KHR_texture_transform"};
+    const Scene scene = t.load();
+    // Each unsupported extension is warned about once, by name; supported ones not at all.
+    const auto count = [&](const std::string& part) {
+        return std::count_if(scene.warnings.begin(), scene.warnings.end(),
+                             [&](const std::string& w) { return w.find(part) != w.npos; });
+    };
+    EXPECT_EQ(count("extension EXT_unknown is not supported"), 1);
+    EXPECT_EQ(count("extension KHR_materials_sheen is not supported"), 1);
+    EXPECT_EQ(count("KHR_materials_volume"), 0);
+    EXPECT_EQ(count("KHR_texture_transform"), 0);
+    EXPECT_EQ(count("KHR_mesh_quantization"), 0);
+    EXPECT_EQ(scene.warnings.size(), 2u);
+
+    t.doc["extensionsRequired"] = {"KHR_materials_volume", "EXT_unknown"};
+    expectContains(loadError(t.gltf()), {"test.gltf: ", "unsupported extension EXT_unknown"});
+    t.doc["extensionsRequired"] = {"KHR_materials_sheen", "KHR_texture_transform", "EXT_unknown"};
     expectContains(loadError(t.gltf()),
-                   {"test.gltf: ", "unsupported extension KHR_texture_transform"});
+                   {"unsupported extensions KHR_materials_sheen, EXT_unknown"});
 }
 
 // --- malformed input ----------------------------------------------------------------------------

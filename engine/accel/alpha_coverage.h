@@ -1,0 +1,31 @@
+// glTF alphaMode at ray hits, as an Embree intersection filter so that every ray query (photons,
+// camera paths, particles) sees the same surfaces. MASK: a hit where the alpha (baseColorFactor's
+// A times the base colour texture's A) is below alphaCutoff is no hit. BLEND: a hit is kept with
+// probability alpha, so 1 - alpha of the light passes straight through, unrefracted. The random
+// number is a hash of the ray and the triangle: rays differ from photon to photon and from pass to
+// pass, and one ray meets each triangle with one decision however often Embree reports it.
+#pragma once
+
+#include "scene/scene.h"
+
+#include <embree3/rtcore.h>
+
+namespace ls {
+
+// What the filter needs of one shape; Embree's geometry user data.
+struct AlphaSurface {
+    const Scene* scene = nullptr;
+    const Shape* shape = nullptr;
+    const Material* material = nullptr;
+};
+
+// True when the material's alpha mode can remove hits, so its shapes need the filter.
+bool needsAlphaFilter(const Material& material);
+
+// The alpha of the shape's surface at barycentrics (b1, b2) of `triangle`.
+float surfaceAlpha(const AlphaSurface& surface, uint32_t triangle, float b1, float b2);
+
+// Embree intersection (and occlusion) filter for shapes with needsAlphaFilter().
+void alphaFilter(const RTCFilterFunctionNArguments* args);
+
+} // namespace ls
