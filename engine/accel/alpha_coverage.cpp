@@ -3,6 +3,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <embree3/rtcore.h>
 
 namespace ls {
 
@@ -30,6 +31,11 @@ float rayUniform(const RTCFilterFunctionNArguments* args, unsigned i) {
     return static_cast<float>(h >> 40) * 0x1p-24f;
 }
 
+// Alpha of baseColorFactor times the base colour texture's (sampleTexture gives 1 without one).
+float materialAlpha(const Scene& scene, const Material& m, Vec2 uv0, Vec2 uv1) {
+    return m.alpha * sampleTexture(scene.textures, m.baseColorTexture, uv0, uv1).a;
+}
+
 } // namespace
 
 bool needsAlphaFilter(const Material& material) {
@@ -46,14 +52,14 @@ bool needsAlphaFilter(const Material& material) {
 }
 
 float surfaceAlpha(const AlphaSurface& surface, uint32_t triangle, float b1, float b2) {
-    const Material& m = *surface.material;
     const Shape& shape = *surface.shape;
-    if (!m.baseColorTexture.present()) {
-        return m.alpha;
-    }
-    const Vec2 uv0 = shape.texCoord(0, triangle, b1, b2);
-    const Vec2 uv1 = shape.texCoord(1, triangle, b1, b2);
-    return m.alpha * sampleTexture(surface.scene->textures, m.baseColorTexture, uv0, uv1).a;
+    return materialAlpha(*surface.scene, *surface.material, shape.texCoord(0, triangle, b1, b2),
+                         shape.texCoord(1, triangle, b1, b2));
+}
+
+float blendCoverage(const Scene& scene, const SurfaceInteraction& si) {
+    const Material& m = scene.materials[si.material];
+    return m.alphaMode == AlphaMode::Blend ? materialAlpha(scene, m, si.uv, si.uv1) : 1.0f;
 }
 
 void alphaFilter(const RTCFilterFunctionNArguments* args) {

@@ -6,9 +6,10 @@
 // pass, and one ray meets each triangle with one decision however often Embree reports it.
 #pragma once
 
+#include "accel/accel.h"
 #include "scene/scene.h"
 
-#include <embree3/rtcore.h>
+struct RTCFilterFunctionNArguments; // embree3/rtcore_geometry.h
 
 namespace ls {
 
@@ -24,6 +25,11 @@ bool needsAlphaFilter(const Material& material);
 
 // The alpha of the shape's surface at barycentrics (b1, b2) of `triangle`.
 float surfaceAlpha(const AlphaSurface& surface, uint32_t triangle, float b1, float b2);
+
+// The probability that a ray meeting the surface at `si` stops there: alpha for BLEND, else 1.
+// Photons stop at a BLEND surface with this probability too, so a density estimate made there
+// (per unit of the whole area) is divided by it to give what the surface itself receives.
+float blendCoverage(const Scene& scene, const SurfaceInteraction& si);
 
 // Embree intersection (and occlusion) filter for shapes with needsAlphaFilter().
 void alphaFilter(const RTCFilterFunctionNArguments* args);

@@ -167,8 +167,8 @@ void SppmRenderer::consume(const SegmentBatch& batch, ThreadPool& pool) {
                 Rgb estimate = withEmission ? vp.emitted : Rgb{}, irradiance{};
                 if (maxComponent(vp.throughput) > 0) {
                     const Gathered g = gather(vp, radius, hoods.get(grid_, vp.surface.position));
-                    estimate += vp.throughput * g.reflected * norm;
-                    irradiance = g.incident * norm;
+                    estimate += vp.throughput * g.reflected * (norm / vp.coverage);
+                    irradiance = g.incident * (norm / vp.coverage);
                 }
                 double* s = &sum_[3 * pixel];
                 s[0] += estimate.x, s[1] += estimate.y, s[2] += estimate.z;

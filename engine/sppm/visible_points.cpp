@@ -1,9 +1,12 @@
 // Camera paths of SPPM; see visible_points.h.
 #include "sppm/visible_points.h"
 
+#include "accel/alpha_coverage.h"
 #include "core/rng.h"
 #include "core/thread_pool.h"
 #include "core/units.h"
+
+#include <algorithm>
 
 namespace ls {
 
@@ -30,6 +33,7 @@ VisiblePoint traceCameraPath(const Accel& accel, Ray ray, int maxDepth, Rng& rng
             vp.params = params;
             vp.wo = wo;
             vp.throughput = throughput;
+            vp.coverage = std::max(blendCoverage(accel.scene(), si), 1e-6f);
             vp.lobe = lobe;
             break;
         }

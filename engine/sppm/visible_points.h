@@ -19,6 +19,8 @@ struct VisiblePoint {
     Rgb throughput{}; // product of the specular weights on the way; zero = no visible point
     Lobe lobe = Lobe::Diffuse;
     Rgb emitted{}; // radiance seen directly along the path (W/(m^2 sr))
+    float coverage =
+        1; // alphaMode BLEND's alpha there (alpha_coverage.h); the gather divides by it
 };
 
 struct VisiblePointSettings {

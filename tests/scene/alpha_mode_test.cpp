@@ -1,8 +1,10 @@
 // glTF alphaMode on the photon and the camera paths: a plate between a sun and a floor, seen by a
 // camera from above. MASK removes the plate where its alpha is below alphaCutoff; BLEND lets
 // 1 - alpha of the light (and of the camera rays) pass straight through.
+#include "core/units.h"
 #include "scene/test_gltf.h"
 #include "sppm/camera_rays.h"
+#include "sppm/render_job.h"
 #include "sppm/visible_points.h"
 #include "support/trace_fixture.h"
 
@@ -15,11 +17,14 @@ namespace {
 
 using namespace test;
 
-// A Lambertian floor "floor" (y = 0, x and z in [-3, 3]) under a plate "plate" (y = 1, x and z in
+// A Lambertian floor "floor" (y = 0, x and z in [-3, 3], of `floorAlbedo`) under a plate "plate" (y
+// = 1, x and z in
 // [-1, 1], u = (x + 1) / 2) of material `plate`, a sun shining straight down and a camera at
 // (0, 3, 0) looking down with a 40 degree field of view, so that it sees nothing but the plate.
-Scene plateOverFloor(TestGltf& t, const json& plate) {
-    t.push("materials", {{"pbrMetallicRoughness", {{"metallicFactor", 0}}}});
+Scene plateOverFloor(TestGltf& t, const json& plate, float floorAlbedo = 1) {
+    t.push("materials", {{"pbrMetallicRoughness",
+                          {{"metallicFactor", 0},
+                           {"baseColorFactor", {floorAlbedo, floorAlbedo, floorAlbedo, 1}}}}});
     t.push("materials", plate);
     t.addRoot({{"name", "floor"}, {"mesh", addHorizontalSquare(t, 0, 3, {{"material", 0}})}});
     t.addRoot({{"name", "plate"}, {"mesh", addHorizontalSquare(t, 1, 1, {{"material", 1}})}});
@@ -114,6 +119,33 @@ TEST(AlphaMode, BlendPlateOfAlphaQuarterTransmitsThreeQuarters) {
     EXPECT_NEAR(traceDirect(scene).passed(), 0.75, 0.01);
     // 16,384 camera paths: standard error 0.0034.
     EXPECT_NEAR(cameraSeesFloor(scene), 0.75, 0.015);
+}
+
+// What the camera sees of a BLEND plate over a black floor: alpha times the plate's own radiance
+// rho E / pi. Camera rays and photons both stop at the plate with probability alpha, so the photon
+// density there is alpha E; the gather divides it by alpha (without that: alpha^2 rho E / pi).
+TEST(AlphaMode, BlendPlateShowsAlphaTimesItsRadiance) {
+    constexpr float kAlpha = 0.25f, kAlbedo = 0.8f, kLux = 1000;
+    TestGltf t;
+    const json plate = {
+        {"alphaMode", "BLEND"},
+        {"pbrMetallicRoughness",
+         {{"metallicFactor", 0}, {"baseColorFactor", {kAlbedo, kAlbedo, kAlbedo, kAlpha}}}}};
+    const Scene scene = plateOverFloor(t, plate, 0);
+    ThreadPool pool(2);
+    RenderJob job(scene, smallRenderSettings(32, 200'000), pool);
+    for (int i = 0; i < 16; ++i) {
+        job.iterate();
+    }
+    const Image image = job.image();
+    double mean = 0;
+    for (int y = 0; y < 32; ++y) {
+        for (int x = 0; x < 32; ++x) {
+            mean += luminance(image.at(x, y)) / (32 * 32);
+        }
+    }
+    const double expected = kAlpha * kAlbedo * (kLux / kLumensPerWatt) / kPi;
+    EXPECT_NEAR(mean / expected, 1.0, 0.05) << mean << " W/(m^2 sr)";
 }
 
 TEST(AlphaMode, OpaqueIgnoresAlphaAndMaskKeepsAlphaAboveTheCutoff) {

@@ -2,6 +2,7 @@
 // every texture reference (checked through a real hit and material evaluation), alphaMode and
 // alphaCutoff, and normal-map tangents (the file's TANGENT, mirrored nodes, computed ones).
 #include "accel/accel.h"
+#include "core/units.h"
 #include "scene/tangents.h"
 #include "scene/test_gltf.h"
 #include "shading/material_eval.h"
@@ -14,8 +15,6 @@ namespace ls {
 namespace {
 
 using namespace test;
-
-constexpr float kPi = 3.14159265358979f;
 
 // Two texels, red on the left (u < 0.5) and blue on the right, clamped at the edges.
 int addRedBlueTexture(TestGltf& t) {

@@ -2,6 +2,7 @@
 // shading normal by a constant angle, under a sun shining straight down. Every photon must leave
 // the mirror along the reflection about the tilted normal (twice the tilt from the vertical), with
 // the file's tangents and with computed ones, and with normalTexture.scale applied.
+#include "core/units.h"
 #include "scene/test_gltf.h"
 #include "support/trace_fixture.h"
 
@@ -67,8 +68,8 @@ void expectReflectionAbout(Vec3 normal, Scene scene) {
 TEST(NormalMap, ConstantTiltTurnsTheReflectionByTwiceTheTilt) {
     const Vec3 normal = expectedNormal(1);
     // The texel encodes 20 degrees (to 8-bit rounding): light leaves at 40 degrees.
-    EXPECT_NEAR(std::acos(normal.y) * 180 / 3.14159265f, 20.0f, 0.2f);
-    EXPECT_NEAR(std::acos(reflect({0, 1, 0}, normal).y) * 180 / 3.14159265f, 40.0f, 0.4f);
+    EXPECT_NEAR(std::acos(normal.y) * 180 / kPi, 20.0f, 0.2f);
+    EXPECT_NEAR(std::acos(reflect({0, 1, 0}, normal).y) * 180 / kPi, 40.0f, 0.4f);
     expectReflectionAbout(normal, tiltedMirror(1, false));
     expectReflectionAbout(normal, tiltedMirror(1, true));
 }
@@ -76,7 +77,7 @@ TEST(NormalMap, ConstantTiltTurnsTheReflectionByTwiceTheTilt) {
 TEST(NormalMap, ScaleShrinksTheTangentPlaneComponents) {
     const Vec3 normal = expectedNormal(0.5f);
     // tan(tilt) halves: atan(tan(20 deg) / 2) = 10.3 degrees.
-    EXPECT_NEAR(std::acos(normal.y) * 180 / 3.14159265f, 10.3f, 0.2f);
+    EXPECT_NEAR(std::acos(normal.y) * 180 / kPi, 10.3f, 0.2f);
     expectReflectionAbout(normal, tiltedMirror(0.5f, false));
 }
 
