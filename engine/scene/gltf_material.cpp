@@ -92,6 +92,121 @@ void warnIfTextured(const tinygltf::Value* extension, const std::string& key,
     }
 }
 
+// The number `key` of an extension object clamped to [0, 1] (with a warning), `fallback` when
+// absent.
+float unitMember(const tinygltf::Value& extension, const std::string& key, double fallback,
+                 const Diagnostics& diag, std::string_view where) {
+    return factor(numberMember(extension, key, fallback, diag, where), 0, 1, key, diag, where);
+}
+
+// The RGB colour `key` of an extension object (three numbers, each clamped to [0, hi]), or
+// `fallback` when the extension or the colour is absent.
+Rgb colourMember(const tinygltf::Value* extension, const std::string& key, Rgb fallback, double hi,
+                 const Diagnostics& diag, std::string_view where) {
+    if (!extension || !extension->Has(key)) {
+        return fallback;
+    }
+    const tinygltf::Value& array = extension->Get(key);
+    if (!array.IsArray() || array.ArrayLen() != 3) {
+        diag.fail(fmt::format("'{}' is not an array of 3 numbers", key), where);
+    }
+    Rgb out;
+    for (int c = 0; c < 3; ++c) {
+        const tinygltf::Value& v = array.Get(c);
+        if (!v.IsNumber()) {
+            diag.fail(fmt::format("'{}' is not an array of 3 numbers", key), where);
+        }
+        out[c] = factor(v.GetNumberAsDouble(), 0, hi, key, diag, where);
+    }
+    return out;
+}
+
+// The texture reference `key` of an extension object (index -1 when absent), with its own
+// extensions (KHR_texture_transform) kept.
+tinygltf::TextureInfo textureMember(const tinygltf::Value* extension, const std::string& key,
+                                    const Diagnostics& diag, std::string_view where) {
+    tinygltf::TextureInfo info;
+    if (!extension || !extension->Has(key)) {
+        return info;
+    }
+    const tinygltf::Value& object = extension->Get(key);
+    if (!object.IsObject()) {
+        diag.fail(fmt::format("'{}' is not a texture reference", key), where);
+    }
+    info.index = static_cast<int>(indexMember(object, "index", diag, where));
+    info.texCoord =
+        object.Has("texCoord") ? static_cast<int>(indexMember(object, "texCoord", diag, where)) : 0;
+    if (object.Has("extensions") && object.Get("extensions").IsObject()) {
+        const tinygltf::Value& extensions = object.Get("extensions");
+        for (const std::string& name : extensions.Keys()) {
+            info.extensions[name] = extensions.Get(name);
+        }
+    }
+    return info;
+}
+
+// KHR_materials_specular: strength and tint of the dielectric layer, with their textures.
+void convertSpecular(const tinygltf::Material& material, TextureTable& table, Material& out,
+                     const Diagnostics& diag, std::string_view where) {
+    const tinygltf::Value* specular =
+        extensionObject(material.extensions, "KHR_materials_specular", diag, where);
+    if (!specular) {
+        return;
+    }
+    out.specular = unitMember(*specular, "specularFactor", 1.0, diag, where);
+    out.specularColor =
+        colourMember(specular, "specularColorFactor", {1, 1, 1}, kUnbounded, diag, where);
+    out.specularTexture = table.add(textureMember(specular, "specularTexture", diag, where), false,
+                                    "specularTexture", where);
+    out.specularColorTexture =
+        table.add(textureMember(specular, "specularColorTexture", diag, where), true,
+                  "specularColorTexture", where);
+}
+
+// KHR_materials_clearcoat: factor and roughness (their textures and the coat's normal map are
+// not read).
+void convertClearcoat(const tinygltf::Material& material, Material& out, const Diagnostics& diag,
+                      std::string_view where) {
+    const tinygltf::Value* coat =
+        extensionObject(material.extensions, "KHR_materials_clearcoat", diag, where);
+    if (!coat) {
+        return;
+    }
+    out.clearcoat = unitMember(*coat, "clearcoatFactor", 0.0, diag, where);
+    out.clearcoatRoughness = unitMember(*coat, "clearcoatRoughnessFactor", 0.0, diag, where);
+    for (const char* key :
+         {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}) {
+        warnIfTextured(coat, key, diag, where);
+    }
+}
+
+// KHR_materials_volume: a thickness > 0 makes a solid (refracting) volume, whose inside absorbs
+// by Beer-Lambert: attenuationColor is what is left after attenuationDistance.
+void convertVolume(const tinygltf::Material& material, Material& out, const Diagnostics& diag,
+                   std::string_view where) {
+    const tinygltf::Value* volume =
+        extensionObject(material.extensions, "KHR_materials_volume", diag, where);
+    const double thickness =
+        volume ? numberMember(*volume, "thicknessFactor", 0.0, diag, where) : 0.0;
+    out.thinWalled = !(thickness > 0);
+    if (!volume || out.thinWalled) {
+        return;
+    }
+    const Rgb colour = colourMember(volume, "attenuationColor", {1, 1, 1}, 1, diag, where);
+    const double distance = numberMember(*volume, "attenuationDistance", kUnbounded, diag, where);
+    if (!(distance > 0)) {
+        diag.fail("attenuationDistance must be positive", where);
+    }
+    if (std::isfinite(distance)) {
+        for (int c = 0; c < 3; ++c) {
+            out.attenuation[c] = colour[c] > 0
+                                     ? static_cast<float>(-std::log(double(colour[c])) / distance)
+                                     : std::numeric_limits<float>::max(); // nothing gets through
+        }
+    }
+    warnIfTextured(volume, "thicknessTexture", diag, where);
+}
+
 Material convertMaterial(const tinygltf::Material& material, size_t index, TextureTable& table,
                          const Diagnostics& diag) {
     const std::string where = describe("material", index, material.name);
@@ -118,10 +233,9 @@ Material convertMaterial(const tinygltf::Material& material, size_t index, Textu
                    "transmissionTexture", diag, where);
     const double ior = extensionNumber(material, "KHR_materials_ior", "ior", 1.5, diag, where);
     out.ior = factor(ior, 1, kUnbounded, "ior", diag, where);
-    // KHR_materials_volume: without it (or with thickness 0) a transmissive surface is thin-walled.
-    const double thickness =
-        extensionNumber(material, "KHR_materials_volume", "thicknessFactor", 0.0, diag, where);
-    out.thinWalled = !(thickness > 0);
+    convertVolume(material, out, diag, where);
+    convertSpecular(material, table, out, diag, where);
+    convertClearcoat(material, out, diag, where);
     out.doubleSided = material.doubleSided;
     if (material.normalTexture.index >= 0) {
         diag.warn("normalTexture is not supported; ignored", where);

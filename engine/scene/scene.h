@@ -51,8 +51,15 @@ struct Material {
     int emissiveTexture = -1;          // sRGB
     float transmission = 0.0f;         // KHR_materials_transmission, [0, 1]
     float ior = 1.5f;                  // KHR_materials_ior
-    bool thinWalled = true; // no KHR_materials_volume (or thickness 0): transmission does
-                            // not bend light; a solid volume refracts
+    bool thinWalled = true;        // no KHR_materials_volume (or thickness 0): transmission does
+                                   // not bend light; a solid volume refracts
+    Rgb attenuation{0, 0, 0};      // KHR_materials_volume: absorption coefficient (1/m) inside
+    float specular = 1.0f;         // KHR_materials_specular: strength of the dielectric layer
+    Rgb specularColor{1, 1, 1};    // and the tint of its normal-incidence reflectance
+    int specularTexture = -1;      // A = specular
+    int specularColorTexture = -1; // sRGB
+    float clearcoat = 0.0f;        // KHR_materials_clearcoat
+    float clearcoatRoughness = 0.0f;
     bool doubleSided = false;
 
     bool isEmissive() const { return maxComponent(emission) > 0; }

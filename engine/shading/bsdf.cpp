@@ -1,57 +1,14 @@
-// Lobe sampling and evaluation; see bsdf.h. GGX uses Heitz's visible-normal sampling (JCGT 2018)
-// with the separable Smith masking term.
+// Lobe sampling and evaluation; see bsdf.h. Microfacet lobes sample Heitz's visible normals, so
+// a reflection's weight is its layer weight x G1(wi) (and likewise for rough refraction).
 #include "shading/bsdf.h"
 
 #include "core/sampling.h"
 #include "core/units.h"
+#include "shading/layers.h"
 
 namespace ls {
 
 namespace {
-
-float ggxAlpha(float roughness) {
-    return std::max(roughness * roughness, 1e-4f);
-}
-
-float ggxLambda(Vec3 w, float alpha) {
-    const float cos2 = w.z * w.z;
-    if (cos2 >= 1.0f) {
-        return 0.0f;
-    }
-    const float tan2 = (1.0f - cos2) / std::max(cos2, 1e-12f);
-    return 0.5f * (-1.0f + std::sqrt(1.0f + alpha * alpha * tan2));
-}
-
-float ggxG1(Vec3 w, float alpha) {
-    return 1.0f / (1.0f + ggxLambda(w, alpha));
-}
-
-float ggxD(Vec3 h, float alpha) {
-    const float a2 = alpha * alpha;
-    const float d = h.z * h.z * (a2 - 1.0f) + 1.0f;
-    return a2 / (kPi * d * d);
-}
-
-Rgb schlick(Rgb f0, float cosTheta) {
-    const float m = std::clamp(1.0f - cosTheta, 0.0f, 1.0f);
-    const float m5 = (m * m) * (m * m) * m;
-    return f0 + (Rgb{1, 1, 1} - f0) * m5;
-}
-
-// Visible normal of GGX around +Z for the local direction `wo` (Heitz 2018, listing 1).
-Vec3 sampleGgxVisibleNormal(Vec3 wo, float alpha, float u1, float u2) {
-    const Vec3 vh = normalize(Vec3{alpha * wo.x, alpha * wo.y, wo.z});
-    const float lensq = vh.x * vh.x + vh.y * vh.y;
-    const Vec3 t1 = lensq > 0 ? Vec3{-vh.y, vh.x, 0} / std::sqrt(lensq) : Vec3{1, 0, 0};
-    const Vec3 t2 = cross(vh, t1);
-    const float r = std::sqrt(u1);
-    const float phi = 2.0f * kPi * u2;
-    const float p1 = r * std::cos(phi);
-    const float s = 0.5f * (1.0f + vh.z);
-    const float p2 = (1.0f - s) * std::sqrt(std::max(0.0f, 1.0f - p1 * p1)) + s * r * std::sin(phi);
-    const Vec3 nh = t1 * p1 + t2 * p2 + vh * std::sqrt(std::max(0.0f, 1.0f - p1 * p1 - p2 * p2));
-    return normalize(Vec3{alpha * nh.x, alpha * nh.y, std::max(1e-6f, nh.z)});
-}
 
 // Shading normal turned to the side of the geometric normal that `wo` is on.
 Vec3 facingNormal(const SurfaceInteraction& si, Vec3 wo) {
@@ -62,48 +19,109 @@ bool sameSide(const SurfaceInteraction& si, Vec3 a, Vec3 b) {
     return dot(a, si.geometricNormal) * dot(b, si.geometricNormal) > 0;
 }
 
-} // namespace
-
-Lobe chooseLobe(const ShadingParams& params, float u) {
-    if (u < params.transmission) {
-        return Lobe::Dielectric;
-    }
-    const float rest = (u - params.transmission) / std::max(1e-6f, 1.0f - params.transmission);
-    if (rest < params.metallic) {
-        return params.roughness < kMirrorRoughness ? Lobe::Mirror : Lobe::Glossy;
-    }
-    return Lobe::Diffuse;
+float lobeRoughness(Lobe lobe, const ShadingParams& params) {
+    return lobe == Lobe::Coat ? params.clearcoatRoughness : params.roughness;
 }
 
-float fresnelDielectric(float cosIncident, float eta) {
-    cosIncident = std::clamp(cosIncident, 0.0f, 1.0f);
-    const float sin2T = eta * eta * (1.0f - cosIncident * cosIncident);
+bool isSmooth(Lobe lobe, const ShadingParams& params) {
+    return lobeRoughness(lobe, params) < kMirrorRoughness;
+}
+
+// Veach's adjoint BSDF factor for shading normals (thesis, eq. 5.17), which makes photons that
+// scatter with the shading normal's cosines carry the power that camera paths expect.
+float adjointShadingFactor(const SurfaceInteraction& si, Vec3 wo, Vec3 wi) {
+    const float den = std::abs(dot(wo, si.geometricNormal)) * std::abs(dot(wi, si.shadingNormal));
+    return den > 0
+               ? std::abs(dot(wo, si.shadingNormal)) * std::abs(dot(wi, si.geometricNormal)) / den
+               : 0.0f;
+}
+
+// Snell refraction of `wo` (pointing away, on the side of `n`) through a surface of relative
+// index eta = n_incident / n_transmitted; false on total internal reflection.
+bool refract(Vec3 wo, Vec3 n, float eta, Vec3& wi) {
+    const float cosI = dot(wo, n);
+    const float sin2T = eta * eta * std::max(0.0f, 1.0f - cosI * cosI);
     if (sin2T >= 1.0f) {
-        return 1.0f;
+        return false;
     }
     const float cosT = std::sqrt(1.0f - sin2T);
-    const float rs = (eta * cosIncident - cosT) / (eta * cosIncident + cosT);
-    const float rp = (cosIncident - eta * cosT) / (cosIncident + eta * cosT);
-    return 0.5f * (rs * rs + rp * rp);
+    wi = normalize(-wo * eta + n * (eta * cosI - cosT));
+    return true;
 }
 
-bool sampleLobe(Lobe lobe, const ShadingParams& params, const SurfaceInteraction& si, Vec3 wo,
-                float u1, float u2, float u3, BsdfSample& sample) {
+// Lambert base: cosine sampled around the shading normal for camera paths, where a direction
+// below the geometric surface is turned to -wi (which keeps the pdf |wi.ns| / pi over the whole
+// geometric hemisphere, so f |wi.ns| / pdf is the weight exactly); photons sample around the
+// geometric normal, where the adjoint factor leaves |wo.ns| / |wo.ng|.
+bool sampleDiffuse(const LobeChoice& choice, const ShadingParams& params,
+                   const SurfaceInteraction& si, Vec3 wo, float u1, float u2, Transport transport,
+                   BsdfSample& sample) {
+    const Vec3 local = sampleCosineHemisphere(u1, u2);
+    float shadingFactor = 1.0f;
+    if (transport == Transport::Importance) {
+        const Vec3 ng = dot(wo, si.geometricNormal) >= 0 ? si.geometricNormal : -si.geometricNormal;
+        sample.wi = Frame(ng).toWorld(local);
+        const float cosG = std::abs(dot(wo, ng));
+        shadingFactor = cosG > 0 ? std::abs(dot(wo, si.shadingNormal)) / cosG : 0.0f;
+    } else {
+        sample.wi = Frame(facingNormal(si, wo)).toWorld(local);
+        if (!sameSide(si, wo, sample.wi)) {
+            sample.wi = -sample.wi;
+        }
+    }
+    const LobeAngles angles{std::abs(dot(wo, si.shadingNormal)),
+                            std::abs(dot(sample.wi, si.shadingNormal))};
+    sample.weight = lobeWeight(Lobe::Diffuse, params, angles, relativeEta(params, si, wo)) *
+                    (shadingFactor / choice.probability);
+    return sameSide(si, wo, sample.wi);
+}
+
+// Metal, dielectric layer or coat: mirror or GGX reflection.
+bool sampleReflection(const LobeChoice& choice, const ShadingParams& params,
+                      const SurfaceInteraction& si, Vec3 wo, float u1, float u2,
+                      BsdfSample& sample) {
     const Vec3 n = facingNormal(si, wo);
-    switch (lobe) {
-    case Lobe::Diffuse: {
-        sample.wi = Frame(n).toWorld(sampleCosineHemisphere(u1, u2));
-        sample.weight = params.baseColor;
-        sample.event = Event::Diffuse;
-        return sameSide(si, wo, sample.wi);
-    }
-    case Lobe::Mirror: {
+    const float eta = relativeEta(params, si, wo);
+    if (isSmooth(choice.lobe, params)) {
         sample.wi = reflect(wo, n);
-        sample.weight = schlick(params.baseColor, std::abs(dot(wo, n)));
-        sample.event = Event::Specular;
+        const float c = std::abs(dot(wo, n));
+        sample.weight = lobeWeight(choice.lobe, params, {c, c, c}, eta) / choice.probability;
         return sameSide(si, wo, sample.wi);
     }
-    case Lobe::Glossy: {
+    const Frame frame(n);
+    const Vec3 woLocal = frame.toLocal(wo);
+    if (woLocal.z <= 0) {
+        return false;
+    }
+    const float alpha = ggxAlpha(lobeRoughness(choice.lobe, params));
+    const Vec3 h = sampleGgxVisibleNormal(woLocal, alpha, u1, u2);
+    const Vec3 wiLocal = reflect(woLocal, h);
+    if (wiLocal.z <= 0) {
+        return false;
+    }
+    sample.wi = frame.toWorld(wiLocal);
+    sample.weight = lobeWeight(choice.lobe, params, {woLocal.z, wiLocal.z, dot(woLocal, h)}, eta) *
+                    (ggxG1(wiLocal, alpha) / choice.probability);
+    return sameSide(si, wo, sample.wi);
+}
+
+// Refraction by Snell's law at the (micro)normal, or straight through a thin wall (which a rough
+// wall blurs: the microfacet reflection mirrored to the far side). Radiance refracted into a
+// medium of other index scales by eta^2 (pbrt-v4's Radiance mode).
+bool sampleTransmission(const LobeChoice& choice, const ShadingParams& params,
+                        const SurfaceInteraction& si, Vec3 wo, float u1, float u2,
+                        Transport transport, BsdfSample& sample) {
+    const Vec3 n = facingNormal(si, wo);
+    const float eta = relativeEta(params, si, wo);
+    float cosH = std::abs(dot(wo, n));
+    float masking = 1.0f;
+    if (isSmooth(Lobe::Transmission, params)) {
+        if (params.thinWalled) {
+            sample.wi = -wo;
+        } else if (!refract(wo, n, eta, sample.wi)) {
+            return false;
+        }
+    } else {
         const Frame frame(n);
         const Vec3 woLocal = frame.toLocal(wo);
         if (woLocal.z <= 0) {
@@ -111,62 +129,104 @@ bool sampleLobe(Lobe lobe, const ShadingParams& params, const SurfaceInteraction
         }
         const float alpha = ggxAlpha(params.roughness);
         const Vec3 h = sampleGgxVisibleNormal(woLocal, alpha, u1, u2);
-        const Vec3 wiLocal = reflect(woLocal, h);
-        if (wiLocal.z <= 0) {
+        Vec3 wiLocal = reflect(woLocal, h);
+        if (params.thinWalled) {
+            wiLocal.z = -wiLocal.z;
+        } else if (!refract(woLocal, h, eta, wiLocal)) {
             return false;
         }
+        if (wiLocal.z >= 0) {
+            return false;
+        }
+        cosH = dot(woLocal, h);
+        masking = ggxG1(-wiLocal, alpha);
         sample.wi = frame.toWorld(wiLocal);
-        sample.weight = schlick(params.baseColor, dot(woLocal, h)) * ggxG1(wiLocal, alpha);
-        sample.event = Event::Glossy;
-        return sameSide(si, wo, sample.wi);
     }
-    case Lobe::Dielectric: {
-        const bool entering = dot(wo, si.geometricNormal) > 0;
-        const float eta = entering ? 1.0f / params.ior : params.ior;
-        const float cosI = std::abs(dot(wo, n));
-        const float reflectance = fresnelDielectric(cosI, eta);
-        if (u3 < reflectance) {
-            sample.wi = reflect(wo, n);
-            sample.weight = {1, 1, 1};
-            sample.event = Event::Specular;
-            return true;
-        }
-        if (params.thinWalled) {
-            sample.wi = -wo; // a thin sheet: through and out again without bending
-        } else {
-            const float sin2T = eta * eta * (1.0f - cosI * cosI);
-            const float cosT = std::sqrt(std::max(0.0f, 1.0f - sin2T));
-            sample.wi = normalize(-wo * eta + n * (eta * cosI - cosT));
-        }
-        sample.weight = params.baseColor;
-        sample.event = Event::Transmission;
-        return true;
-    }
-    }
-    return false;
+    const float radianceScale =
+        transport == Transport::Radiance && !params.thinWalled ? eta * eta : 1.0f;
+    sample.weight = lobeWeight(Lobe::Transmission, params, {std::abs(dot(wo, n)), 1, cosH}, eta) *
+                    (masking * radianceScale / choice.probability);
+    return !sameSide(si, wo, sample.wi);
 }
 
-Rgb evaluateLobe(Lobe lobe, const ShadingParams& params, const SurfaceInteraction& si, Vec3 wo,
-                 Vec3 wi) {
-    if (!sameSide(si, wo, wi)) {
+} // namespace
+
+Event lobeEvent(Lobe lobe, const ShadingParams& params) {
+    switch (lobe) {
+    case Lobe::Diffuse:
+        return Event::Diffuse;
+    case Lobe::Transmission:
+        return Event::Transmission;
+    default:
+        return isSmooth(lobe, params) ? Event::Specular : Event::Glossy;
+    }
+}
+
+bool gathersPhotons(Lobe lobe, const ShadingParams& params) {
+    return lobe == Lobe::Diffuse || (lobe != Lobe::Transmission && !isSmooth(lobe, params));
+}
+
+bool isConstantLobe(Lobe lobe, const ShadingParams& params) {
+    return lobe == Lobe::Diffuse && params.clearcoat == 0 &&
+           (params.specular == 0 || params.ior == 1.0f);
+}
+
+bool sampleLobe(const LobeChoice& choice, const ShadingParams& params, const SurfaceInteraction& si,
+                Vec3 wo, float u1, float u2, Transport transport, BsdfSample& sample) {
+    sample.event = lobeEvent(choice.lobe, params);
+    if (choice.lobe == Lobe::Diffuse) {
+        return sampleDiffuse(choice, params, si, wo, u1, u2, transport, sample);
+    }
+    const bool scattered =
+        choice.lobe == Lobe::Transmission
+            ? sampleTransmission(choice, params, si, wo, u1, u2, transport, sample)
+            : sampleReflection(choice, params, si, wo, u1, u2, sample);
+    if (scattered && transport == Transport::Importance) {
+        sample.weight *= adjointShadingFactor(si, wo, sample.wi);
+    }
+    return scattered;
+}
+
+Rgb evaluateLobe(const LobeChoice& choice, const ShadingParams& params,
+                 const SurfaceInteraction& si, Vec3 wo, Vec3 wi) {
+    if (!sameSide(si, wo, wi) || choice.lobe == Lobe::Transmission) {
         return {};
     }
-    const Vec3 n = facingNormal(si, wo);
-    if (lobe == Lobe::Diffuse) {
-        return params.baseColor * kInvPi;
+    const float eta = relativeEta(params, si, wo);
+    if (choice.lobe == Lobe::Diffuse) {
+        const LobeAngles angles{std::abs(dot(wo, si.shadingNormal)),
+                                std::abs(dot(wi, si.shadingNormal))};
+        return lobeWeight(Lobe::Diffuse, params, angles, eta) * (kInvPi / choice.probability);
     }
-    if (lobe != Lobe::Glossy) {
+    if (isSmooth(choice.lobe, params)) {
         return {};
     }
-    const Frame frame(n);
+    const Frame frame(facingNormal(si, wo));
     const Vec3 woL = frame.toLocal(wo), wiL = frame.toLocal(wi);
     if (woL.z <= 0 || wiL.z <= 0) {
         return {};
     }
-    const float alpha = ggxAlpha(params.roughness);
+    const float alpha = ggxAlpha(lobeRoughness(choice.lobe, params));
     const Vec3 h = normalize(woL + wiL);
     const float g = ggxG1(woL, alpha) * ggxG1(wiL, alpha);
-    return schlick(params.baseColor, dot(woL, h)) * (ggxD(h, alpha) * g / (4.0f * woL.z * wiL.z));
+    return lobeWeight(choice.lobe, params, {woL.z, wiL.z, dot(woL, h)}, eta) *
+           (ggxD(h, alpha) * g / (4.0f * woL.z * wiL.z * choice.probability));
+}
+
+Rgb mediumAfter(const BsdfSample& sample, const ShadingParams& params, const SurfaceInteraction& si,
+                Rgb current) {
+    if (sample.event != Event::Transmission || params.thinWalled) {
+        return current;
+    }
+    return dot(sample.wi, si.geometricNormal) < 0 ? params.attenuation : Rgb{};
+}
+
+Rgb transmittance(Rgb sigma, float distance) {
+    if (maxComponent(sigma) <= 0) {
+        return {1, 1, 1};
+    }
+    return {std::exp(-sigma.x * distance), std::exp(-sigma.y * distance),
+            std::exp(-sigma.z * distance)};
 }
 
 } // namespace ls

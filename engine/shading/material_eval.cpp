@@ -12,6 +12,11 @@ ShadingParams evaluateMaterial(const Scene& scene, const SurfaceInteraction& si)
     p.transmission = m.transmission;
     p.ior = m.ior;
     p.thinWalled = m.thinWalled;
+    p.attenuation = m.attenuation;
+    p.specular = m.specular;
+    p.specularColor = m.specularColor;
+    p.clearcoat = m.clearcoat;
+    p.clearcoatRoughness = m.clearcoatRoughness;
     p.emission = m.emission;
     p.doubleSided = m.doubleSided;
     if (m.baseColorTexture >= 0) {
@@ -26,6 +31,13 @@ ShadingParams evaluateMaterial(const Scene& scene, const SurfaceInteraction& si)
     if (m.emissiveTexture >= 0 && m.isEmissive()) {
         const auto t = scene.textures[size_t(m.emissiveTexture)].sample(si.uv);
         p.emission *= Rgb{t.r, t.g, t.b};
+    }
+    if (m.specularTexture >= 0) {
+        p.specular *= scene.textures[size_t(m.specularTexture)].sample(si.uv).a;
+    }
+    if (m.specularColorTexture >= 0) {
+        const auto t = scene.textures[size_t(m.specularColorTexture)].sample(si.uv);
+        p.specularColor *= Rgb{t.r, t.g, t.b};
     }
     p.baseColor = min(max(p.baseColor, Rgb{}), Rgb{1, 1, 1});
     p.metallic = std::clamp(p.metallic, 0.0f, 1.0f);

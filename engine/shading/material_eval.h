@@ -12,7 +12,12 @@ struct ShadingParams {
     float transmission = 0;
     float ior = 1.5f;
     bool thinWalled = true;
-    Rgb emission{0, 0, 0}; // nits (glTF units), front side only unless doubleSided
+    float specular = 1;         // KHR_materials_specular: strength of the dielectric layer
+    Rgb specularColor{1, 1, 1}; // and the tint of its normal-incidence reflectance
+    float clearcoat = 0;        // KHR_materials_clearcoat: weight of the coat (ior 1.5)
+    float clearcoatRoughness = 0;
+    Rgb attenuation{0, 0, 0}; // KHR_materials_volume absorption coefficient (1/m) inside a solid
+    Rgb emission{0, 0, 0};    // nits (glTF units), front side only unless doubleSided
     bool doubleSided = false;
 };
 

@@ -114,10 +114,10 @@ SppmRenderer::Gathered SppmRenderer::gather(const VisiblePoint& vp, float radius
                                             const PhotonGrid::Neighbourhood& hood) const {
     const Vec3 n = vp.surface.geometricNormal;
     const bool woFront = dot(vp.wo, n) > 0;
-    const bool diffuse = vp.lobe == Lobe::Diffuse;
+    const bool constant = isConstantLobe(vp.choice.lobe, vp.params);
     Lanes r{}, g{}, b{};
     Gathered gathered;
-    if (diffuse) { // f is constant: it is applied once, below
+    if (constant) { // f is applied once, below
         forEachNearLanes(grid_.deposits(), hood, vp.surface.position, n, radius, woFront,
                          [&](Mask, Lanes, Lanes, Lanes, Lanes fr, Lanes fg, Lanes fb) {
                              r += fr, g += fg, b += fb;
@@ -129,7 +129,7 @@ SppmRenderer::Gathered SppmRenderer::gather(const VisiblePoint& vp, float radius
                 r += fr, g += fg, b += fb;
                 for (size_t lane = 0; lane < kLanes; ++lane) {
                     if (near[lane]) {
-                        gathered.reflected += evaluateLobe(vp.lobe, vp.params, vp.surface, vp.wo,
+                        gathered.reflected += evaluateLobe(vp.choice, vp.params, vp.surface, vp.wo,
                                                            {wx[lane], wy[lane], wz[lane]}) *
                                               Rgb{fr[lane], fg[lane], fb[lane]};
                     }
@@ -137,8 +137,9 @@ SppmRenderer::Gathered SppmRenderer::gather(const VisiblePoint& vp, float radius
             });
     }
     gathered.incident = {sum(r), sum(g), sum(b)};
-    if (diffuse) {
-        gathered.reflected = gathered.incident * vp.params.baseColor * kInvPi;
+    if (constant) {
+        gathered.reflected =
+            gathered.incident * evaluateLobe(vp.choice, vp.params, vp.surface, vp.wo, vp.wo);
     }
     return gathered;
 }

@@ -15,30 +15,33 @@ constexpr uint64_t kCameraStream = 0xC0FFEEull << 32;
 VisiblePoint traceCameraPath(const Accel& accel, Ray ray, int maxDepth, Rng& rng) {
     VisiblePoint vp;
     Rgb throughput{1, 1, 1};
+    Rgb medium{}; // absorption coefficient where the ray travels
     for (int depth = 0; depth < maxDepth; ++depth) {
         Hit hit;
         if (!accel.intersect(ray, hit)) {
             break;
         }
+        throughput *= transmittance(medium, hit.t);
         const SurfaceInteraction si = accel.surface(ray, hit);
         const ShadingParams params = evaluateMaterial(accel.scene(), si);
         const Vec3 wo = -ray.direction;
         vp.emitted += throughput * emittedRadiance(params, si, wo) / kLumensPerWatt;
-        const Lobe lobe = chooseLobe(params, rng.uniform());
-        if (!isDelta(lobe)) {
+        const LobeChoice choice = chooseLobe(params, si, wo, rng.uniform());
+        if (gathersPhotons(choice.lobe, params)) {
             vp.surface = si;
             vp.params = params;
             vp.wo = wo;
             vp.throughput = throughput;
-            vp.lobe = lobe;
+            vp.choice = choice;
             break;
         }
         BsdfSample bs;
-        const float u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
-        if (!sampleLobe(lobe, params, si, wo, u1, u2, u3, bs)) {
+        const float u1 = rng.uniform(), u2 = rng.uniform();
+        if (!sampleLobe(choice, params, si, wo, u1, u2, Transport::Radiance, bs)) {
             break;
         }
         throughput *= bs.weight;
+        medium = mediumAfter(bs, params, si, medium);
         ray = Ray{offsetRayOrigin(si.position, si.geometricNormal, bs.wi), bs.wi};
     }
     return vp;

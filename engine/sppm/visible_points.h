@@ -1,6 +1,6 @@
 // Camera side of SPPM: one camera path per pixel and iteration, followed through mirrors and
-// glass until it reaches a diffuse or glossy surface, where it leaves a visible point. Emission
-// seen along the path is recorded directly.
+// glass (smooth or rough) until it reaches a diffuse or glossy reflection, where it leaves a
+// visible point. Emission seen along the path is recorded directly.
 #pragma once
 
 #include "shading/bsdf.h"
@@ -17,7 +17,7 @@ struct VisiblePoint {
     ShadingParams params;
     Vec3 wo;          // towards the camera along the path
     Rgb throughput{}; // product of the specular weights on the way; zero = no visible point
-    Lobe lobe = Lobe::Diffuse;
+    LobeChoice choice;
     Rgb emitted{}; // radiance seen directly along the path (W/(m^2 sr))
 };
 

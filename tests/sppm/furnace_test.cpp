@@ -15,26 +15,13 @@ TEST(WhiteFurnace, RadianceIsEmissionOverOneMinusAlbedo) {
     constexpr float kAlbedo = 0.5f;
     constexpr float kEmission = 2.0f; // nits
     const Scene scene = test::loadBuilt(test::furnaceBox(kAlbedo, kEmission), "furnace");
-    ThreadPool pool(2);
     RenderSettings settings = test::smallRenderSettings(32, 200000);
     settings.trace.maxDepth = 64;
-    RenderJob job(scene, settings, pool);
-    for (int i = 0; i < 16; ++i) {
-        job.iterate();
-    }
-    const Image image = job.image();
     // The central half of the view looks at the middle of the back face, away from the edges where
     // the gather disc would cross onto the neighbouring faces.
-    double sum = 0;
-    int n = 0;
-    for (int y = 8; y < 24; ++y) {
-        for (int x = 8; x < 24; ++x) {
-            sum += average(image.at(x, y));
-            ++n;
-        }
-    }
+    const double mean = test::renderedMean(scene, settings, 16, 8);
     const double expected = kEmission / kLumensPerWatt / (1.0 - kAlbedo);
-    EXPECT_NEAR(sum / n / expected, 1.0, 0.02);
+    EXPECT_NEAR(mean / expected, 1.0, 0.02);
 }
 
 } // namespace

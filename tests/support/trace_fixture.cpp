@@ -32,6 +32,25 @@ RenderSettings smallRenderSettings(int size, uint64_t photons, uint64_t seed) {
     return settings;
 }
 
+double renderedMean(const Scene& scene, const RenderSettings& settings, int iterations,
+                    int margin) {
+    ThreadPool pool(2);
+    RenderJob job(scene, settings, pool);
+    for (int i = 0; i < iterations; ++i) {
+        job.iterate();
+    }
+    const Image image = job.image();
+    double sum = 0;
+    int n = 0;
+    for (int y = margin; y < image.height - margin; ++y) {
+        for (int x = margin; x < image.width - margin; ++x) {
+            sum += average(image.at(x, y));
+            ++n;
+        }
+    }
+    return n > 0 ? sum / n : 0.0;
+}
+
 TracedScene::TracedScene(Scene s, unsigned threads, TraceSettings settings)
     : scene(std::move(s)), accel(scene), pool(threads), tracer(accel, pool, settings) {}
 

@@ -24,6 +24,10 @@ ObjectId objectNamed(const Scene& scene, const std::string& name);
 // camera and the photons.
 RenderSettings smallRenderSettings(int size, uint64_t photons, uint64_t seed = 1);
 
+// Renders `iterations` SPPM iterations of the scene's first camera and returns the mean of the
+// pixels' channel averages over the image without a margin of `margin` pixels on each side.
+double renderedMean(const Scene& scene, const RenderSettings& settings, int iterations, int margin);
+
 struct TracedScene {
     Scene scene;
     Accel accel;

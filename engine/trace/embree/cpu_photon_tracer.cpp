@@ -25,17 +25,6 @@ float exitDistance(const Bounds3& box, Vec3 origin, Vec3 dir, float minimum) {
     return std::isfinite(tExit) ? std::max(tExit, minimum) : minimum;
 }
 
-// The event recorded at an interaction: what the sampled lobe did, or what it would have done
-// when the photon is absorbed there.
-Event lobeEvent(Lobe lobe, const BsdfSample& sample) {
-    if (sample.event != Event::None) {
-        return sample.event;
-    }
-    constexpr Event events[] = {Event::Diffuse, Event::Glossy, Event::Specular,
-                                Event::Transmission};
-    return events[static_cast<int>(lobe)];
-}
-
 } // namespace
 
 CpuPhotonTracer::CpuPhotonTracer(const Accel& accel, ThreadPool& pool, TraceSettings settings)
@@ -117,6 +106,7 @@ void CpuPhotonTracer::tracePhoton(uint32_t pass, uint32_t photon, float photonSh
     if (emission.object != kNoId) {
         ray.origin = offsetRayOrigin(emission.origin, emission.surfaceNormal, emission.direction);
     }
+    Rgb medium{}; // absorption coefficient where the ray travels
     for (int depth = 1;; ++depth) {
         Hit hit;
         if (!accel_.intersect(ray, hit)) {
@@ -125,13 +115,20 @@ void CpuPhotonTracer::tracePhoton(uint32_t pass, uint32_t photon, float photonSh
             addFlux(energy.escaped, flux);
             return;
         }
+        if (maxComponent(medium) > 0) {
+            const Rgb arriving = flux * transmittance(medium, hit.t);
+            addFlux(energy.absorbed, flux - arriving);
+            flux = arriving;
+        }
         const SurfaceInteraction si = accel_.surface(ray, hit);
         const ShadingParams params = evaluateMaterial(scene, si);
-        const Lobe lobe = chooseLobe(params, rng.uniform());
+        const Vec3 wo = -ray.direction;
+        const LobeChoice choice = chooseLobe(params, si, wo, rng.uniform());
         BsdfSample bs;
-        const float u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
-        const bool scattered = sampleLobe(lobe, params, si, -ray.direction, u1, u2, u3, bs);
-        history.push(lobeEvent(lobe, bs));
+        const float u1 = rng.uniform(), u2 = rng.uniform();
+        const bool scattered =
+            sampleLobe(choice, params, si, wo, u1, u2, Transport::Importance, bs);
+        history.push(bs.event); // what the lobe did, or would have done where it absorbs
         if (!scattered || !(maxComponent(bs.weight) > 0)) {
             append(si.position, si.object, depth, kPathAbsorbed);
             addFlux(energy.absorbed, flux);
@@ -156,6 +153,7 @@ void CpuPhotonTracer::tracePhoton(uint32_t pass, uint32_t photon, float photonSh
         append(si.position, si.object, depth, kPathContinues);
         flux = scatteredFlux / survive;
         addFlux(energy.roulette, scatteredFlux - flux);
+        medium = mediumAfter(bs, params, si, medium);
         ray = Ray{offsetRayOrigin(si.position, si.geometricNormal, bs.wi), bs.wi};
     }
 }
