@@ -30,7 +30,7 @@ constexpr std::string_view kSupportedExtensions[] = {
     "KHR_lights_punctual",        "KHR_materials_emissive_strength",
     "KHR_materials_transmission", "KHR_materials_ior",
     "KHR_materials_volume",       "KHR_materials_specular",
-    "KHR_materials_clearcoat",
+    "KHR_materials_clearcoat",    "KHR_materials_anisotropy",
 };
 
 bool isSupported(std::string_view extension) {

@@ -180,6 +180,20 @@ void convertClearcoat(const tinygltf::Material& material, Material& out, const D
     }
 }
 
+// KHR_materials_anisotropy: strength and rotation (the direction texture is not read).
+void convertAnisotropy(const tinygltf::Material& material, Material& out, const Diagnostics& diag,
+                       std::string_view where) {
+    const tinygltf::Value* anisotropy =
+        extensionObject(material.extensions, "KHR_materials_anisotropy", diag, where);
+    if (!anisotropy) {
+        return;
+    }
+    out.anisotropyStrength = unitMember(*anisotropy, "anisotropyStrength", 0.0, diag, where);
+    out.anisotropyRotation =
+        static_cast<float>(numberMember(*anisotropy, "anisotropyRotation", 0.0, diag, where));
+    warnIfTextured(anisotropy, "anisotropyTexture", diag, where);
+}
+
 // KHR_materials_volume: a thickness > 0 makes a solid (refracting) volume, whose inside absorbs
 // by Beer-Lambert: attenuationColor is what is left after attenuationDistance.
 void convertVolume(const tinygltf::Material& material, Material& out, const Diagnostics& diag,
@@ -236,6 +250,7 @@ Material convertMaterial(const tinygltf::Material& material, size_t index, Textu
     convertVolume(material, out, diag, where);
     convertSpecular(material, table, out, diag, where);
     convertClearcoat(material, out, diag, where);
+    convertAnisotropy(material, out, diag, where);
     out.doubleSided = material.doubleSided;
     if (material.normalTexture.index >= 0) {
         diag.warn("normalTexture is not supported; ignored", where);

@@ -1,6 +1,7 @@
 // glTF materials to Materials: metallic-roughness factors and textures, emission with
 // KHR_materials_emissive_strength, KHR_materials_transmission, _ior, _volume (thickness and
-// attenuation), _specular (factors and textures), _clearcoat (factors), doubleSided.
+// attenuation), _specular (factors and textures), _clearcoat (factors), _anisotropy (factors),
+// doubleSided.
 #pragma once
 
 #include "scene/gltf_diagnostics.h"

@@ -60,6 +60,8 @@ struct Material {
     int specularColorTexture = -1; // sRGB
     float clearcoat = 0.0f;        // KHR_materials_clearcoat
     float clearcoatRoughness = 0.0f;
+    float anisotropyStrength = 0.0f; // KHR_materials_anisotropy
+    float anisotropyRotation = 0.0f; // radians from the tangent towards the bitangent
     bool doubleSided = false;
 
     bool isEmissive() const { return maxComponent(emission) > 0; }

@@ -24,7 +24,29 @@ float lobeRoughness(Lobe lobe, const ShadingParams& params) {
 }
 
 bool isSmooth(Lobe lobe, const ShadingParams& params) {
-    return lobeRoughness(lobe, params) < kMirrorRoughness;
+    return lobeRoughness(lobe, params) < kMirrorRoughness &&
+           (lobe == Lobe::Coat || params.anisotropy == 0);
+}
+
+// GGX alpha of a lobe: the coat's own roughness, or the material's with its anisotropy.
+GgxAlpha lobeAlpha(Lobe lobe, const ShadingParams& params) {
+    return lobe == Lobe::Coat ? ggxAlpha(params.clearcoatRoughness)
+                              : ggxAlpha(params.roughness, params.anisotropy);
+}
+
+// The microfacet frame around the facing shading normal `n`, its tangent along the anisotropy
+// direction (the coat is isotropic).
+Frame lobeFrame(Lobe lobe, const ShadingParams& params, Vec3 n) {
+    Frame frame(n);
+    if (params.anisotropy > 0 && lobe != Lobe::Coat) {
+        const Vec3 t = params.anisotropyDirection - n * dot(n, params.anisotropyDirection);
+        const float len = length(t);
+        if (len > 1e-6f) {
+            frame.t = t / len;
+            frame.b = cross(n, frame.t);
+        }
+    }
+    return frame;
 }
 
 // Veach's adjoint BSDF factor for shading normals (thesis, eq. 5.17), which makes photons that
@@ -88,12 +110,12 @@ bool sampleReflection(const LobeChoice& choice, const ShadingParams& params,
         sample.weight = lobeWeight(choice.lobe, params, {c, c, c}, eta) / choice.probability;
         return sameSide(si, wo, sample.wi);
     }
-    const Frame frame(n);
+    const Frame frame = lobeFrame(choice.lobe, params, n);
     const Vec3 woLocal = frame.toLocal(wo);
     if (woLocal.z <= 0) {
         return false;
     }
-    const float alpha = ggxAlpha(lobeRoughness(choice.lobe, params));
+    const GgxAlpha alpha = lobeAlpha(choice.lobe, params);
     const Vec3 h = sampleGgxVisibleNormal(woLocal, alpha, u1, u2);
     const Vec3 wiLocal = reflect(woLocal, h);
     if (wiLocal.z <= 0) {
@@ -122,12 +144,12 @@ bool sampleTransmission(const LobeChoice& choice, const ShadingParams& params,
             return false;
         }
     } else {
-        const Frame frame(n);
+        const Frame frame = lobeFrame(Lobe::Transmission, params, n);
         const Vec3 woLocal = frame.toLocal(wo);
         if (woLocal.z <= 0) {
             return false;
         }
-        const float alpha = ggxAlpha(params.roughness);
+        const GgxAlpha alpha = lobeAlpha(Lobe::Transmission, params);
         const Vec3 h = sampleGgxVisibleNormal(woLocal, alpha, u1, u2);
         Vec3 wiLocal = reflect(woLocal, h);
         if (params.thinWalled) {
@@ -201,12 +223,12 @@ Rgb evaluateLobe(const LobeChoice& choice, const ShadingParams& params,
     if (isSmooth(choice.lobe, params)) {
         return {};
     }
-    const Frame frame(facingNormal(si, wo));
+    const Frame frame = lobeFrame(choice.lobe, params, facingNormal(si, wo));
     const Vec3 woL = frame.toLocal(wo), wiL = frame.toLocal(wi);
     if (woL.z <= 0 || wiL.z <= 0) {
         return {};
     }
-    const float alpha = ggxAlpha(lobeRoughness(choice.lobe, params));
+    const GgxAlpha alpha = lobeAlpha(choice.lobe, params);
     const Vec3 h = normalize(woL + wiL);
     const float g = ggxG1(woL, alpha) * ggxG1(wiL, alpha);
     return lobeWeight(choice.lobe, params, {woL.z, wiL.z, dot(woL, h)}, eta) *

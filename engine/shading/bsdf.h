@@ -1,5 +1,5 @@
 // Scattering at a surface: the glTF metallic-roughness BRDF (specification appendix B) with
-// KHR_materials_transmission, _ior, _specular, _clearcoat and _volume, as lobes chosen
+// KHR_materials_transmission, _ior, _specular, _clearcoat, _anisotropy and _volume, as lobes chosen
 // stochastically:
 //   coat over mix(dielectric layer over mix(diffuse, transmission, transmission), metal, metallic)
 // Metal, dielectric layer and coat reflect by GGX (perfect mirrors below kMirrorRoughness); the

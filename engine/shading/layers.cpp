@@ -76,7 +76,7 @@ LobeChoice chooseLobe(const ShadingParams& params, const SurfaceInteraction& si,
     const float coat = std::min(coatShare(params, cosO, eta), kMaxLayerProbability);
     const float metal = (1 - coat) * params.metallic;
     const float dielectric = (1 - coat) * (1 - params.metallic);
-    const float fresnel = maxComponent(layerFresnel(params, cosO, eta));
+    const float fresnel = dielectric > 0 ? maxComponent(layerFresnel(params, cosO, eta)) : 0.0f;
     const float transmission = dielectric * (1 - fresnel) * params.transmission;
     const float diffuse =
         dielectric * std::max(1 - fresnel, 1 - kMaxLayerProbability) * (1 - params.transmission);

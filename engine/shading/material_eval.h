@@ -16,6 +16,8 @@ struct ShadingParams {
     Rgb specularColor{1, 1, 1}; // and the tint of its normal-incidence reflectance
     float clearcoat = 0;        // KHR_materials_clearcoat: weight of the coat (ior 1.5)
     float clearcoatRoughness = 0;
+    float anisotropy = 0;              // KHR_materials_anisotropy strength
+    Vec3 anisotropyDirection{1, 0, 0}; // world-space direction of the stretched roughness
     Rgb attenuation{0, 0, 0}; // KHR_materials_volume absorption coefficient (1/m) inside a solid
     Rgb emission{0, 0, 0};    // nits (glTF units), front side only unless doubleSided
     bool doubleSided = false;

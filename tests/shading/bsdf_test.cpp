@@ -1,7 +1,7 @@
 // BSDF lobes: Fresnel closed forms (thin-walled back side, KHR_materials_specular, clearcoat), the
 // glTF lobe mixing order, energy of each lobe (mean sampling weight = directional albedo), the
-// sampler against the evaluation, the radiance-mode 1/eta^2 of refraction and Veach's adjoint
-// factor for shading normals.
+// sampler against the evaluation (anisotropic GGX included), the radiance-mode 1/eta^2 of
+// refraction and Veach's adjoint factor for shading normals.
 #include "core/rng.h"
 #include "core/sampling.h"
 #include "core/units.h"
@@ -265,6 +265,8 @@ TEST(Bsdf, GgxSamplerMatchesItsEvaluation) {
         ShadingParams p;
         p.metallic = lobe == Lobe::Metal ? 1.0f : 0.0f;
         p.roughness = 0.5f;
+        p.anisotropy = lobe == Lobe::Metal ? 0.7f : 0.0f;
+        p.anisotropyDirection = normalize(Vec3{1, 1, 0});
         p.baseColor = {0.9f, 0.9f, 0.9f};
         const Vec3 wo = normalize(Vec3{0.5f, 0, 1});
         const LobeChoice choice{lobe, 0.5f};
@@ -329,6 +331,39 @@ TEST(Bsdf, RoughTransmissionSpreadsAroundSnellsDirection) {
     const float t = 1 - fresnelDielectric(wo.z, 1 / 1.5f);
     EXPECT_GT(weight / n, 0.85 * t);
     EXPECT_LT(weight / n, 1.0 * t);
+}
+
+TEST(Bsdf, AnisotropicGgxIsNormalisedAndStretchedAlongItsDirection) {
+    // The projected area of the microfacets is the surface's: int D(h) h.z dh = 1.
+    const GgxAlpha alpha = ggxAlpha(0.3f, 0.8f);
+    EXPECT_NEAR(alpha.x, 0.09f + 0.91f * 0.64f, 1e-6f) << "mix(alpha, 1, strength^2)";
+    EXPECT_NEAR(alpha.y, 0.09f, 1e-6f);
+    Rng rng(9, 10);
+    double area = 0;
+    constexpr int n = 1'000'000;
+    for (int i = 0; i < n; ++i) {
+        const Vec3 h = sampleCosineHemisphere(rng.uniform(), rng.uniform());
+        area += ggxD(h, alpha) * kPi; // D h.z / (h.z / pi)
+    }
+    EXPECT_NEAR(area / n, 1.0, 0.02);
+    // Reflections off a brushed metal at normal incidence spread along the anisotropy direction.
+    ShadingParams p;
+    p.metallic = 1;
+    p.roughness = 0.3f;
+    p.anisotropy = 0.8f;
+    for (const Vec3 along : {Vec3{1, 0, 0}, Vec3{0, 1, 0}}) {
+        p.anisotropyDirection = along;
+        double spreadAlong = 0, spreadAcross = 0;
+        for (int i = 0; i < 10000; ++i) {
+            BsdfSample s;
+            if (sampleLobe({Lobe::Metal, 1}, p, flatSurface(), {0, 0, 1}, rng.uniform(),
+                           rng.uniform(), Transport::Radiance, s)) {
+                spreadAlong += std::pow(dot(s.wi, along), 2);
+                spreadAcross += std::pow(dot(s.wi, cross(Vec3{0, 0, 1}, along)), 2);
+            }
+        }
+        EXPECT_GT(spreadAlong, 4 * spreadAcross);
+    }
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // The material extensions the BSDF uses are read from the file: KHR_materials_specular (factor,
-// colour, textures), KHR_materials_clearcoat (factor, roughness) and KHR_materials_volume
-// (thickness, attenuation as a Beer-Lambert coefficient), with glTF's defaults when absent.
+// colour, textures), KHR_materials_clearcoat (factor, roughness), KHR_materials_anisotropy
+// (strength, rotation) and KHR_materials_volume (thickness, attenuation as a Beer-Lambert
+// coefficient), with glTF's defaults when absent.
 #include "scene/gltf_builder.h"
 #include "scene/gltf_loader.h"
 
@@ -67,6 +68,14 @@ TEST(MaterialExtensions, SpecularClearcoatAndVolumeAreRead) {
     EXPECT_NEAR(m.attenuation.x, std::log(2.0) / 2, 1e-6);
     EXPECT_NEAR(m.attenuation.y, std::log(4.0) / 2, 1e-6);
     EXPECT_EQ(m.attenuation.z, 0.0f);
+}
+
+TEST(MaterialExtensions, AnisotropyIsRead) {
+    const Scene scene = loadWithExtensions(
+        {{"KHR_materials_anisotropy", {{"anisotropyStrength", 0.6}, {"anisotropyRotation", 1.5}}}});
+    EXPECT_FLOAT_EQ(scene.materials[1].anisotropyStrength, 0.6f);
+    EXPECT_FLOAT_EQ(scene.materials[1].anisotropyRotation, 1.5f);
+    EXPECT_EQ(scene.materials[0].anisotropyStrength, 0.0f);
 }
 
 TEST(MaterialExtensions, BadValuesAreClampedOrRefusedClearly) {

@@ -129,7 +129,7 @@ void CpuPhotonTracer::tracePhoton(uint32_t pass, uint32_t photon, float photonSh
         const bool scattered =
             sampleLobe(choice, params, si, wo, u1, u2, Transport::Importance, bs);
         history.push(bs.event); // what the lobe did, or would have done where it absorbs
-        if (!scattered || !(maxComponent(bs.weight) > 0)) {
+        if (!scattered || !(maxComponent(bs.weight) > 0) || !(maxComponent(flux) > 0)) {
             append(si.position, si.object, depth, kPathAbsorbed);
             addFlux(energy.absorbed, flux);
             return;
