@@ -44,6 +44,9 @@ float relativeEta(const ShadingParams& params, const SurfaceInteraction& si, Vec
 }
 
 Rgb lobeWeight(Lobe lobe, const ShadingParams& params, const LobeAngles& angles, float eta) {
+    if (lobe == Lobe::Diffuse && params.clearcoat == 0 && params.specular <= 0) {
+        return params.baseColor * ((1 - params.metallic) * (1 - params.transmission)); // Lambert
+    }
     const float coatO = coatShare(params, angles.cosO, eta);
     if (lobe == Lobe::Coat) {
         const float coat = coatShare(params, angles.cosH, eta);
@@ -67,9 +70,12 @@ Rgb lobeWeight(Lobe lobe, const ShadingParams& params, const LobeAngles& angles,
 }
 
 LobeChoice chooseLobe(const ShadingParams& params, const SurfaceInteraction& si, Vec3 wo, float u) {
+    if (params.clearcoat == 0 && params.specular <= 0 && params.metallic == 0 &&
+        params.transmission == 0) {
+        return {Lobe::Diffuse, 1}; // Lambert
+    }
     const float eta = relativeEta(params, si, wo);
-    const Vec3 ns = dot(wo, si.geometricNormal) >= 0 ? si.shadingNormal : -si.shadingNormal;
-    const float cosO = std::abs(dot(wo, ns));
+    const float cosO = std::abs(dot(wo, si.shadingNormal));
     // Probabilities follow the weights for wo, with the layers capped (kMaxLayerProbability);
     // transmission keeps its exact share so that glass beyond the critical angle always
     // reflects.
