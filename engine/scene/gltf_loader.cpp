@@ -35,7 +35,8 @@ constexpr std::string_view kSupportedExtensions[] = {
     "KHR_materials_transmission", "KHR_materials_ior",
     "KHR_materials_volume",       "KHR_materials_specular",
     "KHR_texture_transform",      "KHR_mesh_quantization",
-    "EXT_mesh_gpu_instancing",
+    "EXT_mesh_gpu_instancing",    "KHR_materials_clearcoat",
+    "KHR_materials_anisotropy",
 };
 
 bool isSupported(std::string_view extension) {

@@ -1,6 +1,8 @@
 // glTF materials to Materials: metallic-roughness factors and textures, emission with
-// KHR_materials_emissive_strength, KHR_materials_transmission, KHR_materials_ior, doubleSided,
-// the normal map and the alpha mode; every texture with its coordinates (gltf_texture_ref.h).
+// KHR_materials_emissive_strength, KHR_materials_transmission, _ior, _volume (thickness and
+// attenuation), _specular (factors and textures), _clearcoat (factors), _anisotropy (factors),
+// doubleSided, the normal map and the alpha mode; every texture with its coordinates
+// (gltf_texture_ref.h).
 #pragma once
 
 #include "scene/gltf_diagnostics.h"

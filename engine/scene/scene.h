@@ -68,8 +68,17 @@ struct Material {
     TextureRef emissiveTexture;          // sRGB
     float transmission = 0.0f;           // KHR_materials_transmission, [0, 1]
     float ior = 1.5f;                    // KHR_materials_ior
-    bool thinWalled = true; // no KHR_materials_volume (or thickness 0): transmission does
-                            // not bend light; a solid volume refracts
+    bool thinWalled = true;          // no KHR_materials_volume (or thickness 0): transmission does
+                                     // not bend light; a solid volume refracts
+    Rgb attenuation{0, 0, 0};        // KHR_materials_volume: absorption coefficient (1/m) inside
+    float specular = 1.0f;           // KHR_materials_specular: strength of the dielectric layer
+    Rgb specularColor{1, 1, 1};      // and the tint of its normal-incidence reflectance
+    TextureRef specularTexture;      // A = specular
+    TextureRef specularColorTexture; // sRGB
+    float clearcoat = 0.0f;          // KHR_materials_clearcoat
+    float clearcoatRoughness = 0.0f;
+    float anisotropyStrength = 0.0f; // KHR_materials_anisotropy
+    float anisotropyRotation = 0.0f; // radians from the tangent towards the bitangent
     bool doubleSided = false;
     // The normal map and glTF's alpha coverage.
     TextureRef normalTexture; // tangent-space normal map (linear)
@@ -82,7 +91,8 @@ struct Material {
     // True when some texture needs texture coordinates at a hit.
     bool isTextured() const {
         return baseColorTexture.present() || metallicRoughnessTexture.present() ||
-               emissiveTexture.present() || normalTexture.present();
+               emissiveTexture.present() || normalTexture.present() || specularTexture.present() ||
+               specularColorTexture.present();
     }
 };
 
