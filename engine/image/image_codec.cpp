@@ -2,10 +2,9 @@
 #include "image/image_codec.h"
 
 #include "image/display_mapping.h"
+#include "image/image_files_module.h"
 
 #include <Imath/half.h>
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -40,26 +39,9 @@ std::string encodeImage(const Image& image, ImageEncoding encoding, const ToneMa
     if (encoding == ImageEncoding::Half) {
         return encodeHalf(image.data);
     }
-    const char* name = encoding == ImageEncoding::Png ? "frame.png" : "frame.jpg";
-    std::vector<unsigned char> bytes;
-    OIIO::Filesystem::IOVecOutput proxy(bytes);
-    auto out = OIIO::ImageOutput::create(name, &proxy);
-    if (!out) {
-        throw std::runtime_error(std::string("no encoder for ") + name + ": " + OIIO::geterror());
-    }
-    OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    if (encoding == ImageEncoding::Png) {
-        spec.attribute("png:compressionLevel", 3); // fast: frames are streamed, not archived
-    } else {
-        spec.attribute("CompressionQuality", 90);
-    }
-    const std::vector<float> pixels = displayEncode(image.data, toneMap);
-    if (!out->open(name, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) ||
-        !out->close()) {
-        throw std::runtime_error(std::string("encoding ") + name + ": " + out->geterror());
-    }
-    return std::string(bytes.begin(), bytes.end());
+    Image display(image.width, image.height);
+    display.data = displayEncode(image.data, toneMap);
+    return imageFiles().encode(display, encoding == ImageEncoding::Jpeg);
 }
 
 Image resizeToFit(const Image& image, int maxWidth, int maxHeight) {

@@ -1,12 +1,14 @@
-// OpenImageIO-backed image output; see image_io.h.
+// Image files through the OpenImageIO module, loaded on first use; see image_io.h.
 #include "image/image_io.h"
 
+#include "core/loadable_module.h"
 #include "core/units.h"
 #include "image/display_mapping.h"
+#include "image/image_files_module.h"
 
-#include <OpenImageIO/imageio.h>
 #include <algorithm>
-#include <stdexcept>
+#include <cmath>
+#include <string>
 
 namespace ls {
 
@@ -52,52 +54,32 @@ float automaticExposure(const Image& image) {
     return lum[k] > 0 ? std::log2(0.9f / lum[k]) : 0.0f;
 }
 
+const ImageFilesModule& imageFiles() {
+    static const ImageFilesModule& module = loadModule<ImageFilesModule>(
+        LIGHTSCOPE_IMAGE_FILES_MODULE, kImageFilesEntry, kImageFilesAbi);
+    return module;
+}
+
 void writeImage(const std::string& path, const Image& image, const ToneMap& toneMap,
                 const ImageMetadata& metadata) {
     const std::string ext = lowerExtension(path);
     const bool linear = ext == "exr" || ext == "hdr";
-    OIIO::ImageSpec spec(image.width, image.height, 3,
-                         linear ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-    for (const auto& [key, value] : metadata) {
-        spec.attribute(key, value);
-    }
-    const std::vector<float> pixels = linear ? image.data : displayEncode(image.data, toneMap);
+    ImageMetadata attributes = metadata;
     if (linear) {
-        spec.attribute("lightscope:units", "W/(m^2 sr), linear Rec.709 RGB radiance");
-        spec.attribute("oiio:ColorSpace", "Linear");
-    } else {
-        spec.attribute("lightscope:exposure_ev", toneMap.exposure);
-        spec.attribute("oiio:ColorSpace", "sRGB");
+        attributes.emplace_back("lightscope:units", "W/(m^2 sr), linear Rec.709 RGB radiance");
+        attributes.emplace_back("oiio:ColorSpace", "Linear");
+        imageFiles().write(path, image, false, attributes);
+        return;
     }
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) {
-        throw std::runtime_error(path + ": cannot write this image format (" + OIIO::geterror() +
-                                 ")");
-    }
-    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) ||
-        !out->close()) {
-        throw std::runtime_error(path + ": " + out->geterror());
-    }
+    attributes.emplace_back("lightscope:exposure_ev", std::to_string(toneMap.exposure));
+    attributes.emplace_back("oiio:ColorSpace", "sRGB");
+    Image display(image.width, image.height);
+    display.data = displayEncode(image.data, toneMap);
+    imageFiles().write(path, display, true, attributes);
 }
 
 Image readImage(const std::string& path) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) {
-        throw std::runtime_error(path + ": " + OIIO::geterror());
-    }
-    const OIIO::ImageSpec& spec = in->spec();
-    Image image(spec.width, spec.height);
-    std::vector<float> all(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data())) {
-        throw std::runtime_error(path + ": " + in->geterror());
-    }
-    for (size_t i = 0; i < size_t(spec.width) * size_t(spec.height); ++i) {
-        for (int c = 0; c < 3; ++c) {
-            image.data[3 * i + size_t(c)] =
-                all[i * size_t(spec.nchannels) + size_t(std::min(c, spec.nchannels - 1))];
-        }
-    }
-    return image;
+    return imageFiles().read(path);
 }
 
 } // namespace ls

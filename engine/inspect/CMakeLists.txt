@@ -8,6 +8,15 @@ target_link_libraries(lightscope_inspect PUBLIC lightscope_select)
 target_sources(lightscope_inspect PRIVATE volume_frame.cpp volume_export.cpp volume_preview.cpp particle_preview.cpp)
 target_link_libraries(lightscope_inspect PUBLIC lightscope_sppm)
 
-# OpenVDB export in a library of its own: only what writes .vdb files links OpenVDB.
+# OpenVDB export: OpenVDB is in a module of its own (lightscope_volume_vdb_files), loaded when the
+# first .vdb file is written, so nothing else loads it.
+add_library(lightscope_volume_vdb_files MODULE volume_vdb_module.cpp)
+target_include_directories(lightscope_volume_vdb_files PRIVATE ${PROJECT_SOURCE_DIR}/engine)
+target_link_libraries(lightscope_volume_vdb_files PRIVATE OpenVDB::openvdb)
+# (Default symbol visibility: the grid templates' static members it instantiates must resolve to
+# libopenvdb's own, or openvdb::initialize() crashes.)
 add_library(lightscope_volume_vdb STATIC volume_vdb.cpp)
-target_link_libraries(lightscope_volume_vdb PUBLIC lightscope_inspect PRIVATE OpenVDB::openvdb)
+target_link_libraries(lightscope_volume_vdb PUBLIC lightscope_inspect)
+target_compile_definitions(lightscope_volume_vdb
+  PRIVATE LIGHTSCOPE_VOLUME_VDB_MODULE="$<TARGET_FILE:lightscope_volume_vdb_files>")
+add_dependencies(lightscope_volume_vdb lightscope_volume_vdb_files)

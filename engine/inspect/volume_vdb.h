@@ -1,6 +1,6 @@
 // The volume as an OpenVDB file that Blender and Houdini open: float grids placed in world space by
-// an affine transform from the (possibly rotated) box. In its own library, lightscope_volume_vdb,
-// so only what writes .vdb files links OpenVDB; this header names none of its types.
+// an affine transform from the (possibly rotated) box. OpenVDB itself is in a module loaded when
+// the first file is written (volume_vdb_module.h); this header names none of its types.
 #pragma once
 
 #include "inspect/volume_export.h"

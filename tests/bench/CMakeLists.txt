@@ -7,3 +7,8 @@ add_executable(server_bench server_bench.cpp)
 target_link_libraries(server_bench PRIVATE lightscope_server_test_support lightscope_server_core
   CLI11::CLI11 PkgConfig::httplib)
 add_dependencies(server_bench lightscope-server)
+add_executable(startup_bench startup_bench.cpp)
+target_include_directories(startup_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(startup_bench PRIVATE CLI11::CLI11)
+target_compile_definitions(startup_bench PRIVATE LIGHTSCOPE_CLI="$<TARGET_FILE:lightscope>")
+add_dependencies(startup_bench lightscope)
