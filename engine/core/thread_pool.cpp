@@ -4,6 +4,7 @@
 #include <pthread.h>
 #include <sched.h>
 #include <string>
+#include <utility>
 
 namespace ls {
 
@@ -69,8 +70,19 @@ void ThreadPool::runItems(unsigned threadIndex) {
     while (next_ < count_) {
         const size_t item = next_++;
         lock.unlock();
-        (*body_)(item, threadIndex);
+        std::exception_ptr thrown;
+        try {
+            (*body_)(item, threadIndex);
+        } catch (...) {
+            thrown = std::current_exception();
+        }
         lock.lock();
+        if (thrown) {
+            if (!failure_) {
+                failure_ = thrown;
+            }
+            next_ = count_; // hand out no more items
+        }
     }
 }
 
@@ -110,6 +122,10 @@ void ThreadPool::parallelFor(size_t count, const std::function<void(size_t, unsi
     done_.wait(lock, [&] { return busy_ == 0 && next_ >= count_; });
     body_ = nullptr;
     count_ = 0;
+    if (const std::exception_ptr failure = std::exchange(failure_, nullptr)) {
+        lock.unlock();
+        std::rethrow_exception(failure);
+    }
 }
 
 } // namespace ls

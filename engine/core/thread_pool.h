@@ -8,6 +8,7 @@
 
 #include <condition_variable>
 #include <cstddef>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -26,7 +27,9 @@ public:
     unsigned size() const { return static_cast<unsigned>(workers_.size()) + 1; }
 
     // Runs body(item, threadIndex) for item in [0, count) on all threads (the caller included)
-    // and returns when every item is done. threadIndex is in [0, size()).
+    // and returns when every item is done. threadIndex is in [0, size()). If a body throws, no
+    // further items are started; once every running body has returned, the first exception is
+    // rethrown here (never while a worker still runs the body).
     void parallelFor(size_t count, const std::function<void(size_t, unsigned)>& body);
 
 private:
@@ -42,6 +45,7 @@ private:
     size_t next_ = 0;
     unsigned busy_ = 0;
     unsigned long generation_ = 0;
+    std::exception_ptr failure_; // the first exception a body threw in this parallelFor
     bool stop_ = false;
 };
 

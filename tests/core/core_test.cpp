@@ -5,7 +5,10 @@
 #include "core/thread_pool.h"
 
 #include <atomic>
+#include <chrono>
 #include <gtest/gtest.h>
+#include <stdexcept>
+#include <thread>
 
 namespace ls {
 namespace {
@@ -84,6 +87,32 @@ TEST(ThreadPool, RunsEveryItemOnceOnEveryThreadCount) {
         for (auto& s : seen) {
             ASSERT_EQ(s.load(), 5);
         }
+    }
+}
+
+TEST(ThreadPool, AnExceptionReachesTheCallerOnlyAfterEveryRunningBodyReturned) {
+    for (unsigned threads : {1u, 2u, 4u}) {
+        ThreadPool pool(threads);
+        std::atomic<int> running{0}, started{0};
+        try {
+            pool.parallelFor(1000, [&](size_t i, unsigned) {
+                ++running;
+                ++started;
+                std::this_thread::sleep_for(std::chrono::microseconds(200));
+                --running;
+                if (i == 3) {
+                    throw std::runtime_error("item 3");
+                }
+            });
+            FAIL() << "the exception was swallowed";
+        } catch (const std::runtime_error& e) {
+            EXPECT_STREQ(e.what(), "item 3");
+            EXPECT_EQ(running.load(), 0) << "a worker still ran the body";
+        }
+        EXPECT_LT(started.load(), 1000) << "items after the failure were not started";
+        std::atomic<int> after{0};
+        pool.parallelFor(100, [&](size_t, unsigned) { ++after; });
+        EXPECT_EQ(after.load(), 100) << "the pool works after a failure";
     }
 }
 
