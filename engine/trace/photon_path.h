@@ -60,7 +60,7 @@ struct PathVertex {
     Rgb flux;                // flux arriving here (W); at depth 0 the emitted flux
     uint32_t photon = 0;     // photon index within its pass
     EventHistory history;    // events up to and including this vertex
-    uint16_t light = 0;      // LightId of the emitter
+    LightId light = 0;       // the emitter (32 bits: ids above 65,535 no longer wrap)
     uint8_t depth = 0;       // 0 = emission
     PathEnd end = kPathContinues;
 };

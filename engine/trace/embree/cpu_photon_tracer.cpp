@@ -97,7 +97,7 @@ void CpuPhotonTracer::tracePhoton(uint32_t pass, uint32_t photon, float photonSh
     Rgb flux = emission.flux * photonShare;
     EventHistory history;
     history.push(Event::Emission);
-    const auto light = static_cast<uint16_t>(emission.light);
+    const LightId light = emission.light;
     const auto append = [&](Vec3 position, ObjectId object, int depth, PathEnd end) {
         PathVertex& v = block.vertices.emplace_back();
         v.position = position;
