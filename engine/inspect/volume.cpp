@@ -54,12 +54,12 @@ void Volume::reset() {
     passes_ = 0;
 }
 
-template <class Next> void Volume::walkLanes(Next&& next) {
+template <class Next> void Volume::walkLanes(Next&& next, size_t idleVoxel) {
     // Each lane runs walkCells' loop on a walk of its own and takes the next one when it is
     // through. Lanes left without one stand still, adding nothing but counts to the extra voxel.
     Ints voxel{}, sx{}, sy{}, sz{}, tx{}, ty{}, tz{}, dx{}, dy{}, dz{}, end{}, s{};
     Floats perUnit[kLanes] = {}; // RGB and a zero, per lane
-    const LaneWalk idle{int32_t(size_t(n_) * size_t(n_) * size_t(n_)), {}, {}, {}, 0, 1, {}};
+    const LaneWalk idle{int32_t(idleVoxel), {}, {}, {}, 0, 1, {}};
     int busy = 0;
     const auto take = [&](int lane) {
         LaneWalk walk;
@@ -143,23 +143,31 @@ void Volume::consume(const SegmentBatch& batch, ThreadPool& pool) {
         const int layer = int(std::lower_bound(work.begin(), work.end(), share) - work.begin());
         boundary[k] = std::clamp(layer + 1, boundary[k - 1], n_);
     }
-    // Then each slab walks its part of the walks that reach it, block by block.
-    pool.parallelFor(slabs, [&](size_t slab, unsigned) {
+    // Then each slab walks its part of the walks that reach it, block by block, its idle lanes
+    // counting into its thread's own extra voxel.
+    const size_t voxels = size_t(n_) * size_t(n_) * size_t(n_);
+    if (value_.size() < voxels + pool.size()) {
+        value_.resize(voxels + pool.size());
+        count_.resize(voxels + pool.size());
+    }
+    pool.parallelFor(slabs, [&](size_t slab, unsigned thread) {
         const int zBegin = boundary[slab], zEnd = boundary[slab + 1];
         size_t b = 0, i = 0;
-        walkLanes([&](LaneWalk& walk) {
-            for (; b < blocks_.size(); ++b, i = 0) {
-                const std::vector<BoxWalk>& walks = blocks_[b].walks;
-                while (i < walks.size()) {
-                    const BoxWalk& box = walks[i++];
-                    if (box.zHi >= float(zBegin) && box.zLo < float(zEnd) &&
-                        prepare(box, zBegin, zEnd, walk)) {
-                        return true;
+        walkLanes(
+            [&](LaneWalk& walk) {
+                for (; b < blocks_.size(); ++b, i = 0) {
+                    const std::vector<BoxWalk>& walks = blocks_[b].walks;
+                    while (i < walks.size()) {
+                        const BoxWalk& box = walks[i++];
+                        if (box.zHi >= float(zBegin) && box.zLo < float(zEnd) &&
+                            prepare(box, zBegin, zEnd, walk)) {
+                            return true;
+                        }
                     }
                 }
-            }
-            return false;
-        });
+                return false;
+            },
+            voxels + thread);
     });
     ++passes_;
 }
@@ -167,11 +175,13 @@ void Volume::consume(const SegmentBatch& batch, ThreadPool& pool) {
 void Volume::deposit(Vec3 start, Vec3 end, Rgb flux) {
     BoxWalk box;
     bool pending = startBoxWalk(start, end, flux, box);
-    walkLanes([&](LaneWalk& walk) {
-        const bool walks = pending && prepare(box, 0, n_, walk);
-        pending = false;
-        return walks;
-    });
+    walkLanes(
+        [&](LaneWalk& walk) {
+            const bool walks = pending && prepare(box, 0, n_, walk);
+            pending = false;
+            return walks;
+        },
+        size_t(n_) * size_t(n_) * size_t(n_));
 }
 
 bool Volume::startBoxWalk(Vec3 start, Vec3 end, Rgb flux, BoxWalk& box) const {

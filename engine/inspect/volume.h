@@ -82,8 +82,9 @@ private:
     bool startBoxWalk(Vec3 start, Vec3 end, Rgb flux, BoxWalk& box) const;
     // The part of a walk in the z layers [zBegin, zEnd); false when it has none.
     bool prepare(const BoxWalk& box, int zBegin, int zEnd, LaneWalk& walk) const;
-    // Walks the walks that next(walk) gives until it returns false, kLanes at a time.
-    template <class Next> void walkLanes(Next&& next);
+    // Walks the walks that next(walk) gives until it returns false, kLanes at a time; lanes
+    // without a walk count into the extra voxel `idleVoxel`, which no other thread uses.
+    template <class Next> void walkLanes(Next&& next, size_t idleVoxel);
 
     VolumeBox box_;
     VolumeSettings settings_;
@@ -91,7 +92,8 @@ private:
     int n_;
     Vec3 voxelSize_; // m, along each box axis
     // Per voxel its deposit (W; RGB and a zero, for four-wide adds) and its photon count: n^3
-    // voxels and an extra one, which idle lanes of walkLanes count into.
+    // voxels and then one extra per thread of consume (at least one), which that thread's idle
+    // lanes of walkLanes count into (one shared by all threads would be a data race).
     std::vector<std::array<float, 4>> value_;
     std::vector<uint32_t> count_;
     int passes_ = 0;
