@@ -2,6 +2,7 @@
 #include "particles_command.h"
 
 #include "accel/accel.h"
+#include "camera_options.h"
 #include "core/thread_pool.h"
 #include "image/image_io.h"
 #include "inspect/json_values.h"
@@ -29,6 +30,7 @@ struct ParticlesOptions {
     int steps = 100;
     uint64_t photonsPerStep = 16000;
     SelectionOptions selection;
+    CameraOptions view;
     ParticleEmitter settings; // centre and radius come from --emitter
     std::string preview = "512x512";
     int backgroundIterations = 4;
@@ -93,12 +95,13 @@ std::string particlesJson(const ParticlesOptions& o, const ParticleField& field,
 }
 
 // The scene from its camera by a short SPPM render (no iterations: black), with its exposure.
-Image background(const Scene& scene, ImageSize size, int iterations, uint64_t seed,
-                 ThreadPool& pool, float& exposure) {
+Image background(const Scene& scene, const Camera& camera, ImageSize size, int iterations,
+                 uint64_t seed, ThreadPool& pool, float& exposure) {
     Image image(size.width, size.height);
     exposure = 0;
     if (iterations > 0) {
         RenderSettings settings;
+        settings.camera = camera;
         settings.sppm.width = size.width;
         settings.sppm.height = size.height;
         settings.sppm.seed = settings.trace.seed = seed;
@@ -120,6 +123,8 @@ int runParticles(ParticlesOptions o) {
     }
     const Selection selection = makeSelection(o.selection, scene);
     const ImageSize previewSize = imageSize(o.preview, "--preview");
+    const ChosenView view = chooseView(o.view, scene);
+    std::printf("%s\n", view.description.c_str());
     const std::vector<float> emitter = numberList(o.emitter, "--emitter", 4);
     o.settings.centre = {emitter[0], emitter[1], emitter[2]};
     o.settings.radius = emitter[3];
@@ -140,9 +145,9 @@ int runParticles(ParticlesOptions o) {
 
     writeTextFile(o.output + ".json", particlesJson(o, field, history, selection, scene));
     float exposure = 0;
-    Image preview =
-        background(scene, previewSize, o.backgroundIterations, o.settings.seed, pool, exposure);
-    drawParticleTrails(preview, exposure, defaultCamera(scene), field.particles());
+    Image preview = background(scene, view.camera, previewSize, o.backgroundIterations,
+                               o.settings.seed, pool, exposure);
+    drawParticleTrails(preview, exposure, view.camera, field.particles());
     writeImage(o.output + "-preview.png", preview, ToneMap{exposure},
                {{"lightscope:particles", "particle trails over the scene"},
                 {"lightscope:selection", selection.description()}});
@@ -188,6 +193,7 @@ void addParticlesCommand(CLI::App& app, int& exitCode) {
         ->capture_default_str()
         ->check(CLI::Range(uint64_t(1), uint64_t(50'000'000)));
     addSelectionOptions(*cmd, o->selection, " of the photons the particles follow");
+    addCameraOptions(*cmd, o->view);
     cmd->add_option("--spawn-rate", e.spawnPerStep, "Particles spawned per step (may be < 1)")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);

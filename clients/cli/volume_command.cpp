@@ -2,6 +2,7 @@
 #include "volume_command.h"
 
 #include "accel/accel.h"
+#include "camera_options.h"
 #include "core/thread_pool.h"
 #include "image/image_io.h"
 #include "inspect/volume_preview.h"
@@ -11,7 +12,6 @@
 #include "progress.h"
 #include "scene_source.h"
 #include "selection_options.h"
-#include "sppm/camera_rays.h"
 #include "text_file.h"
 #include "trace/embree/cpu_photon_tracer.h"
 
@@ -29,6 +29,7 @@ struct VolumeOptions {
     int resolution = 64;
     float density = 1.0f;
     SelectionOptions selection;
+    CameraOptions view;
     uint64_t photons = 250000;
     int passes = 8;
     uint64_t seed = 1;
@@ -90,6 +91,8 @@ int runVolume(const VolumeOptions& o) {
     }
     const Selection selection = makeSelection(o.selection, scene);
     const ImageSize previewSize = imageSize(o.preview, "--preview");
+    const ChosenView view = chooseView(o.view, scene);
+    std::printf("%s\n", view.description.c_str());
     const VolumeBox box = o.box.empty() ? sceneBox(scene) : parseBox(o.box);
     Volume volume(box, {o.resolution, o.density}, selection);
     const VolumeFrame frame(box, volume);
@@ -110,7 +113,7 @@ int runVolume(const VolumeOptions& o) {
     writeVolumeVdb(o.output + ".vdb", volume, info);
     writeVolumeRaw(o.output + ".raw", volume);
     writeTextFile(o.output + ".json", volumeRawJson(volume, info, fileName(o.output + ".raw")));
-    const Image preview = renderVolumePreview(volume, box, defaultCamera(scene),
+    const Image preview = renderVolumePreview(volume, box, view.camera,
                                               {previewSize.width, previewSize.height, 2}, pool);
     const ToneMap toneMap{automaticExposure(preview)};
     writeImage(o.output + "-preview.png", preview, toneMap,
@@ -161,6 +164,7 @@ void addVolumeCommand(CLI::App& app, int& exitCode) {
                     "flux x density x the length it spends in a voxel")
         ->capture_default_str();
     addSelectionOptions(*cmd, o->selection, " of the photons deposited");
+    addCameraOptions(*cmd, o->view);
     cmd->add_option("-p,--photons", o->photons,
                     "Photons emitted per pass (a pass holds about 200 bytes per photon)")
         ->capture_default_str()

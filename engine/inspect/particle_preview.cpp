@@ -58,15 +58,15 @@ private:
 
 std::optional<ImagePoint> projectToImage(const Camera& camera, int width, int height, Vec3 world) {
     const Vec3 right = normalize(cross(camera.forward, camera.up));
-    const float tanHalfY = std::tan(0.5f * camera.yfov);
-    const float tanHalfX = tanHalfY * float(width) / float(height);
     const Vec3 d = world - camera.position;
     const float depth = dot(d, camera.forward);
     if (!(depth > camera.znear)) {
         return std::nullopt;
     }
-    const float sx = dot(d, right) / (depth * tanHalfX),
-                sy = dot(d, camera.up) / (depth * tanHalfY);
+    // Half the view's height at the point: it grows with the depth only in perspective.
+    const float halfY = camera.orthographic ? camera.ymag : depth * std::tan(0.5f * camera.yfov);
+    const float halfX = halfY * float(width) / float(height);
+    const float sx = dot(d, right) / halfX, sy = dot(d, camera.up) / halfY;
     return ImagePoint{0.5f * (sx + 1.0f) * float(width), 0.5f * (1.0f - sy) * float(height), depth};
 }
 

@@ -1,5 +1,5 @@
 // Particle trails drawn over an image from a camera: each trail point is projected with the
-// pinhole camera of CameraRays (its exact inverse) and consecutive points are joined by
+// camera model of CameraRays (its exact inverse) and consecutive points are joined by
 // anti-aliased lines that fade from the oldest point to the particle, which gets a dot.
 #pragma once
 

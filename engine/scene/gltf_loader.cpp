@@ -154,10 +154,7 @@ private:
             scene_.lights.push_back(std::move(*light));
         }
         if (node.camera >= 0) {
-            if (std::optional<Camera> camera =
-                    gltf::nodeCamera(model_, node, world, diag_, where)) {
-                scene_.cameras.push_back(std::move(*camera));
-            }
+            scene_.cameras.push_back(gltf::nodeCamera(model_, node, world, diag_, where));
         }
     }
 

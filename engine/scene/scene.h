@@ -95,15 +95,17 @@ struct Light {
     int gltfNode = -1;
 };
 
-// A perspective camera in world space.
+// A perspective or orthographic camera in world space.
 struct Camera {
     std::string name;
     Vec3 position{0, 0, 0};
     Vec3 forward{0, 0, -1};  // unit
     Vec3 up{0, 1, 0};        // unit, orthogonal to forward
-    float yfov = 0.6981317f; // radians
+    float yfov = 0.6981317f; // radians (perspective)
     float aspectRatio = 0;   // width / height; 0 = take it from the image
     float znear = 0.01f;     // metres
+    bool orthographic = false;
+    float ymag = 1; // orthographic: half the height of the view (metres); xmag = ymag x aspect
 };
 
 struct Scene {

@@ -1,4 +1,5 @@
-// Primary rays of a pinhole perspective camera through jittered pixel positions.
+// Primary rays of a pinhole perspective (or an orthographic) camera through jittered pixel
+// positions, and the default view of a scene without a camera.
 #pragma once
 
 #include "accel/accel.h"
@@ -7,7 +8,8 @@ namespace ls {
 
 class CameraRays {
 public:
-    // The scene camera drives the view; aspect ratio follows the image when the camera has none.
+    // The scene camera drives the view; the horizontal extent follows the image's aspect ratio
+    // (callers size the image from the camera's aspectRatio when it has one).
     CameraRays(const Camera& camera, int width, int height);
 
     // Ray through image position (x, y) in pixels, (0, 0) = top-left corner.
@@ -16,11 +18,19 @@ public:
 private:
     Camera camera_;
     Vec3 right_;
-    float tanHalfY_ = 0, tanHalfX_ = 0;
+    float halfY_ = 0, halfX_ = 0; // tangents of the half angles, or half extents (orthographic)
     int width_, height_;
 };
 
-// The camera to use for a scene: its first camera, or one that frames the scene bounds.
+// Elevation of the default view above the horizontal plane (glTF viewers raise theirs so a
+// flat scene, a floor plan or a terrain, is not seen edge-on).
+inline constexpr float kDefaultViewElevation = 0.52359878f; // 30 degrees
+
+// A view of the whole scene from glTF's front (+Z) raised by kDefaultViewElevation: looking at
+// the centre of the bounds from far enough that their bounding sphere fits the field of view.
+Camera framingCamera(const Scene& scene);
+
+// The camera to use for a scene: its first camera, or framingCamera.
 Camera defaultCamera(const Scene& scene);
 
 } // namespace ls

@@ -20,7 +20,7 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 
 RenderJob::RenderJob(const Scene& scene, RenderSettings settings, ThreadPool& pool)
     : settings_(settings), pool_(pool), accel_(scene), tracer_(accel_, pool, settings.trace),
-      renderer_(accel_, defaultCamera(scene),
+      renderer_(accel_, settings.camera ? *settings.camera : defaultCamera(scene),
                 withPhotonCount(settings.sppm, settings.photonsPerIteration)) {}
 
 IterationStats RenderJob::iterate() {

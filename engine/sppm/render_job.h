@@ -6,6 +6,7 @@
 #include "trace/embree/cpu_photon_tracer.h"
 
 #include <memory>
+#include <optional>
 
 namespace ls {
 
@@ -13,6 +14,7 @@ struct RenderSettings {
     SppmSettings sppm;
     TraceSettings trace;
     uint64_t photonsPerIteration = 200000;
+    std::optional<Camera> camera; // nothing: the scene's default camera (defaultCamera)
 };
 
 struct IterationStats {
@@ -25,7 +27,7 @@ struct IterationStats {
 
 class RenderJob {
 public:
-    // The scene must outlive the job. Uses the scene's first camera (or a framing one).
+    // The scene must outlive the job.
     RenderJob(const Scene& scene, RenderSettings settings, ThreadPool& pool);
 
     IterationStats iterate();

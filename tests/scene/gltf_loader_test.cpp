@@ -712,29 +712,34 @@ TEST(GltfLoader, EmissiveObjectsBecomeLightsAfterPunctualOnes) {
     expectNear(scene.materials[0].emission, {17, 17, 17});
 }
 
-TEST(GltfLoader, PerspectiveCamerasAreLoadedAndOrthographicOnesSkipped) {
+TEST(GltfLoader, PerspectiveAndOrthographicCamerasAreLoaded) {
     TestGltf t;
     t.push("cameras", {{"name", "main"},
                        {"type", "perspective"},
                        {"perspective", {{"yfov", 0.7}, {"znear", 0.05}}}});
     t.push("cameras", {{"type", "orthographic"},
-                       {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0}, {"zfar", 10}}}});
+                       {"orthographic", {{"xmag", 2}, {"ymag", 0.5}, {"znear", 0}, {"zfar", 10}}}});
     t.addRoot({{"camera", 0},
                {"translation", {0, 1, 3.8}},
                {"rotation", {0, kSqrtHalf, 0, kSqrtHalf}},
                {"scale", {1, 3, 1}}});
     t.addRoot({{"camera", 1}});
     const Scene scene = t.load();
-    ASSERT_EQ(scene.cameras.size(), 1u);
+    ASSERT_EQ(scene.cameras.size(), 2u);
     const Camera& camera = scene.cameras[0];
     EXPECT_EQ(camera.name, "main");
+    EXPECT_FALSE(camera.orthographic);
     expectNear(camera.position, {0, 1, 3.8f});
     expectNear(camera.forward, {-1, 0, 0});
     expectNear(camera.up, {0, 1, 0});
     EXPECT_FLOAT_EQ(camera.yfov, 0.7f);
     EXPECT_EQ(camera.aspectRatio, 0.0f);
     EXPECT_FLOAT_EQ(camera.znear, 0.05f);
-    EXPECT_TRUE(hasWarning(scene, "orthographic"));
+    const Camera& ortho = scene.cameras[1];
+    EXPECT_TRUE(ortho.orthographic);
+    EXPECT_FLOAT_EQ(ortho.ymag, 0.5f);
+    EXPECT_FLOAT_EQ(ortho.aspectRatio, 4.0f); // xmag / ymag
+    EXPECT_FALSE(hasWarning(scene, "orthographic"));
 }
 
 // --- extensions ---------------------------------------------------------------------------------
