@@ -8,7 +8,7 @@ packages=(
   libembree-dev
   libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
   libtinygltf-dev
-  libopenimageio-dev openimageio-tools
+  libopenimageio-dev openimageio-tools fonts-dejavu-core
   libopenvdb-dev libboost-iostreams-dev
   libspdlog-dev libcli11-dev libcpp-httplib-dev
   ocl-icd-opencl-dev opencl-headers pocl-opencl-icd

@@ -2,6 +2,7 @@
 #include "false_colour_output.h"
 
 #include "falsecolour/false_colour.h"
+#include "falsecolour/legend_image.h"
 #include "image/image_io.h"
 
 #include <fstream>
@@ -56,9 +57,13 @@ std::string writeFalseColour(const SppmRenderer& renderer, const FalseColourOpti
     const ImageMetadata metadata = {{"lightscope:false_colour_scalar", o.scalar},
                                     {"lightscope:false_colour_unit", unit},
                                     {"lightscope:colour_map", fc.legend.colourMapName}};
-    writeImage(output, fc.image, asIs, metadata);
+    const std::string caption = std::string(o.scalar == "mean" ? "RGB mean" : o.scalar) + " (" +
+                                unit + (fc.legend.scale.logarithmic ? "), log scale" : ")");
+    writeImage(output,
+               o.legend == "beside" ? withLegendBeside(fc.image, fc.legend, caption) : fc.image,
+               asIs, metadata);
     const std::string base = stem(output);
-    writeImage(base + "-legend.png", renderLegend(fc.legend, 512, 64), asIs);
+    writeImage(base + "-legend.png", labelledLegend(fc.legend, caption, 512), asIs);
     nlohmann::json ticks = nlohmann::json::array(), edges = nlohmann::json::array();
     for (const LegendMark& t : fc.legend.ticks) {
         ticks.push_back({{"value", t.value}, {"position", t.position}, {"label", t.label}});

@@ -14,11 +14,13 @@ struct FalseColourOptions {
     std::string map = "viridis";
     std::string range = "auto"; // "auto" (1st-99th percentile) or "MIN,MAX"
     bool logarithmic = false;
-    int bands = 0; // contour bands (isolux lines), 0 = none
+    int bands = 0;               // contour bands (isolux lines), 0 = none
+    std::string legend = "file"; // "file": OUTPUT-legend.png only; "beside": also in the image
 };
 
 // Writes the false-colour image to `output` (PNG/JPEG: the map colours; EXR: the same colours,
-// linear) and the legend to OUTPUT-legend.png and OUTPUT-legend.json (without the extension).
+// linear) and the legend to OUTPUT-legend.png (the bar with its values and unit) and
+// OUTPUT-legend.json (without the extension); with legend "beside" the image has it at its right.
 // Returns a one-line summary (range and unit).
 std::string writeFalseColour(const SppmRenderer& renderer, const FalseColourOptions& options,
                              const std::string& output);

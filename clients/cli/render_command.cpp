@@ -1,14 +1,17 @@
 // `lightscope render`; see render_command.h.
 #include "render_command.h"
 
+#include "camera_options.h"
 #include "core/thread_pool.h"
 #include "false_colour_output.h"
 #include "image/image_io.h"
+#include "number_list.h"
 #include "progress.h"
 #include "scene_source.h"
 #include "selection_options.h"
 #include "sppm/render_job.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -30,11 +33,12 @@ struct RenderOptions {
     uint64_t photons = 200000;
     uint64_t seed = 1;
     unsigned threads = 0;
-    std::string exposure = "0";
+    std::string exposure = "auto";
     int maxDepth = 16;
     float radius = 0;
     float alpha = 2.0f / 3.0f;
     SelectionOptions selection;
+    CameraOptions view;
     FalseColourOptions falseColour; // scalar empty: a beauty render
 };
 
@@ -59,7 +63,23 @@ float parseExposure(const std::string& text) {
     return ev;
 }
 
-int runRender(const RenderOptions& o, bool iterationsGiven) {
+// The image size: as given, except that a camera with an aspect ratio sets the side not given.
+ImageSize imageSizeFor(const Camera& camera, const RenderOptions& o, bool widthGiven,
+                       bool heightGiven) {
+    ImageSize size{o.width, o.height};
+    if (camera.aspectRatio > 0 && !(widthGiven && heightGiven)) {
+        if (heightGiven) {
+            size.width =
+                std::clamp(int(std::lround(float(o.height) * camera.aspectRatio)), 1, 16384);
+        } else {
+            size.height =
+                std::clamp(int(std::lround(float(o.width) / camera.aspectRatio)), 1, 16384);
+        }
+    }
+    return size;
+}
+
+int runRender(const RenderOptions& o, bool iterationsGiven, bool widthGiven, bool heightGiven) {
     const Scene scene = loadScene(o.scene);
     for (const auto& w : scene.warnings) {
         spdlog::warn("{}: {}", scene.source, w);
@@ -67,10 +87,14 @@ int runRender(const RenderOptions& o, bool iterationsGiven) {
     if (scene.lights.empty()) {
         spdlog::warn("{}: the scene has no lights; the image will be black", scene.source);
     }
+    const ChosenView view = chooseView(o.view, scene);
+    const ImageSize size = imageSizeFor(view.camera, o, widthGiven, heightGiven);
+    std::printf("%s\n", view.description.c_str());
     ThreadPool pool(o.threads);
     RenderSettings settings;
-    settings.sppm.width = o.width;
-    settings.sppm.height = o.height;
+    settings.camera = view.camera;
+    settings.sppm.width = size.width;
+    settings.sppm.height = size.height;
     settings.sppm.alpha = o.alpha;
     settings.sppm.initialRadius = o.radius;
     settings.sppm.seed = o.seed;
@@ -80,8 +104,8 @@ int runRender(const RenderOptions& o, bool iterationsGiven) {
     settings.sppm.selection = makeSelection(o.selection, scene);
     spdlog::info(
         "{}: {} objects, {} triangles, {} lights; {}x{} px, {} photons/iteration, {} threads",
-        scene.source, scene.objects.size(), scene.triangleCount(), scene.lights.size(), o.width,
-        o.height, o.photons, pool.size());
+        scene.source, scene.objects.size(), scene.triangleCount(), scene.lights.size(), size.width,
+        size.height, o.photons, pool.size());
     RenderJob job(scene, settings, pool);
 
     const int maxIterations =
@@ -123,9 +147,9 @@ int runRender(const RenderOptions& o, bool iterationsGiven) {
         } else {
             writeImage(output, image, toneMap, metadata);
         }
-        std::printf("wrote %s (%dx%d px, %d iterations, %.1f M photons, exposure %+.2f EV)\n",
-                    output.c_str(), o.width, o.height, job.renderer().iterations(),
-                    double(photons) * 1e-6, toneMap.exposure);
+        std::printf("wrote %s (%dx%d px, %d iterations, %.1f M photons, exposure %+.2f EV%s)\n",
+                    output.c_str(), size.width, size.height, job.renderer().iterations(),
+                    double(photons) * 1e-6, toneMap.exposure, o.exposure == "auto" ? ", auto" : "");
     }
     std::printf("time %s; tracing %s photons/s, %s segments/s (%s segments/s over the whole run)\n",
                 formatDuration(elapsed).c_str(), millions(double(photons) / traceSeconds).c_str(),
@@ -158,6 +182,11 @@ void addRenderLikeCommand(CLI::App& app, const char* name, const char* descripti
                         "Contour bands with dark edges (isolux lines); 0 = smooth")
             ->capture_default_str()
             ->check(CLI::Range(0, 64));
+        cmd->add_option("--legend", options->falseColour.legend,
+                        "'file': the legend (colour bar, values, unit) in OUTPUT-legend.png; "
+                        "'beside': also composited at the right of the image")
+            ->capture_default_str()
+            ->check(CLI::IsMember({"file", "beside"}));
     }
     addSelectionOptions(*cmd, options->selection,
                         " of the photons shown (other than all, emission the camera sees "
@@ -167,12 +196,16 @@ void addRenderLikeCommand(CLI::App& app, const char* name, const char* descripti
                     "Output image, repeatable: .exr (linear radiance, W/(m^2 sr)) or .png/.jpg "
                     "(tone-mapped sRGB)")
         ->capture_default_str();
-    cmd->add_option("-W,--width", options->width, "Image width (pixels)")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 16384));
-    cmd->add_option("-H,--height", options->height, "Image height (pixels)")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 16384));
+    addCameraOptions(*cmd, options->view);
+    auto* width = cmd->add_option("-W,--width", options->width,
+                                  "Image width (pixels); with a camera aspect ratio and no "
+                                  "--height, the height follows from it")
+                      ->capture_default_str()
+                      ->check(CLI::Range(1, 16384));
+    auto* height =
+        cmd->add_option("-H,--height", options->height, "Image height (pixels); see --width")
+            ->capture_default_str()
+            ->check(CLI::Range(1, 16384));
     auto* iterations =
         cmd->add_option("-n,--iterations", options->iterations, "Iterations (photon passes) to run")
             ->capture_default_str()
@@ -193,8 +226,9 @@ void addRenderLikeCommand(CLI::App& app, const char* name, const char* descripti
                     "Worker threads, each pinned to a core (0 = one per core)")
         ->capture_default_str();
     cmd->add_option("-e,--exposure", options->exposure,
-                    "PNG/JPEG exposure in EV (stops): 0 maps 1 cd/m^2 to white; 'auto' maps the "
-                    "99th-percentile luminance to 90 % white. Ignored for EXR")
+                    "PNG/JPEG exposure in EV (stops): 'auto' maps the 99th-percentile luminance "
+                    "to 90 % white (the EV chosen is printed); 0 maps 1 cd/m^2 to white. Ignored "
+                    "for EXR")
         ->capture_default_str();
     cmd->add_option("--max-depth", options->maxDepth,
                     "Maximum interactions per photon path and specular bounces per camera path")
@@ -208,8 +242,9 @@ void addRenderLikeCommand(CLI::App& app, const char* name, const char* descripti
     cmd->add_option("--alpha", options->alpha, "SPPM radius reduction alpha in (0, 1)")
         ->capture_default_str()
         ->check(CLI::Range(0.01f, 0.99f));
-    cmd->callback([options, iterations, &exitCode] {
-        exitCode = runRender(*options, iterations->count() > 0);
+    cmd->callback([options, iterations, width, height, &exitCode] {
+        exitCode =
+            runRender(*options, iterations->count() > 0, width->count() > 0, height->count() > 0);
     });
 }
 

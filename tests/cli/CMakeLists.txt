@@ -10,3 +10,7 @@ lightscope_test(remote_cli_test remote_cli_test.cpp)
 target_link_libraries(remote_cli_test PRIVATE lightscope_server_test_support)
 target_compile_definitions(remote_cli_test PRIVATE LIGHTSCOPE_CLI="$<TARGET_FILE:lightscope>")
 add_dependencies(remote_cli_test lightscope lightscope-server)
+# Views (default, scene cameras, --look-from), exposure and the false-colour legend beside.
+lightscope_test(view_cli_test view_cli_test.cpp)
+target_compile_definitions(view_cli_test PRIVATE LIGHTSCOPE_CLI="$<TARGET_FILE:lightscope>")
+add_dependencies(view_cli_test lightscope)
