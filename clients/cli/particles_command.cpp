@@ -123,8 +123,6 @@ int runParticles(ParticlesOptions o) {
     }
     const Selection selection = makeSelection(o.selection, scene);
     const ImageSize previewSize = imageSize(o.preview, "--preview");
-    const ChosenView view = chooseView(o.view, scene);
-    std::printf("%s\n", view.description.c_str());
     const std::vector<float> emitter = numberList(o.emitter, "--emitter", 4);
     o.settings.centre = {emitter[0], emitter[1], emitter[2]};
     o.settings.radius = emitter[3];
@@ -132,6 +130,8 @@ int runParticles(ParticlesOptions o) {
     ThreadPool pool(o.threads);
     const Accel accel(scene);
     ParticleField field(accel, o.settings, selection);
+    const ChosenView view = chooseView(o.view, scene); // after the checks of the emitter
+    std::printf("%s\n", view.description.c_str());
     TraceSettings trace;
     trace.seed = o.settings.seed;
     CpuPhotonTracer tracer(accel, pool, trace);

@@ -91,10 +91,10 @@ int runVolume(const VolumeOptions& o) {
     }
     const Selection selection = makeSelection(o.selection, scene);
     const ImageSize previewSize = imageSize(o.preview, "--preview");
-    const ChosenView view = chooseView(o.view, scene);
-    std::printf("%s\n", view.description.c_str());
     const VolumeBox box = o.box.empty() ? sceneBox(scene) : parseBox(o.box);
     Volume volume(box, {o.resolution, o.density}, selection);
+    const ChosenView view = chooseView(o.view, scene); // after the checks of the box
+    std::printf("%s\n", view.description.c_str());
     const VolumeFrame frame(box, volume);
 
     ThreadPool pool(o.threads);
