@@ -36,3 +36,6 @@ endforeach()
 if(LIGHTSCOPE_TESTS)
   find_package(GTest REQUIRED)
 endif()
+
+# OpenCL (the GPU backend; PoCL in tests). Optional: without it only the Embree backend is built.
+find_package(OpenCL 1.2)

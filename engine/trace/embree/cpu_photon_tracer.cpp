@@ -3,6 +3,7 @@
 
 #include "core/rng.h"
 #include "shading/bsdf.h"
+#include "trace/escape_bounds.h"
 
 namespace ls {
 
@@ -42,20 +43,7 @@ CpuPhotonTracer::CpuPhotonTracer(const Accel& accel, ThreadPool& pool, TraceSett
     : accel_(accel), pool_(pool), settings_(settings), lights_(accel.scene()) {
     settings_.maxDepth = std::clamp(settings_.maxDepth, 1, 250);
     settings_.photonsPerBlock = std::max(1u, settings_.photonsPerBlock);
-    // Escaping photons end where they leave the box around the geometry and the punctual lights,
-    // so their last segment still crosses every probe placed in the scene.
-    escapeBounds_ = accel.scene().bounds;
-    for (const Light& light : accel.scene().lights) {
-        if (light.type == LightType::Point || light.type == LightType::Spot) {
-            escapeBounds_.add(light.position);
-        }
-    }
-    if (escapeBounds_.empty()) {
-        escapeBounds_.add(Vec3{});
-    }
-    const float margin = 0.01f * std::max(1.0f, escapeBounds_.diagonal());
-    escapeBounds_.lo -= Vec3{margin, margin, margin};
-    escapeBounds_.hi += Vec3{margin, margin, margin};
+    escapeBounds_ = photonEscapeBounds(accel.scene());
 }
 
 void CpuPhotonTracer::trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) {

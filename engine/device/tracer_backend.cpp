@@ -1,0 +1,75 @@
+// Backend choice; see tracer_backend.h.
+#include "device/tracer_backend.h"
+
+#include "trace/embree/cpu_photon_tracer.h"
+
+#include <spdlog/spdlog.h>
+
+#ifdef LIGHTSCOPE_HAVE_OPENCL
+#include "device/opencl_devices.h"
+#include "device/program_cache.h"
+#include "trace/opencl/opencl_photon_tracer.h"
+#endif
+
+namespace ls {
+
+bool openClBuilt() {
+#ifdef LIGHTSCOPE_HAVE_OPENCL
+    return true;
+#else
+    return false;
+#endif
+}
+
+namespace {
+
+TracerBackend embree(const Accel& accel, ThreadPool& pool, const TraceSettings& settings,
+                     std::string fallbackReason) {
+    if (!fallbackReason.empty()) {
+        spdlog::warn("OpenCL backend unavailable, tracing on Embree: {}", fallbackReason);
+    }
+    return {std::make_unique<CpuPhotonTracer>(accel, pool, settings), "embree",
+            std::move(fallbackReason)};
+}
+
+#ifdef LIGHTSCOPE_HAVE_OPENCL
+const std::vector<OpenClDevice>& machineDevices() {
+    static const std::vector<OpenClDevice> devices = enumerateOpenClDevices();
+    return devices;
+}
+#endif
+
+} // namespace
+
+TracerBackend makePhotonTracer(const Accel& accel, ThreadPool& pool, const TraceSettings& settings,
+                               const DeviceSpec& devices) {
+    if (!devices.usesOpenCl()) {
+        return embree(accel, pool, settings, {});
+    }
+#ifdef LIGHTSCOPE_HAVE_OPENCL
+    try {
+        std::vector<OpenClDevice> chosen = selectOpenClDevices(devices, machineDevices());
+        if (chosen.empty()) {
+            return embree(accel, pool, settings, "no OpenCL device on this machine");
+        }
+        std::string name = "opencl";
+        for (const OpenClDevice& d : chosen) {
+            name += " [" + d.describe() + "]";
+        }
+        auto tracer = std::make_unique<OpenClPhotonTracer>(accel.scene(), settings, chosen);
+        return {std::move(tracer), name, {}};
+    } catch (const DeviceMemoryError&) {
+        throw;
+    } catch (const cl::Error& e) {
+        return embree(accel, pool, settings,
+                      std::string(e.what()) + " failed (OpenCL error " + std::to_string(e.err()) +
+                          ")");
+    } catch (const std::exception& e) {
+        return embree(accel, pool, settings, e.what());
+    }
+#else
+    return embree(accel, pool, settings, "this build has no OpenCL backend");
+#endif
+}
+
+} // namespace ls
