@@ -1,6 +1,7 @@
 // Status mapping and call logging; see call_guard.h.
 #include "server/call_guard.h"
 
+#include "device/device_memory_error.h"
 #include "scene/gltf_loader.h"
 #include "select/selection.h"
 #include "server/storage_error.h"
@@ -63,6 +64,8 @@ grpc::Status statusOf(std::exception_ptr error) {
         std::rethrow_exception(error);
     } catch (const ApiError& e) {
         return {codeOf(e.code()), e.what()};
+    } catch (const DeviceMemoryError& e) { // names the device and the sizes
+        return {grpc::StatusCode::RESOURCE_EXHAUSTED, e.what()};
     } catch (const SceneError& e) {
         return {grpc::StatusCode::INVALID_ARGUMENT, e.what()};
     } catch (const std::invalid_argument& e) { // SelectionError and engine validation

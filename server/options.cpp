@@ -1,6 +1,8 @@
 // Server options; see options.h.
 #include "server/options.h"
 
+#include "device/device_spec.h"
+
 #include <CLI/CLI.hpp>
 #include <stdexcept>
 
@@ -41,9 +43,20 @@ void addServerOptions(CLI::App& app, ServerOptions& o) {
                  "Allow bearer tokens over plaintext on a non-loopback --listen address");
     app.add_option("--threads", o.threads, "Render threads shared by all sessions; 0 = all cores")
         ->capture_default_str();
-    app.add_option("--devices", o.devices, "Render devices; 'cpu' (Embree) is the one backend")
+    app.add_option("--devices", o.devices,
+                   "Render devices: cpu (Embree), gpu (every OpenCL GPU), all (every OpenCL "
+                   "device) or opencl:N[,N...]; OpenCL falls back to Embree when it cannot run")
         ->capture_default_str()
-        ->check(CLI::IsMember({"cpu"}));
+        ->check(CLI::Validator(
+            [](const std::string& text) {
+                try {
+                    parseDeviceSpec(text);
+                    return std::string();
+                } catch (const std::invalid_argument& e) {
+                    return std::string(e.what());
+                }
+            },
+            "DEVICES"));
     app.add_option("--session-idle-timeout", o.sessionIdleSeconds,
                    "Seconds after which a session with no watchers and no calls is closed")
         ->capture_default_str()

@@ -52,7 +52,9 @@ void Session::setCamera(const Camera& camera) {
 void Session::setSettings(const RenderSettings& engine, pb::RenderSettings settings) {
     std::lock_guard lock(mutex_);
     checkSessionMemory(live_->estimatedBytes(engine), limits_.maxSessionMemoryBytes, "settings");
-    pendingSettings_.emplace(engine, std::move(settings));
+    RenderSettings onDevices = engine;
+    onDevices.devices = live_->settings().devices; // the server's choice, not the client's
+    pendingSettings_.emplace(onDevices, std::move(settings));
     if (state_ == pb::SESSION_STATE_FINISHED) {
         state_ = pb::SESSION_STATE_RUNNING; // a new max_iterations may allow more passes
     }

@@ -65,9 +65,11 @@ std::shared_ptr<Session> SessionManager::create(Reservation place, const Scene& 
         id = newSessionId(nextId_++);
     }
     // The accelerator builds here, outside the lock, on the caller's thread.
+    RenderSettings onDevices = engine;
+    onDevices.devices = parseDeviceSpec(options_.devices); // validated when the options were read
     auto session =
-        std::make_shared<Session>(id, place.sceneId(), scene, engine, std::move(settings), camera,
-                                  paused, pool_, options_.limits);
+        std::make_shared<Session>(id, place.sceneId(), scene, onDevices, std::move(settings),
+                                  camera, paused, pool_, options_.limits);
     {
         std::lock_guard lock(mutex_);
         if (stopping_) {

@@ -1,6 +1,7 @@
 // Backend choice; see tracer_backend.h.
 #include "device/tracer_backend.h"
 
+#include "device/device_memory_error.h"
 #include "trace/embree/cpu_photon_tracer.h"
 
 #include <spdlog/spdlog.h>
@@ -33,6 +34,37 @@ TracerBackend embree(const Accel& accel, ThreadPool& pool, const TraceSettings& 
 }
 
 #ifdef LIGHTSCOPE_HAVE_OPENCL
+// The OpenCL tracer until a pass fails on its device (a lost device, a driver error): that pass
+// and all after it run on Embree, so the session keeps going with the same photons.
+class FallbackTracer final : public PhotonTracer {
+public:
+    FallbackTracer(std::unique_ptr<PhotonTracer> device, const Accel& accel, ThreadPool& pool,
+                   const TraceSettings& settings)
+        : device_(std::move(device)), accel_(accel), pool_(pool), settings_(settings) {}
+
+    void trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) override {
+        if (!cpu_) {
+            try {
+                device_->trace(pass, photonCount, batch);
+                return;
+            } catch (const std::exception& e) {
+                spdlog::error("OpenCL pass {} failed, tracing on Embree from now on: {}", pass,
+                              e.what());
+                cpu_ = std::make_unique<CpuPhotonTracer>(accel_, pool_, settings_);
+                device_.reset();
+            }
+        }
+        cpu_->trace(pass, photonCount, batch);
+    }
+
+private:
+    std::unique_ptr<PhotonTracer> device_;
+    std::unique_ptr<CpuPhotonTracer> cpu_;
+    const Accel& accel_;
+    ThreadPool& pool_;
+    TraceSettings settings_;
+};
+
 const std::vector<OpenClDevice>& machineDevices() {
     static const std::vector<OpenClDevice> devices = enumerateOpenClDevices();
     return devices;
@@ -57,7 +89,8 @@ TracerBackend makePhotonTracer(const Accel& accel, ThreadPool& pool, const Trace
             name += " [" + d.describe() + "]";
         }
         auto tracer = std::make_unique<OpenClPhotonTracer>(accel.scene(), settings, chosen);
-        return {std::move(tracer), name, {}};
+        return {
+            std::make_unique<FallbackTracer>(std::move(tracer), accel, pool, settings), name, {}};
     } catch (const DeviceMemoryError&) {
         throw;
     } catch (const cl::Error& e) {

@@ -12,7 +12,8 @@ namespace ls {
 
 LiveSession::Pipeline::Pipeline(std::unique_ptr<Scene> s, const RenderSettings& settings,
                                 const Camera& camera, ThreadPool& pool)
-    : scene(std::move(s)), accel(*scene), tracer(accel, pool, settings.trace),
+    : scene(std::move(s)), accel(*scene),
+      tracer(makePhotonTracer(accel, pool, settings.trace, settings.devices)),
       renderer(accel, camera, [&] {
           SppmSettings sppm = settings.sppm;
           sppm.photonsPerPass = settings.photonsPerIteration;
@@ -205,7 +206,8 @@ const SppmRenderer& LiveSession::renderer() const {
 
 void LiveSession::trace() {
     const auto start = std::chrono::steady_clock::now();
-    pipeline_->tracer.trace(static_cast<uint32_t>(pass_), settings_.photonsPerIteration, batch_);
+    pipeline_->tracer.tracer->trace(static_cast<uint32_t>(pass_), settings_.photonsPerIteration,
+                                    batch_);
     traceSeconds_ = secondsSince(start);
     batchTraced_ = true;
 }

@@ -69,7 +69,7 @@ public:
     struct Pipeline {
         std::unique_ptr<Scene> scene; // first: the accelerator and everything after refer to it
         Accel accel;
-        CpuPhotonTracer tracer;
+        TracerBackend tracer; // Embree, or OpenCL with Embree as its fall back
         SppmRenderer renderer;
         Pipeline(std::unique_ptr<Scene> scene, const RenderSettings& settings, const Camera& camera,
                  ThreadPool& pool);

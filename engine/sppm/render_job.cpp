@@ -19,15 +19,16 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 } // namespace
 
 RenderJob::RenderJob(const Scene& scene, RenderSettings settings, ThreadPool& pool)
-    : settings_(settings), pool_(pool), accel_(scene), tracer_(accel_, pool, settings.trace),
+    : settings_(settings), pool_(pool), accel_(scene),
+      tracer_(makePhotonTracer(accel_, pool, settings.trace, settings.devices)),
       renderer_(accel_, defaultCamera(scene),
                 withPhotonCount(settings.sppm, settings.photonsPerIteration)) {}
 
 IterationStats RenderJob::iterate() {
     IterationStats stats;
     const auto start = std::chrono::steady_clock::now();
-    tracer_.trace(static_cast<uint32_t>(renderer_.iterations()), settings_.photonsPerIteration,
-                  batch_);
+    tracer_.tracer->trace(static_cast<uint32_t>(renderer_.iterations()),
+                          settings_.photonsPerIteration, batch_);
     const SegmentBatch& batch = batch_;
     stats.traceSeconds = secondsSince(start);
     stats.photons = batch.photonCount;

@@ -2,8 +2,8 @@
 // wired together, advanced one iteration (one photon pass) at a time.
 #pragma once
 
+#include "device/tracer_backend.h"
 #include "sppm/sppm_renderer.h"
-#include "trace/embree/cpu_photon_tracer.h"
 
 #include <memory>
 
@@ -13,6 +13,7 @@ struct RenderSettings {
     SppmSettings sppm;
     TraceSettings trace;
     uint64_t photonsPerIteration = 200000;
+    DeviceSpec devices; // tracer backend: Embree (cpu) or OpenCL devices
 };
 
 struct IterationStats {
@@ -30,14 +31,14 @@ public:
 
     IterationStats iterate();
     const SppmRenderer& renderer() const { return renderer_; }
-    const CpuPhotonTracer& tracer() const { return tracer_; }
+    const TracerBackend& tracer() const { return tracer_; }
     Image image() const { return renderer_.image(); }
 
 private:
     RenderSettings settings_;
     ThreadPool& pool_;
     Accel accel_;
-    CpuPhotonTracer tracer_;
+    TracerBackend tracer_;
     SppmRenderer renderer_;
     SegmentBatch batch_; // reused by every iteration
 };

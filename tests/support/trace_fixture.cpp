@@ -29,11 +29,13 @@ RenderSettings smallRenderSettings(int size, uint64_t photons, uint64_t seed) {
     settings.sppm.seed = seed;
     settings.trace.seed = seed;
     settings.photonsPerIteration = photons;
+    settings.devices = testDevices();
     return settings;
 }
 
 TracedScene::TracedScene(Scene s, unsigned threads, TraceSettings settings)
-    : scene(std::move(s)), accel(scene), pool(threads), tracer(accel, pool, settings) {}
+    : scene(std::move(s)), accel(scene), pool(threads),
+      backend(makeTestTracer(accel, pool, settings)), tracer(*backend.tracer) {}
 
 EnergyTally TracedScene::traceSegments(int passes, uint64_t photonsPerPass,
                                        const std::function<void(const Segment&)>& visit) {

@@ -1,5 +1,6 @@
 // Test fixture pieces for tracer and SPPM tests: a scene loaded from a GltfBuilder through the
-// real GLB loader, with its accelerator, a thread pool and a CPU photon tracer.
+// real GLB loader, with its accelerator, a thread pool and the photon tracer of the test backend
+// (support/test_backend.h: Embree unless LIGHTSCOPE_TEST_DEVICES names OpenCL devices).
 #pragma once
 
 #include "accel/accel.h"
@@ -7,7 +8,7 @@
 #include "scene/gltf_builder.h"
 #include "scene/scene.h"
 #include "sppm/render_job.h"
-#include "trace/embree/cpu_photon_tracer.h"
+#include "support/test_backend.h"
 
 #include <functional>
 #include <memory>
@@ -21,14 +22,15 @@ Scene loadBuilt(const GltfBuilder& builder, const std::string& name);
 ObjectId objectNamed(const Scene& scene, const std::string& name);
 
 // Settings for small test renders: size x size pixels, `photons` per iteration, one seed for the
-// camera and the photons.
+// camera and the photons, on the test backend.
 RenderSettings smallRenderSettings(int size, uint64_t photons, uint64_t seed = 1);
 
 struct TracedScene {
     Scene scene;
     Accel accel;
     ThreadPool pool;
-    CpuPhotonTracer tracer;
+    TracerBackend backend;
+    PhotonTracer& tracer;
 
     TracedScene(Scene s, unsigned threads, TraceSettings settings = {});
 

@@ -5,21 +5,15 @@
 // speed, so that a slow device gets fewer photons and all finish together.
 #pragma once
 
+#include "device/device_memory_error.h"
 #include "device/opencl_devices.h"
 #include "trace/opencl/device_scene.h"
 #include "trace/photon_tracer.h"
 
 #include <memory>
-#include <stdexcept>
 #include <vector>
 
 namespace ls {
-
-// The scene and the pass buffers do not fit a device; what() names it and the sizes.
-class DeviceMemoryError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 struct OpenClTraceOptions {
     size_t workGroupSize = 0;                  // 0 = the driver's choice
