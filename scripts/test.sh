@@ -8,6 +8,7 @@
 #      no leak and no memory error,
 #   4. the tracer, renderer and thread-pool tests under ThreadSanitizer (build-tsan),
 #   5. the whole ctest suite (build-test): unit, physics, loader, server, client and CLI tests,
+#      then a few tracer and tool tests again on the OpenCL backend (PoCL),
 #   6. the browser page: its unit tests (vitest) and an end-to-end run in Debian's Chromium.
 # Usage: scripts/test.sh                     everything
 #        LIGHTSCOPE_QUICK=1 scripts/test.sh  the main suite only
@@ -54,6 +55,15 @@ echo "== npm packages of the Node client test"
 echo "== build and run the test suite (build-test)"
 "$root/scripts/build.sh" "$root/build-test"
 ctest --test-dir "$root/build-test" --output-on-failure --parallel 2 --timeout 900
+
+# The OpenCL backend (built when OpenCL is found; PoCL's CPU device in CI) through the tests that
+# read the tracer's output via the shared fixture: LIGHTSCOPE_TEST_DEVICES picks the backend, and
+# a fall back to Embree fails the test. Kept to the short ones; the rest run the same way by hand.
+if [ -x "$root/build-test/tests/opencl/opencl_tracer_test" ]; then
+  echo "== tracer and tool tests on the OpenCL backend (LIGHTSCOPE_TEST_DEVICES=opencl:0)"
+  LIGHTSCOPE_TEST_DEVICES=opencl:0 ctest --test-dir "$root/build-test" --output-on-failure \
+    --timeout 900 -R 'Determinism\.|EnrichedState\.|Probe\.PointLight|LightPathsTest\.'
+fi
 
 echo "== the browser page (web/): vitest, then Chromium end to end against the server"
 "$root/scripts/web-build.sh"

@@ -3,13 +3,16 @@
 // state of every vertex. PoCL shows two CPU devices here (POCL_DEVICES="pthread pthread").
 #include "core/units.h"
 #include "device/opencl_devices.h"
+#include "device/program_cache.h"
 #include "scene/demo_scenes.h"
 #include "support/trace_fixture.h"
 #include "trace/opencl/opencl_photon_tracer.h"
 
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 namespace ls {
 namespace {
@@ -67,6 +70,38 @@ TEST(OpenClDevices, PoclIsListedWithNameMemoryAndComputeUnitsGpusFirst) {
     EXPECT_TRUE(selectOpenClDevices(parseDeviceSpec("cpu"), all).empty());
 }
 
+TEST(ProgramCache, KeepsOneBinaryPerSourceAndDeviceAndReportsBuildLogs) {
+    const std::filesystem::path folder =
+        std::filesystem::temp_directory_path() / ("ls-kernels-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(folder);
+    ASSERT_EQ(setenv("LIGHTSCOPE_KERNEL_CACHE", folder.c_str(), 1), 0);
+    const std::vector<OpenClDevice> d = devices(1);
+    ASSERT_FALSE(d.empty());
+    const cl::Context context(d[0].device);
+    const std::string source = "__kernel void twice(__global float* x) { x[0] *= 2.0f; }";
+    const auto binaries = [&] {
+        return std::distance(std::filesystem::directory_iterator(folder),
+                             std::filesystem::directory_iterator());
+    };
+    buildProgram(context, d[0], source, "");
+    EXPECT_EQ(binaries(), 1);
+    const cl::Program cached = buildProgram(context, d[0], source, "");
+    EXPECT_EQ(binaries(), 1) << "the second build came from the cache";
+    EXPECT_NO_THROW(cl::Kernel(cached, "twice"));
+    buildProgram(context, d[0], source, "-DOTHER=1");
+    EXPECT_EQ(binaries(), 2) << "other options, another binary";
+    try {
+        buildProgram(context, d[0], "__kernel void broken(__global float* x) { x[0] = y; }", "");
+        ADD_FAILURE() << "a broken program built";
+    } catch (const ProgramBuildError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(d[0].name), std::string::npos) << what;
+        EXPECT_NE(what.find("error"), std::string::npos) << "the driver's log: " << what;
+    }
+    unsetenv("LIGHTSCOPE_KERNEL_CACHE");
+    std::filesystem::remove_all(folder);
+}
+
 TEST(OpenClTracer, EnergyIsBookkeptExactlyAndEmittedEqualsTheLightPower) {
     TraceSettings settings;
     settings.maxDepth = 64;
@@ -106,6 +141,19 @@ TEST(OpenClTracer, PathsDoNotDependOnWorkGroupSizeOrDeviceCount) {
     SegmentBatch other;
     one.trace(4, 20'000, other);
     EXPECT_FALSE(samePaths(a, other)) << "the pass index had no effect";
+}
+
+TEST(OpenClTracer, ASceneOverTheDeviceBudgetIsRefusedNamingDeviceAndSizes) {
+    const std::vector<OpenClDevice> d = devices(1);
+    ASSERT_FALSE(d.empty());
+    try {
+        OpenClPhotonTracer tracer(cornell(), {}, d, {.memoryBudgetBytes = 1 << 20});
+        ADD_FAILURE() << "a scene of " << DeviceScene(cornell()).bytes() << " bytes fit 1 MiB";
+    } catch (const DeviceMemoryError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(d[0].name), std::string::npos) << what;
+        EXPECT_NE(what.find("1 MiB usable"), std::string::npos) << what;
+    }
 }
 
 TEST(OpenClTracer, EveryPathIsAChainOfEnrichedVertices) {

@@ -76,13 +76,14 @@ OpenClPhotonTracer::OpenClPhotonTracer(const Scene& scene, TraceSettings setting
         const size_t passBytes = d->launchPhotons * photonBytes;
         const size_t largest = std::max(d->launchPhotons * stride * sizeof(PathVertex),
                                         scene_.bvh.triangles().size() * sizeof(FlatTriangle));
-        if (scene_.bytes() + passBytes > info.globalMemoryBytes * 9 / 10 ||
-            largest > info.maxAllocationBytes) {
-            throw DeviceMemoryError(
-                "the scene (" + mebibytes(scene_.bytes()) + ") and one launch's photon paths (" +
-                mebibytes(passBytes) + ") do not fit " + info.describe() + ": " +
-                mebibytes(info.globalMemoryBytes * 9 / 10) + " usable, largest buffer " +
-                mebibytes(info.maxAllocationBytes));
+        const uint64_t budget = options_.memoryBudgetBytes > 0 ? options_.memoryBudgetBytes
+                                                               : info.globalMemoryBytes * 9 / 10;
+        if (scene_.bytes() + passBytes > budget || largest > info.maxAllocationBytes) {
+            throw DeviceMemoryError("the scene (" + mebibytes(scene_.bytes()) +
+                                    ") and one launch's photon paths (" + mebibytes(passBytes) +
+                                    ") do not fit " + info.describe() + ": " + mebibytes(budget) +
+                                    " usable, largest buffer " +
+                                    mebibytes(info.maxAllocationBytes));
         }
         d->context = cl::Context(info.device);
         d->queue = cl::CommandQueue(d->context, info.device);

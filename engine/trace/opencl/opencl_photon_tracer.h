@@ -18,6 +18,7 @@ namespace ls {
 struct OpenClTraceOptions {
     size_t workGroupSize = 0;                  // 0 = the driver's choice
     size_t passBufferBytes = size_t(64) << 20; // per device: path vertices of one launch
+    uint64_t memoryBudgetBytes = 0;            // per device; 0 = 90 % of the device's global memory
 };
 
 class OpenClPhotonTracer final : public PhotonTracer {
