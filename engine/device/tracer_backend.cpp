@@ -89,6 +89,7 @@ TracerBackend makePhotonTracer(const Accel& accel, ThreadPool& pool, const Trace
             name += " [" + d.describe() + "]";
         }
         auto tracer = std::make_unique<OpenClPhotonTracer>(accel.scene(), settings, chosen);
+        spdlog::info("tracing photons on {}", name);
         return {
             std::make_unique<FallbackTracer>(std::move(tracer), accel, pool, settings), name, {}};
     } catch (const DeviceMemoryError&) {
