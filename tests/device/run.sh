@@ -45,8 +45,8 @@ for t in opencl/flat_bvh_test opencl/opencl_tracer_test opencl/backend_parity_te
 done
 threads=$(nproc)
 backends=$("$bench/backend_bench" --devices "$spec" --threads "$threads" --repeats 5 2>>"$log")
-frame_embree=$(LIGHTSCOPE_TEST_DEVICES=cpu "$bench/frame_bench" -j "$threads" 2>>"$log")
-frame_opencl=$(LIGHTSCOPE_TEST_DEVICES=opencl:0 "$bench/frame_bench" -j "$threads" 2>>"$log")
+frame_embree=$(LIGHTSCOPE_TEST_DEVICES=cpu "$bench/frame_bench" -j "$threads" --image 512 2>>"$log")
+frame_opencl=$(LIGHTSCOPE_TEST_DEVICES=opencl:0 "$bench/frame_bench" -j "$threads" --image 512 2>>"$log")
 end=$(date +%s)
 
 printf '{"gpu_found": %s, "devices": %s,\n "build_seconds": %d, "total_seconds": %d,\n' \
