@@ -5,6 +5,7 @@
 #include "scene/gltf_loader.h"
 #include "server/session_helpers.h"
 #include "sppm/render_job.h"
+#include "trace/embree/cpu_photon_tracer.h"
 
 #include <gtest/gtest.h>
 
