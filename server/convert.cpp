@@ -5,6 +5,7 @@
 #include "session/memory_estimate.h"
 #include "trace/light_sampler.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ls::server {
@@ -121,6 +122,12 @@ constexpr EnumPair<pb::LightType, LightType> kLightTypes[] = {
     {pb::LIGHT_TYPE_SPOT, LightType::Spot},
     {pb::LIGHT_TYPE_DIRECTIONAL, LightType::Directional},
     {pb::LIGHT_TYPE_EMISSIVE, LightType::Emissive},
+    {pb::LIGHT_TYPE_ENVIRONMENT, LightType::Environment},
+};
+
+constexpr EnumPair<pb::EnvironmentKind, EnvironmentSetting::Kind> kEnvironmentKinds[] = {
+    {pb::ENVIRONMENT_KIND_NONE, EnvironmentSetting::Kind::None},
+    {pb::ENVIRONMENT_KIND_COLOUR, EnvironmentSetting::Kind::Colour},
 };
 
 constexpr EnumPair<pb::InteractionEvent, Event> kEvents[] = {
@@ -182,6 +189,28 @@ void toProto(const Camera& camera, pb::Camera& out) {
     out.set_vertical_fov_radians(camera.yfov);
 }
 
+namespace {
+
+EnvironmentSetting environmentFromProto(const pb::EnvironmentSettings& e) {
+    EnvironmentSetting out;
+    out.kind = fromProto(kEnvironmentKinds, e.kind(), EnvironmentSetting::Kind::Automatic,
+                         "settings.environment.kind");
+    if (e.has_colour()) {
+        out.colour = server::fromProto(e.colour(), "settings.environment.colour");
+        if (std::min({out.colour.x, out.colour.y, out.colour.z}) < 0) {
+            throw invalidArgument("settings.environment.colour", "must be >= 0 (cd/m^2)");
+        }
+    }
+    out.strength = e.has_strength() ? finite(e.strength(), "settings.environment.strength") : 1.0f;
+    if (out.strength < 0) {
+        throw invalidArgument("settings.environment.strength", "must be >= 0");
+    }
+    out.rotationDegrees = finite(e.rotation_degrees(), "settings.environment.rotation_degrees");
+    return out;
+}
+
+} // namespace
+
 std::pair<RenderSettings, pb::RenderSettings>
 settingsFromProto(const pb::RenderSettings& s, const Scene& scene, const Limits& limits) {
     pb::RenderSettings filled = s;
@@ -207,6 +236,10 @@ settingsFromProto(const pb::RenderSettings& s, const Scene& scene, const Limits&
     engine.trace.seed = filled.seed();
     engine.trace.maxDepth = int(filled.max_depth());
     engine.photonsPerIteration = filled.photons_per_iteration();
+    engine.environment = environmentFromProto(s.environment());
+    pb::EnvironmentSettings& environment = *filled.mutable_environment();
+    environment.set_strength(engine.environment.strength);
+    toProto(engine.environment.colour, *environment.mutable_colour());
     checkSessionMemory(estimatedRenderBytes(engine), limits.maxSessionMemoryBytes, "settings");
     return {engine, filled};
 }

@@ -24,7 +24,7 @@ namespace ls::cli {
 namespace {
 
 struct ParticlesOptions {
-    std::string scene = "demo";
+    SceneSource scene;
     std::string emitter;
     int steps = 100;
     uint64_t photonsPerStep = 16000;
@@ -177,7 +177,7 @@ void addParticlesCommand(CLI::App& app, int& exitCode) {
     ParticleEmitter& e = o->settings;
     CLI::App* cmd = app.add_subcommand(
         "particles", "Particles that drift with the light (flow of light), as JSON and a preview");
-    cmd->add_option("scene", o->scene, kSceneHelp)->capture_default_str();
+    o->scene.addOptions(*cmd);
     cmd->add_option("--emitter", o->emitter,
                     "Spawn sphere x,y,z,r (metres); particles start uniformly inside it")
         ->required();

@@ -23,7 +23,7 @@ namespace ls::cli {
 namespace {
 
 struct ProbeOptions {
-    std::string scene = "demo";
+    SceneSource scene;
     std::string sphere, disc;
     SelectionOptions selection;
     uint64_t photons = 300000;
@@ -118,7 +118,7 @@ void addProbeCommand(CLI::App& app, int& exitCode) {
     auto o = std::make_shared<ProbeOptions>();
     CLI::App* cmd =
         app.add_subcommand("probe", "Place a light probe and report where its light comes from");
-    cmd->add_option("scene", o->scene, kSceneHelp)->capture_default_str();
+    o->scene.addOptions(*cmd);
     auto* sphere = cmd->add_option("--sphere", o->sphere, "Sphere probe: x,y,z,r (metres)");
     auto* disc = cmd->add_option("--disc", o->disc,
                                  "Disc probe: x,y,z,nx,ny,nz,r[,front|back|both] (metres; side "

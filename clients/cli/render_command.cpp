@@ -5,6 +5,7 @@
 #include "false_colour_output.h"
 #include "image/image_io.h"
 #include "progress.h"
+#include "scene/scene_environment.h"
 #include "scene_source.h"
 #include "selection_options.h"
 #include "sppm/render_job.h"
@@ -21,7 +22,7 @@ namespace ls::cli {
 namespace {
 
 struct RenderOptions {
-    std::string scene = "demo";
+    SceneSource scene;
     std::vector<std::string> outputs{"lightscope-render.png"};
     int width = 512;
     int height = 512;
@@ -64,7 +65,7 @@ int runRender(const RenderOptions& o, bool iterationsGiven) {
     for (const auto& w : scene.warnings) {
         spdlog::warn("{}: {}", scene.source, w);
     }
-    if (scene.lights.empty()) {
+    if (!hasOwnLights(scene) && !scene.environment.enabled()) {
         spdlog::warn("{}: the scene has no lights; the image will be black", scene.source);
     }
     ThreadPool pool(o.threads);
@@ -162,7 +163,7 @@ void addRenderLikeCommand(CLI::App& app, const char* name, const char* descripti
     addSelectionOptions(*cmd, options->selection,
                         " of the photons shown (other than all, emission the camera sees "
                         "directly is left out)");
-    cmd->add_option("scene", options->scene, kSceneHelp)->capture_default_str();
+    options->scene.addOptions(*cmd);
     cmd->add_option("-o,--output", options->outputs,
                     "Output image, repeatable: .exr (linear radiance, W/(m^2 sr)) or .png/.jpg "
                     "(tone-mapped sRGB)")

@@ -24,7 +24,7 @@ namespace ls::cli {
 namespace {
 
 struct VolumeOptions {
-    std::string scene = "demo";
+    SceneSource scene;
     std::string box; // empty: the scene bounds
     int resolution = 64;
     float density = 1.0f;
@@ -147,7 +147,7 @@ void addVolumeCommand(CLI::App& app, int& exitCode) {
     auto o = std::make_shared<VolumeOptions>();
     CLI::App* cmd = app.add_subcommand(
         "volume", "Voxelise the light in a box of the scene (OpenVDB, raw float grid, preview)");
-    cmd->add_option("scene", o->scene, kSceneHelp)->capture_default_str();
+    o->scene.addOptions(*cmd);
     cmd->add_option("--box", o->box,
                     "Box: cx,cy,cz,hx,hy,hz (centre and half extents, metres, world axes) or "
                     "cx,cy,cz,hx,hy,hz,ax,ay,az,bx,by,bz (hx along axis a, hy along b, hz along "

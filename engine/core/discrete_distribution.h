@@ -38,6 +38,15 @@ public:
         }
         return i;
     }
+    // The same index, and where u fell inside its share of [0, 1), rescaled to [0, 1): a fresh
+    // uniform number for a second choice (with the bits of u that the first choice left).
+    size_t sample(float u, float& remainder) const {
+        const size_t i = sample(u);
+        const double below = i > 0 ? cdf_[i - 1] : 0.0, width = cdf_[i] - below;
+        remainder = static_cast<float>(
+            std::clamp((static_cast<double>(u) * total_ - below) / width, 0.0, 0.99999994));
+        return i;
+    }
 
 private:
     std::vector<double> cdf_;

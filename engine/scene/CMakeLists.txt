@@ -1,6 +1,8 @@
 # Scene: in-memory scene types, glTF loading, programmatic glTF building, the built-in demo scenes.
 add_library(lightscope_scene STATIC
   scene.cpp
+  environment.cpp
+  scene_environment.cpp
   gltf_builder.cpp
   demo_scenes.cpp
   texture.cpp

@@ -64,10 +64,16 @@ std::optional<Light> punctualLight(const tinygltf::Model& model, const tinygltf:
     out.position = world.point({0, 0, 0});
     if (out.type == LightType::Spot) {
         const double inner = light.spot.innerConeAngle, outer = light.spot.outerConeAngle;
-        if (!(inner >= 0 && inner < outer && outer <= kPi / 2)) {
+        if (!(inner >= 0 && inner <= outer && outer > 0 && outer <= kPi / 2)) {
             diag.fail(fmt::format("spot cone angles inner {} and outer {} break 0 <= inner < outer "
                                   "<= pi/2",
                                   inner, outer),
+                      at);
+        }
+        if (inner == outer) {
+            // Blender writes inner = outer for a spot of blend 0; the specification asks for
+            // inner < outer, and the falloff's rim then has no width: a hard edge.
+            diag.warn(fmt::format("spot cone angles inner = outer = {}: a hard-edged spot", outer),
                       at);
         }
         out.innerConeAngle = static_cast<float>(inner);
@@ -86,6 +92,9 @@ std::optional<Light> punctualLight(const tinygltf::Model& model, const tinygltf:
 void appendEmissiveLights(Scene& scene) {
     for (size_t id = 0; id < scene.objects.size(); ++id) {
         Object& object = scene.objects[id];
+        if (object.light != kNoId) {
+            continue; // already a light
+        }
         const bool emits = std::any_of(object.shapes.begin(), object.shapes.end(), [&](uint32_t s) {
             return scene.materials[scene.shapes[s].material].isEmissive();
         });

@@ -18,8 +18,9 @@ std::optional<Light> punctualLight(const tinygltf::Model& model, const tinygltf:
                                    int nodeIndex, const Transform& world, const Diagnostics& diag,
                                    std::string_view where);
 
-// Appends an Emissive light, in object order, for every object with a shape whose material emits,
-// and sets that object's light id.
+// Appends an Emissive light, in object order, for every object that is no light yet and has a
+// shape whose material emits, and sets that object's light id. Used at load time and again after
+// an edit gives a material emission.
 void appendEmissiveLights(Scene& scene);
 
 } // namespace ls::gltf

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/vec.h"
+#include "scene/environment.h"
 
 #include <cstdint>
 #include <string>
@@ -78,10 +79,11 @@ struct Object {
     LightId light = kNoId;        // set when the object emits (it is then also a light)
 };
 
-enum class LightType : uint8_t { Point, Spot, Directional, Emissive };
+enum class LightType : uint8_t { Point, Spot, Directional, Emissive, Environment };
 
 // A light. Punctual values are kept in glTF units (intensity x colour: cd for point and spot,
-// lx for directional); emissive lights take their radiance from their object's materials.
+// lx for directional); emissive lights take their radiance from their object's materials, the
+// environment light (at most one, named "Environment") from Scene::environment.
 struct Light {
     std::string name;
     LightType type = LightType::Point;
@@ -113,6 +115,7 @@ struct Scene {
     std::vector<Material> materials; // index = MaterialId; never empty (a default is added)
     std::vector<Texture> textures;
     std::vector<Light> lights; // index = LightId
+    Environment environment;   // light from afar; its light is the one of type Environment
     std::vector<Camera> cameras;
     std::vector<std::string> warnings; // things skipped or approximated while loading
     Bounds3 bounds;                    // world bounds of all shapes

@@ -2,10 +2,13 @@
 #include "session/live_session.h"
 
 #include "core/units.h"
+#include "scene/gltf_lights.h"
+#include "session/environment_setting.h"
 #include "session/memory_estimate.h"
 #include "sppm/camera_rays.h"
 
 #include <chrono>
+#include <spdlog/spdlog.h>
 #include <stdexcept>
 
 namespace ls {
@@ -113,10 +116,12 @@ void applyMaterial(Scene& scene, const MaterialEdit& e) {
 }
 
 void applyLight(Scene& scene, const LightEdit& e) {
-    if (e.light >= scene.lights.size() || scene.lights[e.light].type == LightType::Emissive) {
+    if (e.light >= scene.lights.size() || scene.lights[e.light].type == LightType::Emissive ||
+        scene.lights[e.light].type == LightType::Environment) {
         throw std::invalid_argument("lights.light_id " + std::to_string(e.light) +
                                     " is not a point, spot or directional light of the scene "
-                                    "(edit an emitting object's material instead)");
+                                    "(edit an emitting object's material, or the environment "
+                                    "setting, instead)");
     }
     Light& l = scene.lights[e.light];
     const float oldIntensity = maxComponent(l.intensity);
@@ -160,6 +165,8 @@ Scene editedScene(const Scene& scene, const SceneEdits& edits) {
     for (const LightEdit& l : edits.lights) {
         applyLight(out, l);
     }
+    // An object whose material now emits becomes a light, as at load time.
+    gltf::appendEmissiveLights(out);
     out.bounds = Bounds3();
     for (const Shape& shape : out.shapes) {
         for (const Vec3& p : shape.positions) {
@@ -181,6 +188,10 @@ std::unique_ptr<LiveSession::Pipeline> LiveSession::buildPipeline(Scene scene,
                                                                   const RenderSettings& settings,
                                                                   const Camera& camera,
                                                                   ThreadPool& pool) {
+    const std::string note = applyEnvironment(scene, settings.environment);
+    if (!note.empty()) {
+        spdlog::info("{}: {}", scene.source, note);
+    }
     return std::make_unique<Pipeline>(std::make_unique<Scene>(std::move(scene)), settings, camera,
                                       pool);
 }

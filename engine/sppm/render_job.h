@@ -13,6 +13,8 @@ struct RenderSettings {
     SppmSettings sppm;
     TraceSettings trace;
     uint64_t photonsPerIteration = 200000;
+    EnvironmentSetting environment; // applied by a live session to its scene (RenderJob: the
+                                    // scene comes with its environment)
 };
 
 struct IterationStats {

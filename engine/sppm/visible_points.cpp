@@ -18,6 +18,9 @@ VisiblePoint traceCameraPath(const Accel& accel, Ray ray, int maxDepth, Rng& rng
     for (int depth = 0; depth < maxDepth; ++depth) {
         Hit hit;
         if (!accel.intersect(ray, hit)) {
+            // The environment (black when the scene has none) shows where the path leaves.
+            vp.emitted +=
+                throughput * accel.scene().environment.radiance(ray.direction) / kLumensPerWatt;
             break;
         }
         const SurfaceInteraction si = accel.surface(ray, hit);

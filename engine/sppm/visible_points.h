@@ -1,6 +1,6 @@
 // Camera side of SPPM: one camera path per pixel and iteration, followed through mirrors and
 // glass until it reaches a diffuse or glossy surface, where it leaves a visible point. Emission
-// seen along the path is recorded directly.
+// seen along the path is recorded directly, and so is the environment where the path escapes.
 #pragma once
 
 #include "shading/bsdf.h"

@@ -1,4 +1,4 @@
 # Trace: enriched photon paths, SegmentBatch, light sampling, and the tracer backends
 # (embree/ = CPU; OpenCL comes later behind the same PhotonTracer interface).
-add_library(lightscope_trace STATIC light_sampler.cpp embree/cpu_photon_tracer.cpp)
+add_library(lightscope_trace STATIC light_sampler.cpp environment_light.cpp photon_escape.cpp embree/cpu_photon_tracer.cpp)
 target_link_libraries(lightscope_trace PUBLIC lightscope_shading lightscope_core)

@@ -13,12 +13,21 @@ float spotCos(float angle) {
     return std::cos(std::clamp(angle, 0.0f, kPi / 2));
 }
 
-// glTF KHR_lights_punctual spot falloff for the cosine of the angle to the axis.
-float spotAttenuation(const Light& light, float cosTheta) {
+// Width (in cos theta) of the spot's rim, where the glTF falloff rises from 0 to 1: at least 1e-3
+// (a hard-edged spot, inner = outer, gets a thin rim) but no wider than the cone.
+float spotRimWidth(const Light& light) {
     const float cosOuter = spotCos(light.outerConeAngle);
-    const float cosInner = spotCos(light.innerConeAngle);
-    const float scale = 1.0f / std::max(1e-3f, cosInner - cosOuter);
-    const float t = std::clamp((cosTheta - cosOuter) * scale, 0.0f, 1.0f);
+    return std::max(spotCos(light.innerConeAngle) - cosOuter, std::min(1e-3f, 1.0f - cosOuter));
+}
+
+// glTF KHR_lights_punctual spot falloff for the cosine of the angle to the axis: linear in the
+// cosine across the rim, then squared.
+float spotAttenuation(const Light& light, float cosTheta) {
+    const float cosOuter = spotCos(light.outerConeAngle), width = spotRimWidth(light);
+    if (!(width > 0)) {
+        return cosTheta >= cosOuter ? 1.0f : 0.0f;
+    }
+    const float t = std::clamp((cosTheta - cosOuter) / width, 0.0f, 1.0f);
     return t * t;
 }
 
@@ -45,14 +54,15 @@ Rgb punctualLightPower(const Light& light, float sceneRadius) {
     case LightType::Point:
         return radiometric * (4.0f * kPi);
     case LightType::Spot: {
-        const float cosOuter = spotCos(light.outerConeAngle);
-        const float cosInner = spotCos(light.innerConeAngle);
-        // Integral of the falloff over the sphere: full inside the inner cone, t^2 in the rim.
-        return radiometric * (2.0f * kPi * ((1.0f - cosInner) + (cosInner - cosOuter) / 3.0f));
+        // Integral of the falloff over the sphere: full inside the rim, t^2 (mean 1/3) across it.
+        const float width = spotRimWidth(light);
+        return radiometric *
+               (2.0f * kPi * ((1.0f - spotCos(light.outerConeAngle)) - width + width / 3.0f));
     }
     case LightType::Directional:
         return radiometric * (kPi * sceneRadius * sceneRadius);
     case LightType::Emissive:
+    case LightType::Environment:
         break;
     }
     return {};
@@ -65,9 +75,16 @@ LightSampler::LightSampler(const Scene& scene) : scene_(scene) {
     std::vector<double> weights;
     for (LightId id = 0; id < scene.lights.size(); ++id) {
         const Light& light = scene.lights[id];
+        if (light.type == LightType::Environment) {
+            environment_ = EnvironmentEmitter(scene.environment, sceneCentre_, sceneRadius_);
+            lightPower_[id] = environment_.power();
+            emitters_.push_back(Emitter{.light = id, .type = light.type});
+            weights.push_back(average(lightPower_[id]));
+            continue;
+        }
         if (light.type != LightType::Emissive) {
             lightPower_[id] = punctualLightPower(light, sceneRadius_);
-            emitters_.push_back(Emitter{.light = id});
+            emitters_.push_back(Emitter{.light = id, .type = light.type});
             weights.push_back(average(lightPower_[id]));
             continue;
         }
@@ -86,7 +103,7 @@ LightSampler::LightSampler(const Scene& scene) : scene_(scene) {
                 }
                 lightPower_[id] += power;
                 const uint32_t* tri = &shape.indices[3 * size_t(t)];
-                Emitter e{.light = id, .shape = shapeIndex, .triangle = t};
+                Emitter e{.light = id, .type = light.type, .shape = shapeIndex, .triangle = t};
                 e.p0 = shape.positions[tri[0]];
                 e.e1 = shape.positions[tri[1]] - e.p0;
                 e.e2 = shape.positions[tri[2]] - e.p0;
@@ -114,8 +131,10 @@ PhotonEmission LightSampler::sample(const float u[6]) const {
     const size_t index = distribution_.sample(u[0]);
     const Emitter& e = emitters_[index];
     const float pick = static_cast<float>(distribution_.probability(index));
-    PhotonEmission emission =
-        e.shape == kNoId ? samplePunctual(scene_.lights[e.light], u) : sampleTriangle(e, u);
+    PhotonEmission emission = e.type == LightType::Environment ? environment_.sample(u)
+                              : e.type == LightType::Emissive
+                                  ? sampleTriangle(e, u)
+                                  : samplePunctual(scene_.lights[e.light], u);
     emission.flux = emission.flux / pick;
     emission.light = e.light;
     return emission;
@@ -148,6 +167,7 @@ PhotonEmission LightSampler::samplePunctual(const Light& light, const float u[6]
         break;
     }
     case LightType::Emissive:
+    case LightType::Environment:
         break;
     }
     return out;

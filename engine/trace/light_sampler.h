@@ -1,22 +1,15 @@
 // Photon emission: picks a light in proportion to its power and samples a photon from it. Point
 // lights emit isotropically, spot lights within their outer cone with the glTF smooth falloff,
 // directional lights as parallel rays from a disc covering the scene bounds, emissive triangles
-// uniformly over their area (triangles picked by power) with cosine-distributed directions.
+// uniformly over their area (triangles picked by power) with cosine-distributed directions, the
+// environment from a disc covering the scene's bounding sphere (environment_light.h).
 #pragma once
 
 #include "core/discrete_distribution.h"
-#include "scene/scene.h"
+#include "trace/environment_light.h"
+#include "trace/photon_emission.h"
 
 namespace ls {
-
-struct PhotonEmission {
-    Vec3 origin;
-    Vec3 direction;     // unit
-    Rgb flux;           // W carried by this photon if it were the only one emitted
-    Vec3 surfaceNormal; // emitting surface's geometric normal (zero for punctual lights)
-    LightId light = kNoId;
-    ObjectId object = kNoId; // emitting object (kNoId for punctual lights)
-};
 
 class LightSampler {
 public:
@@ -34,6 +27,7 @@ public:
 private:
     struct Emitter {
         LightId light = kNoId;
+        LightType type = LightType::Point;
         uint32_t shape = kNoId;    // emissive triangles only
         uint32_t triangle = kNoId; // emissive triangles only
         // Emissive triangles: corner, edges and unit front normal; the emitted power (W) when it
@@ -47,6 +41,7 @@ private:
     PhotonEmission sampleTriangle(const Emitter& e, const float u[6]) const;
 
     const Scene& scene_;
+    EnvironmentEmitter environment_;
     std::vector<Emitter> emitters_;
     DiscreteDistribution distribution_;
     std::vector<Rgb> lightPower_;

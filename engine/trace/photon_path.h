@@ -48,7 +48,7 @@ private:
 // How a photon path ended; set on its last vertex.
 enum PathEnd : uint8_t {
     kPathContinues = 0,
-    kPathEscaped = 1,   // left the scene; the last vertex is where it crossed the scene bounds
+    kPathEscaped = 1,   // left the scene; the last vertex lies far beyond it (photon_escape.h)
     kPathAbsorbed = 2,  // absorbed at the last vertex (Russian roulette or no valid scattering)
     kPathTruncated = 3, // stopped by the maximum depth
 };

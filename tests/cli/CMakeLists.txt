@@ -10,3 +10,7 @@ lightscope_test(remote_cli_test remote_cli_test.cpp)
 target_link_libraries(remote_cli_test PRIVATE lightscope_server_test_support)
 target_compile_definitions(remote_cli_test PRIVATE LIGHTSCOPE_CLI="$<TARGET_FILE:lightscope>")
 add_dependencies(remote_cli_test lightscope lightscope-server)
+# The --environment options through real renders.
+lightscope_test(environment_cli_test environment_cli_test.cpp)
+target_compile_definitions(environment_cli_test PRIVATE LIGHTSCOPE_CLI="$<TARGET_FILE:lightscope>")
+add_dependencies(environment_cli_test lightscope)

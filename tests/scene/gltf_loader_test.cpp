@@ -666,7 +666,7 @@ TEST(GltfLoader, PunctualLightsArePlacedByTheirNodes) {
 
 TEST(GltfLoader, SpotConesAreValidated) {
     for (const auto& [inner, outer] :
-         {std::pair{0.7, 0.6}, std::pair{0.3, 0.3}, std::pair{0.1, 2.0}, std::pair{-0.1, 0.5}}) {
+         {std::pair{0.7, 0.6}, std::pair{0.0, 0.0}, std::pair{0.1, 2.0}, std::pair{-0.1, 0.5}}) {
         TestGltf t;
         t.doc["extensions"]["KHR_lights_punctual"]["lights"] = {
             {{"type", "spot"}, {"spot", {{"innerConeAngle", inner}, {"outerConeAngle", outer}}}}};

@@ -75,6 +75,65 @@ TEST(LightSampler, SpotLightStaysInItsConeAndEmitsItsPower) {
     EXPECT_NEAR(s.totalX / expected, 1.0f, 0.005f);
 }
 
+// Blender exports a spot of size S and blend B as outer = S / 2, inner = outer (1 - B). Its
+// intensity profile must be KHR_lights_punctual's: I t^2 with t = (cos theta - cos outer) /
+// (cos inner - cos outer) clamped to [0, 1] (linear in the cosine, then squared).
+TEST(LightSampler, SpotFalloffIsTheGltfOneForBlendersCones) {
+    constexpr float kIntensity = 8.0f;
+    const float outer = 0.5f * 1.0471976f, inner = outer * (1 - 0.15f); // 60 degrees, blend 0.15
+    const Scene scene =
+        test::loadBuilt(floorWith([&](GltfBuilder& b) {
+                            b.addSpotLight("spot", {0, 1, 0}, {0, -1, 0}, kIntensity, inner, outer);
+                        }),
+                        "s");
+    const LightSampler sampler(scene);
+    constexpr int kPhotons = 1000000;
+    const EmissionStats s = emit(sampler, kPhotons);
+    const double cosO = std::cos(outer), cosI = std::cos(inner);
+    // Eight bins across the rim and one in the core, each by the cosine.
+    constexpr int kBins = 8;
+    std::vector<double> rim(kBins, 0.0);
+    double core = 0;
+    for (const PhotonEmission& p : s.photons) {
+        const double c = -p.direction.y;
+        if (c >= cosI) {
+            core += double(p.flux.x) / kPhotons;
+        } else {
+            rim[size_t(std::clamp(int((c - cosO) / (cosI - cosO) * kBins), 0, kBins - 1))] +=
+                double(p.flux.x) / kPhotons;
+        }
+    }
+    const double intensity = kIntensity / kLumensPerWatt;
+    EXPECT_NEAR(core / (2 * kPi * (1 - cosI)) / intensity, 1.0, 0.01);
+    for (int k = 0; k < kBins; ++k) {
+        // The mean of t^2 over a bin of t in [k/8, (k+1)/8].
+        const double t0 = double(k) / kBins, t1 = double(k + 1) / kBins;
+        const double expected = intensity * (t1 * t1 * t1 - t0 * t0 * t0) / (3 * (t1 - t0));
+        const double measured = rim[size_t(k)] / (2 * kPi * (cosI - cosO) / kBins);
+        EXPECT_NEAR(measured / expected, 1.0, k == 0 ? 0.1 : 0.03) << "bin " << k;
+    }
+}
+
+// Blender's blend 0 gives inner = outer, which the specification does not allow: it loads as a
+// hard-edged spot with a warning. Its rim is 1e-3 wide in the cosine, so it emits
+// 2 pi I (1 - cos outer - 2/3 x 1e-3).
+TEST(LightSampler, HardEdgedSpotFromBlendZeroLoads) {
+    const float outer = 0.4f;
+    const Scene scene =
+        test::loadBuilt(floorWith([&](GltfBuilder& b) {
+                            b.addSpotLight("spot", {0, 1, 0}, {0, -1, 0}, 8.0f, outer, outer);
+                        }),
+                        "s");
+    ASSERT_EQ(scene.lights.size(), 1u);
+    EXPECT_FALSE(scene.warnings.empty());
+    const LightSampler sampler(scene);
+    const EmissionStats s = emit(sampler, 200000);
+    const float expected =
+        2 * kPi * 8.0f / kLumensPerWatt * (1 - std::cos(outer) - 2.0f / 3.0f * 1e-3f);
+    EXPECT_NEAR(sampler.totalPower().x / expected, 1.0f, 1e-4f);
+    EXPECT_NEAR(s.totalX / expected, 1.0f, 0.01f);
+}
+
 TEST(LightSampler, DirectionalLightCoversTheSceneWithParallelRays) {
     const Vec3 dir = normalize(Vec3{0.3f, -1, 0.2f});
     const Scene scene = test::loadBuilt(

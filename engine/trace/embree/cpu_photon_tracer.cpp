@@ -12,19 +12,6 @@ void addFlux(double (&tally)[3], Rgb flux) {
     tally[0] += flux.x, tally[1] += flux.y, tally[2] += flux.z;
 }
 
-// Distance along a ray (origin inside or outside) to where it leaves the box, at least `minimum`.
-float exitDistance(const Bounds3& box, Vec3 origin, Vec3 dir, float minimum) {
-    float tExit = INFINITY;
-    for (int a = 0; a < 3; ++a) {
-        if (dir[a] != 0.0f) {
-            const float t0 = (box.lo[a] - origin[a]) / dir[a];
-            const float t1 = (box.hi[a] - origin[a]) / dir[a];
-            tExit = std::min(tExit, std::max(t0, t1));
-        }
-    }
-    return std::isfinite(tExit) ? std::max(tExit, minimum) : minimum;
-}
-
 // The event recorded at an interaction: what the sampled lobe did, or what it would have done
 // when the photon is absorbed there.
 Event lobeEvent(Lobe lobe, const BsdfSample& sample) {
@@ -39,23 +26,10 @@ Event lobeEvent(Lobe lobe, const BsdfSample& sample) {
 } // namespace
 
 CpuPhotonTracer::CpuPhotonTracer(const Accel& accel, ThreadPool& pool, TraceSettings settings)
-    : accel_(accel), pool_(pool), settings_(settings), lights_(accel.scene()) {
+    : accel_(accel), pool_(pool), settings_(settings), lights_(accel.scene()),
+      escape_(accel.scene()) {
     settings_.maxDepth = std::clamp(settings_.maxDepth, 1, 250);
     settings_.photonsPerBlock = std::max(1u, settings_.photonsPerBlock);
-    // Escaping photons end where they leave the box around the geometry and the punctual lights,
-    // so their last segment still crosses every probe placed in the scene.
-    escapeBounds_ = accel.scene().bounds;
-    for (const Light& light : accel.scene().lights) {
-        if (light.type == LightType::Point || light.type == LightType::Spot) {
-            escapeBounds_.add(light.position);
-        }
-    }
-    if (escapeBounds_.empty()) {
-        escapeBounds_.add(Vec3{});
-    }
-    const float margin = 0.01f * std::max(1.0f, escapeBounds_.diagonal());
-    escapeBounds_.lo -= Vec3{margin, margin, margin};
-    escapeBounds_.hi += Vec3{margin, margin, margin};
 }
 
 void CpuPhotonTracer::trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) {
@@ -120,8 +94,7 @@ void CpuPhotonTracer::tracePhoton(uint32_t pass, uint32_t photon, float photonSh
     for (int depth = 1;; ++depth) {
         Hit hit;
         if (!accel_.intersect(ray, hit)) {
-            const float far = exitDistance(escapeBounds_, ray.origin, ray.direction, 1e-3f);
-            append(ray.origin + ray.direction * far, kNoId, depth, kPathEscaped);
+            append(escape_.end(ray.origin, ray.direction), kNoId, depth, kPathEscaped);
             addFlux(energy.escaped, flux);
             return;
         }

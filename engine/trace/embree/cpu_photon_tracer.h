@@ -6,6 +6,7 @@
 #include "accel/accel.h"
 #include "core/thread_pool.h"
 #include "trace/light_sampler.h"
+#include "trace/photon_escape.h"
 #include "trace/photon_tracer.h"
 
 namespace ls {
@@ -25,7 +26,7 @@ private:
     ThreadPool& pool_;
     TraceSettings settings_;
     LightSampler lights_;
-    Bounds3 escapeBounds_;
+    PhotonEscape escape_;
 };
 
 } // namespace ls
