@@ -14,8 +14,10 @@ struct RenderSettings {
     SppmSettings sppm;
     TraceSettings trace;
     uint64_t photonsPerIteration = 200000;
-    std::optional<Camera> camera; // nothing: the scene's default camera (defaultCamera)
-    DeviceSpec devices;           // tracer backend: Embree (cpu) or OpenCL devices
+    std::optional<Camera> camera;   // nothing: the scene's default camera (defaultCamera)
+    DeviceSpec devices;             // tracer backend: Embree (cpu) or OpenCL devices
+    EnvironmentSetting environment; // applied by a live session to its scene (RenderJob: the
+                                    // scene comes with its environment)
 };
 
 struct IterationStats {

@@ -14,3 +14,7 @@ add_dependencies(remote_cli_test lightscope lightscope-server)
 lightscope_test(view_cli_test view_cli_test.cpp)
 target_compile_definitions(view_cli_test PRIVATE LIGHTSCOPE_CLI="$<TARGET_FILE:lightscope>")
 add_dependencies(view_cli_test lightscope)
+# The --environment options through real renders.
+lightscope_test(environment_cli_test environment_cli_test.cpp)
+target_compile_definitions(environment_cli_test PRIVATE LIGHTSCOPE_CLI="$<TARGET_FILE:lightscope>")
+add_dependencies(environment_cli_test lightscope)

@@ -3,7 +3,6 @@
 
 #include "core/rng.h"
 #include "shading/bsdf.h"
-#include "trace/escape_bounds.h"
 
 namespace ls {
 
@@ -13,26 +12,13 @@ void addFlux(double (&tally)[3], Rgb flux) {
     tally[0] += flux.x, tally[1] += flux.y, tally[2] += flux.z;
 }
 
-// Distance along a ray (origin inside or outside) to where it leaves the box, at least `minimum`.
-float exitDistance(const Bounds3& box, Vec3 origin, Vec3 dir, float minimum) {
-    float tExit = INFINITY;
-    for (int a = 0; a < 3; ++a) {
-        if (dir[a] != 0.0f) {
-            const float t0 = (box.lo[a] - origin[a]) / dir[a];
-            const float t1 = (box.hi[a] - origin[a]) / dir[a];
-            tExit = std::min(tExit, std::max(t0, t1));
-        }
-    }
-    return std::isfinite(tExit) ? std::max(tExit, minimum) : minimum;
-}
-
 } // namespace
 
 CpuPhotonTracer::CpuPhotonTracer(const Accel& accel, ThreadPool& pool, TraceSettings settings)
-    : accel_(accel), pool_(pool), settings_(settings), lights_(accel.scene()) {
+    : accel_(accel), pool_(pool), settings_(settings), lights_(accel.scene()),
+      escape_(accel.scene()) {
     settings_.maxDepth = std::clamp(settings_.maxDepth, 1, 250);
     settings_.photonsPerBlock = std::max(1u, settings_.photonsPerBlock);
-    escapeBounds_ = photonEscapeBounds(accel.scene());
 }
 
 void CpuPhotonTracer::trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) {
@@ -98,8 +84,7 @@ void CpuPhotonTracer::tracePhoton(uint32_t pass, uint32_t photon, float photonSh
     for (int depth = 1;; ++depth) {
         Hit hit;
         if (!accel_.intersect(ray, hit)) {
-            const float far = exitDistance(escapeBounds_, ray.origin, ray.direction, 1e-3f);
-            append(ray.origin + ray.direction * far, kNoId, depth, kPathEscaped);
+            append(escape_.end(ray.origin, ray.direction), kNoId, depth, kPathEscaped);
             addFlux(energy.escaped, flux);
             return;
         }

@@ -3,7 +3,6 @@
 #include "trace/opencl/device_scene.h"
 
 #include "core/units.h"
-#include "trace/escape_bounds.h"
 #include "trace/light_sampler.h"
 
 #include <cmath>
@@ -64,6 +63,7 @@ DeviceEmitter punctualEmitter(const Light& light, LightId id, Vec3 centre, float
         break;
     }
     case LightType::Emissive:
+    case LightType::Environment:
         break;
     }
     return e;
@@ -71,7 +71,7 @@ DeviceEmitter punctualEmitter(const Light& light, LightId id, Vec3 centre, float
 
 } // namespace
 
-DeviceScene::DeviceScene(const Scene& scene) : bvh(scene), escapeBounds(photonEscapeBounds(scene)) {
+DeviceScene::DeviceScene(const Scene& scene) : bvh(scene), escape(scene) {
     for (const Shape& shape : scene.shapes) {
         if (textured(scene.materials[shape.material])) {
             throw UnsupportedOnDevice("the OpenCL kernels do not sample textures yet (material '" +
@@ -105,6 +105,13 @@ DeviceScene::DeviceScene(const Scene& scene) : bvh(scene), escapeBounds(photonEs
     std::vector<double> weights;
     for (LightId id = 0; id < scene.lights.size(); ++id) {
         const Light& light = scene.lights[id];
+        if (light.type == LightType::Environment) {
+            if (scene.environment.enabled()) {
+                throw UnsupportedOnDevice(
+                    "the OpenCL kernels do not emit the environment light yet");
+            }
+            continue; // switched off: it keeps its id and emits nothing
+        }
         if (light.type != LightType::Emissive) {
             emitters.push_back(punctualEmitter(light, id, centre, radius));
             weights.push_back(average(punctualLightPower(light, radius)));

@@ -5,6 +5,7 @@
 
 #include "accel/flat_bvh.h"
 #include "scene/scene.h"
+#include "trace/photon_escape.h"
 
 #include <stdexcept>
 #include <vector>
@@ -61,7 +62,7 @@ struct DeviceScene {
     std::vector<DeviceShape> shapes;
     std::vector<DeviceMaterial> materials;
     std::vector<DeviceEmitter> emitters; // only emitters with power; empty: nothing emits
-    Bounds3 escapeBounds;
+    PhotonEscape escape; // where escaped photons end, as on the CPU (photon_escape.h)
 
     // Packs the scene; throws UnsupportedOnDevice for what the kernels do not implement yet
     // (textured materials).

@@ -189,9 +189,10 @@ void OpenClPhotonTracer::traceRange(Device& d, uint32_t pass, size_t firstBlock,
     const size_t stride = size_t(settings_.maxDepth) + 1;
     const float share = batch.photonCount > 0 ? 1.0f / float(batch.photonCount) : 0.0f;
     const size_t launchBlocks = d.launchPhotons / perBlock;
-    const Bounds3& escape = scene_.escapeBounds;
+    // The escape box, and in w the reach past it (photon_escape.h).
+    const Bounds3& escape = scene_.escape.bounds();
     const cl_float4 escapeLo{{escape.lo.x, escape.lo.y, escape.lo.z, 0}};
-    const cl_float4 escapeHi{{escape.hi.x, escape.hi.y, escape.hi.z, 0}};
+    const cl_float4 escapeHi{{escape.hi.x, escape.hi.y, escape.hi.z, scene_.escape.reach()}};
     for (size_t b0 = firstBlock; b0 < firstBlock + blockCount; b0 += launchBlocks) {
         const size_t b1 = std::min(firstBlock + blockCount, b0 + launchBlocks);
         const auto first = static_cast<uint32_t>(b0 * perBlock);

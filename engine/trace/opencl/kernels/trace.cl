@@ -63,7 +63,8 @@ __kernel void tracePhotons(__global const BvhNode* nodes, __global const BvhTria
     for (;; ++depth) {
         Hit hit;
         if (!intersectScene(nodes, triangles, origin, dir, &hit)) {
-            const float far = exitDistance(escapeLo.xyz, escapeHi.xyz, origin, dir, 1e-3f);
+            // Past the box by the reach in escapeHi.w, as on the CPU (photon_escape.h).
+            const float far = exitDistance(escapeLo.xyz, escapeHi.xyz, origin, dir, 0.0f) + escapeHi.w;
             writeVertex(out + depth, origin + dir * far, NO_ID, flux, photon, history,
                         emission.light, depth, PATH_ESCAPED);
             tally.escaped += flux;
