@@ -5,6 +5,7 @@
 #include "scene/scene_environment.h"
 #include "session/live_session.h"
 #include "support/trace_fixture.h"
+#include "trace/light_sampler.h"
 
 #include <gtest/gtest.h>
 

@@ -40,7 +40,7 @@ TEST(MaterialExtensions, AbsentExtensionsKeepGltfDefaults) {
     const Material& m = loadWithExtensions(json::object()).materials[0];
     EXPECT_EQ(m.specular, 1.0f);
     EXPECT_EQ(m.specularColor.y, 1.0f);
-    EXPECT_EQ(m.specularTexture, -1);
+    EXPECT_FALSE(m.specularTexture.present());
     EXPECT_EQ(m.clearcoat, 0.0f);
     EXPECT_TRUE(m.thinWalled);
     EXPECT_EQ(maxComponent(m.attenuation), 0.0f);

@@ -7,6 +7,7 @@
 #include "inspect/probe.h"
 #include "scene/scene_environment.h"
 #include "support/trace_fixture.h"
+#include "trace/light_sampler.h"
 
 #include <gtest/gtest.h>
 

@@ -6,6 +6,7 @@
 #include "trace/light_sampler.h"
 
 #include <cmath>
+#include <string>
 
 namespace ls {
 
@@ -19,9 +20,29 @@ float spotCos(float angle) {
     return std::cos(std::clamp(angle, 0.0f, kPi / 2));
 }
 
-bool textured(const Material& m) {
-    return m.baseColorTexture >= 0 || m.metallicRoughnessTexture >= 0 ||
-           (m.emissiveTexture >= 0 && m.isEmissive());
+// What the kernels cannot render of a material yet (empty: nothing). A scene with such a material
+// falls back to Embree, saying why.
+std::string unsupportedFeature(const Material& m) {
+    if (m.isTextured()) {
+        return "textures";
+    }
+    if (m.alphaMode != AlphaMode::Opaque) {
+        return "alpha modes";
+    }
+    const bool dielectricBase = m.metallic < 1 && m.transmission < 1;
+    if (dielectricBase && m.specular > 0) {
+        return "the dielectric specular layer over a diffuse base (KHR_materials_specular)";
+    }
+    if (m.clearcoat > 0 || m.anisotropyStrength > 0) {
+        return "clearcoat and anisotropy";
+    }
+    if (maxComponent(m.attenuation) > 0) {
+        return "volume attenuation";
+    }
+    if (m.transmission > 0 && m.roughness > 0) {
+        return "rough transmission";
+    }
+    return {};
 }
 
 DeviceMaterial packMaterial(const Material& m) {
@@ -73,9 +94,10 @@ DeviceEmitter punctualEmitter(const Light& light, LightId id, Vec3 centre, float
 
 DeviceScene::DeviceScene(const Scene& scene) : bvh(scene), escape(scene) {
     for (const Shape& shape : scene.shapes) {
-        if (textured(scene.materials[shape.material])) {
-            throw UnsupportedOnDevice("the OpenCL kernels do not sample textures yet (material '" +
-                                      scene.materials[shape.material].name + "')");
+        const Material& material = scene.materials[shape.material];
+        if (const std::string feature = unsupportedFeature(material); !feature.empty()) {
+            throw UnsupportedOnDevice("the OpenCL kernels do not render " + feature +
+                                      " yet (material '" + material.name + "')");
         }
         shapes.push_back({shape.object, shape.material});
     }
