@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstddef>
 #include <cstring>
 #include <exception>
 #include <thread>
@@ -12,6 +13,11 @@
 namespace ls {
 
 namespace {
+
+// The kernels write PathVertex records as they are: kernels/types.cl declares the same layout.
+static_assert(offsetof(PathVertex, history) == 32 && offsetof(PathVertex, light) == 40 &&
+                  offsetof(PathVertex, depth) == 44 && offsetof(PathVertex, end) == 45,
+              "kernels/types.cl PathVertex must match engine/trace/photon_path.h");
 
 constexpr size_t kTallyFloats = 15; // emitted, absorbed, escaped, truncated, roulette (RGB)
 

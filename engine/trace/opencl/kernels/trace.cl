@@ -20,7 +20,7 @@ inline void writeVertex(__global PathVertex* v, float3 position, uint object, fl
     vstore3(flux, 0, v->flux);
     v->photon = photon;
     v->history = history;
-    v->light = (ushort)light;
+    v->light = light;
     v->depth = (uchar)depth;
     v->end = end;
 }

@@ -71,7 +71,7 @@ typedef struct {
     float flux[3];
     uint photon;
     ulong history;
-    ushort light;
+    uint light; // LightId, 32 bits
     uchar depth;
     uchar end;
 } PathVertex;
