@@ -39,14 +39,14 @@ fs::path sessionRecordPath(const fs::path& folder, const std::string& id) {
 
 void writeSessionRecord(const fs::path& folder, const SessionRecord& r) {
     nlohmann::json tools = nlohmann::json::array();
-    for (const auto& [id, definition] : r.tools) {
+    for (const auto& tool : r.tools) { // not a structured binding: clang 14 cannot capture one
         std::visit(
             [&](const auto& d) {
-                tools.push_back({{"id", id},
-                                 {"kind", kToolKinds[definition.index()]},
+                tools.push_back({{"id", tool.first},
+                                 {"kind", kToolKinds[tool.second.index()]},
                                  {"definition", toJson(d)}});
             },
-            definition);
+            tool.second);
     }
     nlohmann::json edits = nlohmann::json::array();
     for (const pb::EditSceneRequest& e : r.edits) {
