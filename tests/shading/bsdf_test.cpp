@@ -309,8 +309,8 @@ TEST(Bsdf, RoughTransmissionSpreadsAroundSnellsDirection) {
     ShadingParams p = glass(false);
     p.roughness = 0.3f;
     const Vec3 wo = direction(40 * kDeg);
-    const Vec3 snell = normalize(Vec3{-std::sin(40 * kDeg) / 1.5f, 0,
-                                      -std::sqrt(1 - std::pow(std::sin(40 * kDeg) / 1.5f, 2))});
+    const float sinT = std::sin(40 * kDeg) / 1.5f;
+    const Vec3 snell = normalize(Vec3{-sinT, 0, -std::sqrt(1 - sinT * sinT)});
     Rng rng(5, 6);
     Vec3 mean{};
     double weight = 0, spread = 0;
