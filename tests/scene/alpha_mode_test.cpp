@@ -127,10 +127,12 @@ TEST(AlphaMode, BlendPlateOfAlphaQuarterTransmitsThreeQuarters) {
 TEST(AlphaMode, BlendPlateShowsAlphaTimesItsRadiance) {
     constexpr float kAlpha = 0.25f, kAlbedo = 0.8f, kLux = 1000;
     TestGltf t;
+    // Pure Lambert (no dielectric layer), so that rho E / pi is the closed form.
     const json plate = {
         {"alphaMode", "BLEND"},
         {"pbrMetallicRoughness",
-         {{"metallicFactor", 0}, {"baseColorFactor", {kAlbedo, kAlbedo, kAlbedo, kAlpha}}}}};
+         {{"metallicFactor", 0}, {"baseColorFactor", {kAlbedo, kAlbedo, kAlbedo, kAlpha}}}},
+        {"extensions", {{"KHR_materials_specular", {{"specularFactor", 0}}}}}};
     const Scene scene = plateOverFloor(t, plate, 0);
     ThreadPool pool(2);
     RenderJob job(scene, smallRenderSettings(32, 200'000), pool);

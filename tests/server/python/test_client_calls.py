@@ -322,7 +322,8 @@ class ClientCallsTest(ClientTestCase):
                 server.start(port=port)
                 good.wait_ready(WATCH_TIMEOUT)
                 self.assertEqual([s.scene_id for s in good.list_scenes()], [scene.scene_id])
-                self.assertStatus(grpc.StatusCode.NOT_FOUND, good.get_session, sid)
+                # Sessions survive a restart (issue 9 item 14): the same id, still paused.
+                self.assertEqual(good.get_session(sid).session_id, sid)
                 again = good.create_session(scene.scene_id, width=32, height=32,
                                             photons_per_iteration=PHOTONS,
                                             max_iterations=1).session_id
