@@ -6,6 +6,7 @@
 
 #include "trace/photon_path.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -96,6 +97,26 @@ struct SegmentBatch {
         for (const auto& b : blocks) {
             b.forEachSegment(f);
         }
+    }
+
+    // Starts pass `passIndex` of `photons` photons in blocks of `perBlock`: the energy is reset
+    // and the blocks are sized (their contents are reset by startBlock). Returns the block count.
+    size_t beginPass(uint32_t passIndex, uint64_t photons, uint32_t perBlock) {
+        pass = passIndex;
+        energy = {};
+        photonCount = photons;
+        blocks.resize(size_t((photons + perBlock - 1) / perBlock));
+        return blocks.size();
+    }
+
+    // Block b of the pass, emptied, with its range of photons (the last block may be shorter).
+    PhotonBlock& startBlock(size_t b, uint32_t perBlock) {
+        PhotonBlock& block = blocks[b];
+        block.firstPhoton = static_cast<uint32_t>(b * perBlock);
+        block.photonCount =
+            static_cast<uint32_t>(std::min<uint64_t>(perBlock, photonCount - block.firstPhoton));
+        block.vertices.clear();
+        return block;
     }
 };
 

@@ -22,20 +22,12 @@ CpuPhotonTracer::CpuPhotonTracer(const Accel& accel, ThreadPool& pool, TraceSett
 }
 
 void CpuPhotonTracer::trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) {
-    batch.pass = pass;
-    batch.energy = {};
-    batch.photonCount = lights_.empty() ? 0 : photonCount;
     const uint32_t perBlock = settings_.photonsPerBlock;
-    const size_t blockCount = size_t((batch.photonCount + perBlock - 1) / perBlock);
-    batch.blocks.resize(blockCount);
+    const size_t blockCount = batch.beginPass(pass, lights_.empty() ? 0 : photonCount, perBlock);
     std::vector<EnergyTally> tallies(blockCount);
     const float share = batch.photonCount > 0 ? 1.0f / float(batch.photonCount) : 0.0f;
     pool_.parallelFor(blockCount, [&](size_t b, unsigned) {
-        PhotonBlock& block = batch.blocks[b];
-        block.firstPhoton = static_cast<uint32_t>(b * perBlock);
-        block.photonCount = static_cast<uint32_t>(
-            std::min<uint64_t>(perBlock, batch.photonCount - block.firstPhoton));
-        block.vertices.clear();
+        PhotonBlock& block = batch.startBlock(b, perBlock);
         for (uint32_t i = 0; i < block.photonCount; ++i) {
             tracePhoton(pass, block.firstPhoton + i, share, block, tallies[b]);
         }

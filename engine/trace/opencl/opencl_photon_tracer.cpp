@@ -129,12 +129,9 @@ std::vector<uint64_t> OpenClPhotonTracer::lastSplit() const {
 }
 
 void OpenClPhotonTracer::trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) {
-    batch.pass = pass;
-    batch.energy = {};
-    batch.photonCount = scene_.emitters.empty() ? 0 : photonCount;
     const uint32_t perBlock = settings_.photonsPerBlock;
-    const size_t blockCount = size_t((batch.photonCount + perBlock - 1) / perBlock);
-    batch.blocks.resize(blockCount);
+    const size_t blockCount =
+        batch.beginPass(pass, scene_.emitters.empty() ? 0 : photonCount, perBlock);
     std::vector<EnergyTally> tallies(blockCount);
 
     // Whole blocks per device, in proportion to each device's speed in the last pass.
@@ -240,11 +237,7 @@ void OpenClPhotonTracer::traceRange(Device& d, uint32_t pass, size_t firstBlock,
                                   d.hostVertices.size() * sizeof(PathVertex),
                                   d.hostVertices.data());
         for (size_t b = b0; b < b1; ++b) {
-            PhotonBlock& block = batch.blocks[b];
-            block.firstPhoton = static_cast<uint32_t>(b * perBlock);
-            block.photonCount = static_cast<uint32_t>(
-                std::min<uint64_t>(perBlock, batch.photonCount - block.firstPhoton));
-            block.vertices.clear();
+            PhotonBlock& block = batch.startBlock(b, perBlock);
             for (uint32_t i = 0; i < block.photonCount; ++i) {
                 const size_t local = block.firstPhoton + i - first;
                 const PathVertex* path = &d.hostVertices[local * stride];
