@@ -53,20 +53,23 @@ def _tree(grid, channels, zero):
     active = (numpy.abs(grid).max(axis=-1) if channels > 1 else grid) > 0
     leaves = [tuple(int(c) for c in o) for o in
               numpy.unique(numpy.argwhere(active) // LEAF, axis=0) * LEAF]
-    nodes4 = sorted({(x // NODE4 * NODE4, y // NODE4 * NODE4, z // NODE4 * NODE4)
-                     for x, y, z in leaves})
+    by_node4 = {}  # each internal node's leaves
+    for o in leaves:
+        by_node4.setdefault(tuple(c // NODE4 * NODE4 for c in o), []).append(o)
+    nodes4 = sorted(by_node4)
     shape = (LEAF, LEAF, LEAF) + ((channels,) if channels > 1 else ())
-    topology = struct.pack("<i", 1)  # one buffer
+    # bytearrays: appending to bytes copies all written so far, quadratic in the leaves.
+    topology = bytearray(struct.pack("<i", 1))  # one buffer
     topology += zero.tobytes() + struct.pack("<II", 0, 1 if leaves else 0)
-    buffers = b""
+    buffers = bytearray()
     if not leaves:
-        return topology, buffers
+        return bytes(topology), bytes(buffers)
     topology += struct.pack("<iii", 0, 0, 0)  # the one root child (n <= 4096)
     topology += _mask([_offset(*o, NODE4, 5) for o in nodes4], 32 ** 3)
     topology += _mask([], 32 ** 3)
     topology += _values(numpy.zeros((32 ** 3,) + shape[3:], dtype=dtype))
     for origin4 in nodes4:
-        mine = [o for o in leaves if tuple(c // NODE4 * NODE4 for c in o) == origin4]
+        mine = by_node4[origin4]
         topology += _mask([_offset(*o, LEAF, 4) for o in mine], 16 ** 3)
         topology += _mask([], 16 ** 3)
         topology += _values(numpy.zeros((16 ** 3,) + shape[3:], dtype=dtype))
@@ -79,8 +82,9 @@ def _tree(grid, channels, zero):
                                                                         z:z + LEAF]
             mask = numpy.packbits(on.reshape(-1), bitorder="little").tobytes()
             topology += mask
-            buffers += mask + _values(block.reshape(-1))
-    return topology, buffers
+            buffers += mask
+            buffers += _values(block.reshape(-1))
+    return bytes(topology), bytes(buffers)
 
 
 def _grid(name, type_name, value_type, grid_class, index_to_world, tree):
