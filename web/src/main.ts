@@ -145,7 +145,7 @@ async function start(): Promise<void> {
   let size = viewer.longSide();
   const stream = new SessionStream(api, (e) => onEvent(e), (s) => {
     status.setConnection(s);
-    if (s.kind === 'error' && s.error.endsWith('(unauthenticated)')) login.open(s.error);
+    if (s.kind === 'error' && s.unauthenticated) login.open(s.error);
   });
   let streamTimer: ReturnType<typeof setTimeout> | null = null;
   const subscribe = () => {

@@ -3,7 +3,7 @@
 // connection state (connecting / live / reconnecting in N s / error).
 import type { MessageInitShape } from '@bufbuild/protobuf';
 import type { Event, WatchRequestSchema } from '../gen/lightscope/v1/events_pb';
-import { errorText, isCancel, isPermanent, type Api } from './client';
+import { errorText, isCancel, isPermanent, isUnauthenticated, type Api } from './client';
 
 export type WatchInit = MessageInitShape<typeof WatchRequestSchema>;
 
@@ -11,7 +11,7 @@ export type ConnectionState =
   | { kind: 'connecting' }
   | { kind: 'live' }
   | { kind: 'reconnecting'; seconds: number; error: string }
-  | { kind: 'error'; error: string };
+  | { kind: 'error'; error: string; unauthenticated?: boolean };
 
 // Backoff after the n-th failure in a row: 0.5 s, 1 s, 2 s ... at most 10 s.
 export function backoffSeconds(failures: number): number {
@@ -65,7 +65,10 @@ export class SessionStream {
       } catch (e) {
         if (abort.signal.aborted || isCancel(e)) return;
         const error = errorText('Watch', e);
-        if (isPermanent(e)) { this.onState({ kind: 'error', error }); return; }
+        if (isPermanent(e)) {
+          this.onState({ kind: 'error', error, unauthenticated: isUnauthenticated(e) });
+          return;
+        }
         const seconds = backoffSeconds(++this.failures);
         this.onState({ kind: 'reconnecting', seconds, error });
         this.retry = setTimeout(() => this.open(), seconds * 1000);

@@ -20,11 +20,10 @@ async function inflate(bytes: Uint8Array, expected: number): Promise<Uint8Array>
 }
 
 export function decodeLog8(codes: Uint8Array, maxRadiance: number): Float32Array {
+  const table = new Float32Array(256); // code 0 is 0
+  for (let c = 1; c < 256; ++c) table[c] = maxRadiance * 2 ** ((c / 255 - 1) * LOG8_STOPS);
   const out = new Float32Array(codes.length);
-  for (let i = 0; i < codes.length; ++i) {
-    const c = codes[i];
-    out[i] = c === 0 ? 0 : maxRadiance * 2 ** ((c / 255 - 1) * LOG8_STOPS);
-  }
+  for (let i = 0; i < codes.length; ++i) out[i] = table[codes[i]];
   return out;
 }
 
