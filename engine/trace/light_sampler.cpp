@@ -7,18 +7,16 @@
 
 namespace ls {
 
-namespace {
-
 float spotCos(float angle) {
     return std::cos(std::clamp(angle, 0.0f, kPi / 2));
 }
 
-// Width (in cos theta) of the spot's rim, where the glTF falloff rises from 0 to 1: at least 1e-3
-// (a hard-edged spot, inner = outer, gets a thin rim) but no wider than the cone.
 float spotRimWidth(const Light& light) {
     const float cosOuter = spotCos(light.outerConeAngle);
     return std::max(spotCos(light.innerConeAngle) - cosOuter, std::min(1e-3f, 1.0f - cosOuter));
 }
+
+namespace {
 
 // glTF KHR_lights_punctual spot falloff for the cosine of the angle to the axis: linear in the
 // cosine across the rim, then squared.

@@ -53,4 +53,10 @@ private:
 // Emitted power of a punctual light in W (glTF intensity converted at kLumensPerWatt).
 Rgb punctualLightPower(const Light& light, float sceneRadius);
 
+// The cosine of a cone angle (clamped to [0, pi/2]), and the width (in cos theta) of a spot's
+// rim, where the glTF falloff rises from 0 to 1: at least 1e-3 (a hard-edged spot, inner =
+// outer, gets a thin rim) but no wider than the cone. Shared by every tracer backend.
+float spotCos(float angle);
+float spotRimWidth(const Light& light);
+
 } // namespace ls

@@ -16,10 +16,6 @@ void copy3(float (&to)[3], Vec3 v) {
     to[0] = v.x, to[1] = v.y, to[2] = v.z;
 }
 
-float spotCos(float angle) {
-    return std::cos(std::clamp(angle, 0.0f, kPi / 2));
-}
-
 // What the kernels cannot render of a material yet (empty: nothing). A scene with such a material
 // falls back to Embree, saying why.
 std::string unsupportedFeature(const Material& m) {
@@ -71,7 +67,7 @@ DeviceEmitter punctualEmitter(const Light& light, LightId id, Vec3 centre, float
     case LightType::Spot:
         e.type = DeviceEmitterType::Spot;
         e.cosOuter = spotCos(light.outerConeAngle);
-        e.cosInner = spotCos(light.innerConeAngle);
+        e.rimWidth = spotRimWidth(light);
         copy3(e.power, light.intensity / kLumensPerWatt * (2.0f * kPi * (1.0f - e.cosOuter)));
         break;
     case LightType::Directional: {

@@ -50,7 +50,7 @@ struct DeviceEmitter {
     uint32_t doubleSided;
     float power[3];
     float pick;
-    float cosOuter, cosInner;
+    float cosOuter, rimWidth; // spots: light_sampler.h
     float cdf;
     float padding;
 };

@@ -39,9 +39,12 @@ float3 uniformCone(float u1, float u2, float cosMax) {
     return (float3)(r * cos(phi), r * sin(phi), z);
 }
 
+// light_sampler.cpp spotAttenuation: linear in the cosine across the rim, then squared.
 float spotFalloff(__global const EmitterRecord* e, float cosTheta) {
-    const float scale = 1.0f / fmax(1e-3f, e->cosInner - e->cosOuter);
-    const float t = clamp((cosTheta - e->cosOuter) * scale, 0.0f, 1.0f);
+    if (!(e->rimWidth > 0.0f)) {
+        return cosTheta >= e->cosOuter ? 1.0f : 0.0f;
+    }
+    const float t = clamp((cosTheta - e->cosOuter) / e->rimWidth, 0.0f, 1.0f);
     return t * t;
 }
 

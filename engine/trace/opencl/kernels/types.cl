@@ -59,7 +59,7 @@ typedef struct {
     float power[3];
     float pick; // probability of choosing this emitter
     float cosOuter;
-    float cosInner;
+    float rimWidth; // spots: the falloff's rim in cos theta (light_sampler.h spotRimWidth)
     float cdf; // cumulative pick probability up to and including this emitter
     float padding;
 } EmitterRecord;
