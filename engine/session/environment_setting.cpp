@@ -128,7 +128,10 @@ std::string applyEnvironment(Scene& scene, const EnvironmentSetting& setting) {
         break;
     }
     case Kind::File:
-        environment.map = readEnvironmentMap(setting.file);
+        // A pipeline rebuild (an edit, new settings) keeps the map the scene already holds.
+        environment.map = scene.environment.map && scene.environment.source == setting.file
+                              ? scene.environment.map
+                              : readEnvironmentMap(setting.file);
         environment.source = setting.file;
         break;
     }
