@@ -52,9 +52,13 @@ bool needsAlphaFilter(const Material& material) {
 }
 
 float surfaceAlpha(const AlphaSurface& surface, uint32_t triangle, float b1, float b2) {
-    const Shape& shape = *surface.shape;
-    return materialAlpha(*surface.scene, *surface.material, shape.texCoord(0, triangle, b1, b2),
-                         shape.texCoord(1, triangle, b1, b2));
+    const Material& m = *surface.material;
+    if (!m.baseColorTexture.present()) {
+        return m.alpha; // no coordinates to interpolate on every candidate hit
+    }
+    // Only the set the texture reads (the other one is not looked at).
+    const Vec2 uv = surface.shape->texCoord(m.baseColorTexture.texCoord, triangle, b1, b2);
+    return materialAlpha(*surface.scene, m, uv, uv);
 }
 
 float blendCoverage(const Scene& scene, const SurfaceInteraction& si) {
