@@ -26,7 +26,7 @@ std::string newSessionId(uint64_t n) {
 } // namespace
 
 SessionManager::SessionManager(const ServerOptions& options, Metrics& metrics)
-    : options_(options), metrics_(metrics),
+    : options_(options), devices_(parseDeviceSpec(options.devices)), metrics_(metrics),
       records_(std::filesystem::path(options.dataDir) / "sessions"), pool_(options.threads),
       encoders_(kEncoderThreads, kMaxQueuedWakes) {
     std::filesystem::create_directories(records_);
@@ -77,7 +77,7 @@ std::shared_ptr<Session> SessionManager::create(Reservation place, const Scene& 
     }
     // The accelerator builds here, outside the lock, on the caller's thread.
     RenderSettings onDevices = engine;
-    onDevices.devices = parseDeviceSpec(options_.devices); // validated when the options were read
+    onDevices.devices = devices_;
     auto session =
         std::make_shared<Session>(id, place.sceneId(), scene, onDevices, std::move(settings),
                                   camera, paused, pool_, encoders_, options_.limits);
@@ -155,14 +155,15 @@ void SessionManager::closed(Session& session) {
 }
 
 void SessionManager::save(const Session& session) {
-    std::lock_guard lock(recordsMutex_);
+    // Called on request threads (a camera drag is many calls): mark only, the ticker writes.
+    std::lock_guard lock(unsavedMutex_);
     unsaved_.insert(session.id());
 }
 
 void SessionManager::saveRecords() {
     std::set<std::string> ids;
     {
-        std::lock_guard lock(recordsMutex_);
+        std::lock_guard lock(unsavedMutex_);
         ids.swap(unsaved_);
     }
     for (const std::string& id : ids) {
@@ -175,12 +176,13 @@ void SessionManager::saveRecords() {
             }
             session = it->second;
         }
+        const SessionRecord record = session->record(); // its lock, not held during the write
         std::lock_guard lock(recordsMutex_);
         if (session->closed()) {
             continue; // closed meanwhile: its record is gone and stays gone
         }
         try {
-            writeSessionRecord(records_, session->record());
+            writeSessionRecord(records_, record);
         } catch (const std::exception& e) {
             spdlog::warn("session {}: cannot save its record, it will not survive a restart: {}",
                          id, e.what());

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "core/thread_pool.h"
+#include "device/device_spec.h"
 #include "server/metrics.h"
 #include "server/options.h"
 #include "server/session.h"
@@ -89,9 +90,11 @@ private:
     std::shared_ptr<Session> nextRunnable();
 
     const ServerOptions& options_;
+    const DeviceSpec devices_; // --devices, parsed once (validated when the options were read)
     Metrics& metrics_;
     const std::filesystem::path records_;
     std::mutex recordsMutex_;       // one record written at a time; none after its session closed
+    std::mutex unsavedMutex_;       // guards unsaved_ only: save() never waits for a write
     std::set<std::string> unsaved_; // ids of sessions changed since their record was written
     ThreadPool pool_;
     WorkerPool encoders_; // before sessions_: queued wakes may hold the last reference to one
