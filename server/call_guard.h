@@ -62,9 +62,11 @@ grpc::ServerUnaryReactor* guardHeavy(const CallEnvironment& env, std::string_vie
     grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
     const auto finish = [&metrics = env.metrics, method, context, reactor,
                          start](const grpc::Status& status) {
+        --metrics.heavyCallsPending;
         logCall(metrics, method, *context, status, start);
         reactor->Finish(status);
     };
+    ++env.metrics.heavyCallsPending;
     if (grpc::Status refused = env.admissions.verdict(*context); !refused.ok()) {
         finish(refused);
         return reactor;

@@ -36,6 +36,10 @@ std::string Metrics::prometheusText(uint64_t sessions, double photonsPerSecond) 
            double(failedCalls.load()));
     metric(out, "lightscope_uploads_open", "gauge", "Uploads begun and not yet committed.",
            double(uploadsOpen.load()));
+    metric(out, "lightscope_heavy_calls_pending", "gauge",
+           "Heavy calls (scene commits, reads and edits, session opens, exports, path queries) "
+           "queued for or running on a call worker.",
+           double(heavyCallsPending.load()));
     return out.str();
 }
 

@@ -17,6 +17,7 @@ struct Metrics {
     std::atomic<uint64_t> eventsSkipped{0}; // states a slow watcher skipped (latest wins)
     std::atomic<int64_t> streamClients{0};  // open Watch streams
     std::atomic<int64_t> uploadsOpen{0};
+    std::atomic<int64_t> heavyCallsPending{0}; // heavy calls queued for or running on a worker
 
     // Prometheus text exposition; `sessions` and `photonsPerSecond` are read at call time.
     std::string prometheusText(uint64_t sessions, double photonsPerSecond) const;

@@ -2,13 +2,13 @@
 // real server: while clients loop on scene copies and accelerator builds, another client's
 // GetSession stays quick; and a CreateSession whose client gave up while it waited for a worker
 // opens no session, so it holds no --max-sessions place.
-#include "core/sha256.h"
 #include "server/session_helpers.h"
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <gtest/gtest.h>
 #include <thread>
 
@@ -42,6 +42,14 @@ int openSessions(const ServerProcess& server) {
     grpc::ClientContext c;
     EXPECT_TRUE(server.sessions()->ListSessions(&c, {}, &list).ok());
     return list.sessions_size();
+}
+
+// The server's lightscope_heavy_calls_pending gauge, read from /metrics.
+int pendingHeavyCalls(const ServerProcess& server) {
+    const std::string text = httpGet(server.httpPort(), "/metrics");
+    const std::string name = "\nlightscope_heavy_calls_pending ";
+    const size_t at = text.find(name);
+    return at == std::string::npos ? -1 : std::atoi(text.c_str() + at + name.size());
 }
 
 TEST(HeavyCalls, ClientsLoopingHeavyCallsDoNotStallAnotherClientsGetSession) {
@@ -100,30 +108,29 @@ TEST(HeavyCalls, ACreateSessionWhoseClientGaveUpOpensNoSession) {
     const std::string glb = demoSceneGlb();
     pb::SceneInfo scene;
     ASSERT_TRUE(upload(*server.scenes(), {{"cornell.glb", glb}}, &scene).ok());
-    // A backlog on the one worker: commits that each hash and parse the scene.
+    // A backlog on the one worker: commits that each hash, parse and store (with fsync) a new
+    // scene, the model beside a note that makes its files differ from every other commit's.
     constexpr int kCommits = 32;
     std::vector<std::string> uploads;
     for (int i = 0; i < kCommits; ++i) {
-        pb::BeginUploadRequest b;
-        auto* f = b.add_files();
-        f->set_path("cornell.glb");
-        f->set_size(glb.size());
-        f->set_sha256(sha256Hex(glb));
-        pb::BeginUploadResponse begun;
-        grpc::ClientContext bc;
-        ASSERT_TRUE(server.scenes()->BeginUpload(&bc, b, &begun).ok());
-        for (size_t o = 0; o < glb.size(); o += 1 << 20) {
-            ASSERT_TRUE(
-                uploadPart(*server.scenes(), begun.upload_id(), o, glb.substr(o, 1 << 20)).ok());
-        }
-        uploads.push_back(begun.upload_id());
+        const std::vector<std::pair<std::string, std::string>> files{
+            {"cornell.glb", glb}, {"note.txt", "commit " + std::to_string(i)}};
+        std::string uploadId;
+        ASSERT_TRUE(sendUpload(*server.scenes(), files, &uploadId).ok());
+        uploads.push_back(uploadId);
     }
     std::vector<std::thread> commits;
     for (const std::string& id : uploads) {
         commits.emplace_back(
             [&server, id] { EXPECT_TRUE(commitUpload(*server.scenes(), id, nullptr).ok()); });
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50)); // the commits are queued
+    // Wait until half the commits wait on the server: then the one worker has a backlog of them.
+    const auto queuedBy = Clock::now() + std::chrono::seconds(60);
+    int pending = 0;
+    while ((pending = pendingHeavyCalls(server)) < kCommits / 2 && Clock::now() < queuedBy) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    EXPECT_GE(pending, kCommits / 2) << "the commits never queued";
     pb::SessionInfo info;
     const grpc::Status gaveUp = createSession(server, scene.scene_id(), &info, 0.1);
     EXPECT_EQ(gaveUp.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED) << gaveUp.error_message();

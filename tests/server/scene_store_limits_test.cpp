@@ -17,26 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-// BeginUpload of files given as (path, bytes); returns the status and fills `id`.
-grpc::Status begin(pb::SceneService::Stub& stub,
-                   const std::vector<std::pair<std::string, std::string>>& files,
-                   std::string* id = nullptr) {
-    pb::BeginUploadRequest r;
-    for (const auto& [path, bytes] : files) {
-        auto* f = r.add_files();
-        f->set_path(path);
-        f->set_size(bytes.size());
-        f->set_sha256(sha256Hex(bytes));
-    }
-    pb::BeginUploadResponse out;
-    grpc::ClientContext c;
-    const grpc::Status s = stub.BeginUpload(&c, r, &out);
-    if (id) {
-        *id = out.upload_id();
-    }
-    return s;
-}
-
 std::vector<pb::SceneInfo> listScenes(pb::SceneService::Stub& stub) {
     pb::ListScenesResponse out;
     grpc::ClientContext c;
@@ -63,14 +43,14 @@ TEST(SceneStoreLimits, EachQuotaRefusesWithItsFlagAndKeepsWhatIsStored) {
     ASSERT_TRUE(upload(*stub, {{"cornell.glb", glb}}, &stored).ok());
 
     // The same scene with one more file would take the store past its bytes.
-    expectRefusedBy(begin(*stub, {{"cornell.glb", glb}, {"note.txt", "x"}}),
+    expectRefusedBy(beginUpload(*stub, {{"cornell.glb", glb}, {"note.txt", "x"}}),
                     "--max-store-bytes = " + std::to_string(glb.size() + glb.size() / 2));
-    expectRefusedBy(begin(*stub, {{"a.glb", "1"}, {"b", "2"}, {"c", "3"}, {"d", "4"}}),
+    expectRefusedBy(beginUpload(*stub, {{"a.glb", "1"}, {"b", "2"}, {"c", "3"}, {"d", "4"}}),
                     "--max-upload-files = 3");
     std::string first, second;
-    ASSERT_TRUE(begin(*stub, {{"a.glb", "1"}}, &first).ok());
-    ASSERT_TRUE(begin(*stub, {{"b.glb", "2"}}, &second).ok());
-    expectRefusedBy(begin(*stub, {{"c.glb", "3"}}), "--max-open-uploads = 2");
+    ASSERT_TRUE(beginUpload(*stub, {{"a.glb", "1"}}, &first).ok());
+    ASSERT_TRUE(beginUpload(*stub, {{"b.glb", "2"}}, &second).ok());
+    expectRefusedBy(beginUpload(*stub, {{"c.glb", "3"}}), "--max-open-uploads = 2");
 
     // Nothing was lost: both open uploads and the stored scene are still there.
     EXPECT_TRUE(getUpload(*stub, first).ok());
@@ -93,7 +73,7 @@ TEST(SceneStoreLimits, EachQuotaRefusesWithItsFlagAndKeepsWhatIsStored) {
     }
     EXPECT_EQ(entries(server.dataDir() / "trash"), 0u);
     EXPECT_TRUE(getUpload(*stub, first).ok());
-    EXPECT_EQ(begin(*stub, {{"cornell.glb", glb}, {"note.txt", "x"}}).error_code(),
+    EXPECT_EQ(beginUpload(*stub, {{"cornell.glb", glb}, {"note.txt", "x"}}).error_code(),
               grpc::StatusCode::RESOURCE_EXHAUSTED); // still two uploads open
 }
 
@@ -102,8 +82,8 @@ TEST(SceneStoreLimits, AnAbandonedUploadExpiresWhileAnActiveOneStays) {
     auto stub = server.scenes();
     const std::string glb = demoSceneGlb();
     std::string abandoned, active;
-    ASSERT_TRUE(begin(*stub, {{"abandoned.glb", glb}}, &abandoned).ok());
-    ASSERT_TRUE(begin(*stub, {{"cornell.glb", glb}}, &active).ok());
+    ASSERT_TRUE(beginUpload(*stub, {{"abandoned.glb", glb}}, &abandoned).ok());
+    ASSERT_TRUE(beginUpload(*stub, {{"cornell.glb", glb}}, &active).ok());
     ASSERT_TRUE(fs::exists(server.dataDir() / "uploads" / abandoned));
     const auto start = Clock::now();
     // The active upload gets a part every 250 ms (the same one again: it never completes).

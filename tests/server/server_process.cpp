@@ -255,9 +255,9 @@ std::string demoSceneGlb() {
     return {glb.begin(), glb.end()};
 }
 
-grpc::Status upload(pb::SceneService::Stub& stub,
-                    const std::vector<std::pair<std::string, std::string>>& files,
-                    pb::SceneInfo* info) {
+grpc::Status beginUpload(pb::SceneService::Stub& stub,
+                         const std::vector<std::pair<std::string, std::string>>& files,
+                         std::string* uploadId) {
     pb::BeginUploadRequest begin;
     for (const auto& [path, bytes] : files) {
         auto* f = begin.add_files();
@@ -266,8 +266,18 @@ grpc::Status upload(pb::SceneService::Stub& stub,
         f->set_sha256(sha256Hex(bytes));
     }
     pb::BeginUploadResponse started;
-    grpc::ClientContext c1;
-    if (auto s = stub.BeginUpload(&c1, begin, &started); !s.ok()) {
+    grpc::ClientContext c;
+    const grpc::Status s = stub.BeginUpload(&c, begin, &started);
+    if (uploadId) {
+        *uploadId = started.upload_id();
+    }
+    return s;
+}
+
+grpc::Status sendUpload(pb::SceneService::Stub& stub,
+                        const std::vector<std::pair<std::string, std::string>>& files,
+                        std::string* uploadId) {
+    if (auto s = beginUpload(stub, files, uploadId); !s.ok()) {
         return s;
     }
     constexpr size_t kPart = 64 << 10;
@@ -276,7 +286,7 @@ grpc::Status upload(pb::SceneService::Stub& stub,
         const size_t parts = (bytes.size() + kPart - 1) / kPart;
         for (size_t p = parts; p-- > 0;) {
             pb::UploadPartRequest part;
-            part.set_upload_id(started.upload_id());
+            part.set_upload_id(*uploadId);
             part.set_file_index(i);
             part.set_offset(p * kPart);
             part.set_data(bytes.substr(p * kPart, kPart));
@@ -287,11 +297,17 @@ grpc::Status upload(pb::SceneService::Stub& stub,
             }
         }
     }
-    pb::CommitUploadRequest commit;
-    commit.set_upload_id(started.upload_id());
-    grpc::ClientContext c2;
-    pb::SceneInfo ignored;
-    return stub.CommitUpload(&c2, commit, info ? info : &ignored);
+    return grpc::Status::OK;
+}
+
+grpc::Status upload(pb::SceneService::Stub& stub,
+                    const std::vector<std::pair<std::string, std::string>>& files,
+                    pb::SceneInfo* info) {
+    std::string uploadId;
+    if (auto s = sendUpload(stub, files, &uploadId); !s.ok()) {
+        return s;
+    }
+    return commitUpload(stub, uploadId, info);
 }
 
 grpc::Status uploadPart(pb::SceneService::Stub& stub, const std::string& uploadId, uint64_t offset,

@@ -59,8 +59,18 @@ std::string httpGet(int port, const std::string& path);
 // The built-in demo scene as .glb bytes.
 std::string demoSceneGlb();
 
-// Uploads files through BeginUpload / UploadPart / CommitUpload in 64 KiB parts, sent in reverse
-// order to exercise out-of-order parts. Returns the commit's status; fills `info` on success.
+// BeginUpload of files given as (path, bytes); returns the status and fills `uploadId` (when
+// given) on success.
+grpc::Status beginUpload(pb::SceneService::Stub& stub,
+                         const std::vector<std::pair<std::string, std::string>>& files,
+                         std::string* uploadId = nullptr);
+// Sends files through BeginUpload / UploadPart in 64 KiB parts, sent in reverse order to exercise
+// out-of-order parts, and leaves the upload uncommitted; fills `uploadId` on success.
+grpc::Status sendUpload(pb::SceneService::Stub& stub,
+                        const std::vector<std::pair<std::string, std::string>>& files,
+                        std::string* uploadId);
+// sendUpload, then CommitUpload. Returns the first failed status or the commit's; fills `info`
+// on success.
 grpc::Status upload(pb::SceneService::Stub& stub,
                     const std::vector<std::pair<std::string, std::string>>& files,
                     pb::SceneInfo* info);
