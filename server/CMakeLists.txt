@@ -7,7 +7,7 @@ add_library(lightscope_server_core STATIC
   session.cpp session_record.cpp session_tools.cpp session_manager.cpp session_restore.cpp
   event_builder.cpp event_cache_key.cpp watch_reactor.cpp
   scene_service.cpp session_service.cpp grpc_web_frames.cpp grpc_web_bridge.cpp
-  http_tls.cpp http_connection.cpp static_files.cpp http_server.cpp server_app.cpp)
+  http_tls.cpp http_connection.cpp static_file_cache.cpp static_files.cpp http_server.cpp server_app.cpp)
 target_include_directories(lightscope_server_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lightscope_server_core PUBLIC lightscope_engine lightscope_proto
   gRPC::grpc++_reflection CLI11::CLI11 spdlog::spdlog ZLIB::ZLIB OpenSSL::SSL PkgConfig::httplib)

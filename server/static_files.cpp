@@ -1,9 +1,12 @@
 // Static files of the web page; see static_files.h.
 #include "server/static_files.h"
 
+#include "server/static_file_cache.h"
+
 #include <array>
-#include <fstream>
-#include <sstream>
+#include <cstdlib>
+#include <memory>
+#include <string_view>
 #include <utility>
 
 namespace ls::server {
@@ -47,6 +50,43 @@ std::filesystem::path resolve(const std::filesystem::path& root, const std::stri
     return std::filesystem::is_regular_file(file, error) ? file : std::filesystem::path();
 }
 
+// Types worth compressing: text, scripts, JSON, SVG, WebAssembly and glTF JSON.
+bool compressible(std::string_view type) {
+    return type.starts_with("text/") || type.starts_with("application/json") ||
+           type == "image/svg+xml" || type == "application/wasm" || type == "model/gltf+json" ||
+           type == "application/manifest+json";
+}
+
+std::string_view trimmed(std::string_view text) {
+    const size_t first = text.find_first_not_of(' ');
+    return first == std::string_view::npos
+               ? std::string_view()
+               : text.substr(first, text.find_last_not_of(' ') - first + 1);
+}
+
+// Whether the request accepts gzip (a "gzip" coding in Accept-Encoding with no q=0) and asks for
+// no byte range (ranges name bytes of the file as it is).
+bool wantsGzip(const httplib::Request& request) {
+    if (request.has_header("Range")) {
+        return false;
+    }
+    const std::string accept = request.get_header_value("Accept-Encoding");
+    for (size_t start = 0; start <= accept.size();) {
+        const size_t end = std::min(accept.find(',', start), accept.size());
+        const std::string_view coding(accept.data() + start, end - start);
+        start = end + 1;
+        const size_t semicolon = std::min(coding.find(';'), coding.size());
+        if (trimmed(coding.substr(0, semicolon)) != "gzip") {
+            continue;
+        }
+        const std::string_view parameter =
+            trimmed(coding.substr(std::min(semicolon + 1, coding.size())));
+        return !parameter.starts_with("q=") ||
+               std::strtod(std::string(parameter.substr(2)).c_str(), nullptr) > 0;
+    }
+    return false;
+}
+
 } // namespace
 
 const char* contentTypeOf(const std::filesystem::path& file) {
@@ -60,22 +100,35 @@ const char* contentTypeOf(const std::filesystem::path& file) {
 }
 
 void serveStaticFiles(httplib::Server& server, std::filesystem::path root) {
-    const auto handler = [root = std::move(root)](const httplib::Request& request,
-                                                  httplib::Response& response) {
+    auto cache = std::make_shared<StaticFileCache>();
+    const auto handler = [root = std::move(root), cache](const httplib::Request& request,
+                                                         httplib::Response& response) {
         const std::filesystem::path file = resolve(root, request.path);
         if (file.empty()) {
             response.status = 404;
             response.set_content("not found\n", "text/plain");
             return;
         }
-        std::ifstream in(file, std::ios::binary);
-        std::stringstream bytes;
-        bytes << in.rdbuf();
+        const char* type = contentTypeOf(file);
+        const bool compresses = compressible(type);
+        const std::shared_ptr<const StaticFile> content = cache->get(file, compresses);
         const bool hashed = request.path.starts_with("/assets/");
         response.set_header("Cache-Control",
                             hashed ? "public, max-age=31536000, immutable" : "no-cache");
         response.set_header("X-Content-Type-Options", "nosniff");
-        response.set_content(bytes.str(), contentTypeOf(file));
+        if (compresses) {
+            response.set_header("Vary", "Accept-Encoding");
+        }
+        const bool gzip = !content->gzip.empty() && wantsGzip(request);
+        if (gzip) {
+            response.set_header("Content-Encoding", "gzip");
+        }
+        // Sent through a sized content provider, which httplib never compresses again.
+        response.set_content_provider(
+            (gzip ? content->gzip : content->bytes).size(), type,
+            [content, gzip](size_t offset, size_t length, httplib::DataSink& sink) {
+                return sink.write((gzip ? content->gzip : content->bytes).data() + offset, length);
+            });
     };
     server.Get(R"(/.*)", handler);
 }

@@ -2,7 +2,8 @@
 // dist/), with content types, `index.html` for folders and for unknown paths without an
 // extension (the page routes in the browser), and caching by name: files under /assets/ carry
 // content hashes in their names, so they are immutable for a year; everything else is
-// revalidated (no-cache). Paths that leave the root are refused.
+// revalidated (no-cache). Text, scripts and JSON go out gzip-encoded to clients that accept it,
+// compressed once (static_file_cache.h). Paths that leave the root are refused.
 #pragma once
 
 #include <filesystem>

@@ -2,7 +2,8 @@
 // clients, a body that never arrives, huge headers, malformed gRPC-Web frames and silent
 // connections must neither block /healthz (answered in under 1 s meanwhile) nor shutdown (SIGTERM
 // exits within 10 s); the whole-request deadline closes a trickling client; and the page's files
-// are served with their content types and caching, never from outside the web root.
+// are served with their content types and caching, gzip-encoded for clients that take it (never
+// Brotli made per request), and never from outside the web root.
 #include "server/server_process.h"
 
 #include <atomic>
@@ -14,6 +15,7 @@
 #include <sys/socket.h>
 #include <thread>
 #include <unistd.h>
+#include <zlib.h>
 
 namespace ls::test {
 namespace {
@@ -169,17 +171,45 @@ TEST(HttpPort, TheWholeRequestDeadlineClosesATricklingClient) {
     EXPECT_LT(seconds, 10.0); // far less than a per-read timeout would allow (forever)
 }
 
+// The body of an HTTP reply (after the blank line).
+std::string bodyOf(const std::string& reply) {
+    const size_t at = reply.find("\r\n\r\n");
+    return at == std::string::npos ? std::string() : reply.substr(at + 4);
+}
+
+// A gzip stream decoded with zlib ("" if it is not one).
+std::string gunzip(const std::string& gzip) {
+    z_stream z{};
+    if (inflateInit2(&z, 15 + 16) != Z_OK) {
+        return {};
+    }
+    std::string out(1 << 20, '\0');
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(gzip.data()));
+    z.avail_in = uInt(gzip.size());
+    z.next_out = reinterpret_cast<Bytef*>(out.data());
+    z.avail_out = uInt(out.size());
+    const int result = inflate(&z, Z_FINISH);
+    out.resize(z.total_out);
+    inflateEnd(&z);
+    return result == Z_STREAM_END ? out : std::string();
+}
+
 TEST(HttpPort, ServesThePageWithContentTypesAndCaching) {
     const fs::path root =
         fs::temp_directory_path() / ("lightscope-web-" + std::to_string(getpid()));
     fs::create_directories(root / "assets");
     std::ofstream(root / "index.html") << "<!doctype html><title>Lightscope</title>";
-    std::ofstream(root / "assets" / "index-3f9a1c.js") << "console.log('lightscope');";
+    std::string js;
+    for (int i = 0; i < 2000; ++i) {
+        js += "console.log('lightscope " + std::to_string(i) + "');\n";
+    }
+    std::ofstream(root / "assets" / "index-3f9a1c.js") << js;
     std::ofstream(root.parent_path() / "secret.txt") << "not for the web";
     ServerProcess server({"--web-root=" + root.string()});
     const int port = server.httpPort();
-    const auto get = [&](const std::string& path) {
-        return roundTrip(port, "GET " + path + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+    const auto get = [&](const std::string& path, const std::string& headers = "") {
+        return roundTrip(port, "GET " + path + " HTTP/1.1\r\nHost: x\r\n" + headers +
+                                   "Connection: close\r\n\r\n");
     };
 
     const std::string index = get("/");
@@ -191,6 +221,27 @@ TEST(HttpPort, ServesThePageWithContentTypesAndCaching) {
     const std::string script = get("/assets/index-3f9a1c.js");
     EXPECT_NE(script.find("Content-Type: text/javascript"), std::string::npos) << script;
     EXPECT_NE(script.find("max-age=31536000, immutable"), std::string::npos) << script;
+    EXPECT_EQ(bodyOf(script), js);
+    // A browser's Accept-Encoding: gzip, which decodes to the file; a client that takes only
+    // Brotli, or refuses gzip, gets the file as it is.
+    const std::string browser =
+        get("/assets/index-3f9a1c.js", "Accept-Encoding: gzip, deflate, br, zstd\r\n");
+    EXPECT_NE(browser.find("Content-Encoding: gzip"), std::string::npos) << browser.substr(0, 400);
+    EXPECT_NE(browser.find("Vary: Accept-Encoding"), std::string::npos) << browser.substr(0, 400);
+    EXPECT_LT(bodyOf(browser).size(), js.size() / 4);
+    EXPECT_EQ(gunzip(bodyOf(browser)), js);
+    for (const std::string accept : {"br", "gzip;q=0, br", "identity"}) {
+        const std::string plain =
+            get("/assets/index-3f9a1c.js", "Accept-Encoding: " + accept + "\r\n");
+        EXPECT_EQ(plain.find("Content-Encoding"), std::string::npos) << accept << "\n"
+                                                                     << plain.substr(0, 400);
+        EXPECT_EQ(bodyOf(plain), js) << accept;
+    }
+    // A byte range is of the file as it is.
+    const std::string range =
+        get("/assets/index-3f9a1c.js", "Accept-Encoding: gzip\r\nRange: bytes=0-10\r\n");
+    EXPECT_NE(range.find("206"), std::string::npos) << range.substr(0, 400);
+    EXPECT_EQ(bodyOf(range), js.substr(0, 11));
 
     const std::string route = get("/session/abc"); // a route of the page: index.html
     EXPECT_NE(route.find("<title>Lightscope</title>"), std::string::npos) << route;

@@ -275,15 +275,20 @@ async function start(): Promise<void> {
     }
   }
 
-  // Camera moves: throttled SetCamera (at most 15 per second), previews while moving.
+  // Camera moves: throttled SetCamera (at most 15 per second), previews while moving. The
+  // viewport's data-cameras-sent and data-cameras-answered count the calls (for the benchmark).
   const ownVersions = new Set<bigint>();
+  const count = (key: 'camerasSent' | 'camerasAnswered') => {
+    viewport.dataset[key] = String(Number(viewport.dataset[key] ?? 0) + 1);
+  };
   const sendCamera = throttle(() => {
     const camera = readCamera(viewer.camera);
+    count('camerasSent');
     void call('SetCamera', async () => {
       const answer = await api.sessions.setCamera({ sessionId, camera: cameraMessage(camera) });
       ownVersions.add(answer.sceneVersion);
       image.expectVersion(answer.sceneVersion);
-    });
+    }).finally(() => count('camerasAnswered'));
   }, 1000 / 15);
   let settle: ReturnType<typeof setTimeout> | null = null;
   let userMoving = false;

@@ -1,6 +1,7 @@
 // Owns the server's image on the page: decodes Watch frames (PNG/JPEG) onto the image canvas
 // in arrival order, drops frames rendered before the page's latest camera or edit, keeps the
-// false-colour legend of the frame shown, and reads the pixel under the cursor.
+// false-colour legend of the frame shown, and reads the pixel under the cursor. The canvas's
+// data-shown-version, data-expected-version and data-first-frame-ms say what it shows.
 import { FrameEncoding, FrameKind, type Frame } from '../gen/lightscope/v1/events_pb';
 import type { Legend } from '../falseColourValue';
 
@@ -22,6 +23,7 @@ export class ImageLayer {
   // Frames of an older scene version than this are skipped (they show the previous camera).
   expectVersion(version: bigint): void {
     if (version > this.minVersion) this.minVersion = version;
+    this.canvas.dataset.expectedVersion = String(this.minVersion);
   }
 
   show(frame: Frame): void {
@@ -59,6 +61,9 @@ export class ImageLayer {
           : null;
         this.ticks = frame.ticks;
         this.shownVersion = frame.sceneVersion;
+        // For the page benchmark (bench/page-speed.mjs): what is on screen, and since when.
+        this.canvas.dataset.shownVersion = String(frame.sceneVersion);
+        this.canvas.dataset.firstFrameMs ??= performance.now().toFixed(1);
         this.onShown(frame);
       } catch (e) {
         console.warn('frame decode failed', e);
