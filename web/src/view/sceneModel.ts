@@ -4,6 +4,7 @@
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import type { Api } from '../api/client';
+import { SCENE_LAYER } from './viewer';
 
 export interface Pick {
   point: THREE.Vector3;   // m, world
@@ -44,6 +45,7 @@ export class SceneModel {
     const depthOnly = new THREE.MeshBasicMaterial({ colorWrite: false, side: THREE.DoubleSide });
     scene.traverse((o) => {
       if ((o as THREE.Mesh).isMesh) (o as THREE.Mesh).material = depthOnly;
+      o.layers.enable(SCENE_LAYER);
     });
     // Drawn first, so that every overlay is depth-tested against it.
     scene.traverse((o) => { o.renderOrder = -1; });

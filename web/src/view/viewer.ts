@@ -1,10 +1,14 @@
 // Owns the three.js side of the viewport: the transparent overlay canvas above the server's
 // image, its scene and camera, orbit/pan/zoom controls, HTML labels, resizing, and drawing on
 // demand. The scene geometry is drawn depth-only (see sceneModel), so overlays hide behind
-// surfaces while the SPPM image shows through.
+// surfaces while the SPPM image shows through; for overlays that march rays through space
+// (volumes), the depth of the scene's surfaces alone is also rendered into a texture.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
+
+// The layer of the scene's own geometry (besides layer 0): what the scene depth texture holds.
+export const SCENE_LAYER = 1;
 
 export class Viewer {
   readonly renderer: THREE.WebGLRenderer;
@@ -14,6 +18,9 @@ export class Viewer {
   private labels = new CSS2DRenderer();
   private pending = false;
   private resizeListeners: Array<(longSide: number) => void> = [];
+  private depthTarget = new THREE.WebGLRenderTarget(1, 1, { depthTexture: new THREE.DepthTexture(1, 1) });
+  private depthUsers = 0;
+  readonly bufferSize = new THREE.Vector2(1, 1);  // the drawing buffer, device pixels
 
   constructor(readonly element: HTMLElement, canvas: HTMLCanvasElement, labels: HTMLElement) {
     // preserveDrawingBuffer: the overlay can be read back (the tests compare what it shows).
@@ -46,11 +53,27 @@ export class Viewer {
     return Math.round(Math.max(r.width, r.height) * window.devicePixelRatio);
   }
 
+  // The depth of the scene's surfaces (layer SCENE_LAYER) at each drawing-buffer pixel, 1 where
+  // there is none; kept up to date from the next redraw while `use` holds.
+  sceneDepth(use: boolean): THREE.DepthTexture {
+    this.depthUsers += use ? 1 : -1;
+    this.redraw();
+    return this.depthTarget.depthTexture!;
+  }
+
   redraw(): void {
     if (this.pending) return;
     this.pending = true;
     requestAnimationFrame(() => {
       this.pending = false;
+      if (this.depthUsers > 0) {
+        this.camera.layers.set(SCENE_LAYER);
+        this.renderer.setRenderTarget(this.depthTarget);
+        this.renderer.clear();
+        this.renderer.render(this.scene, this.camera);
+        this.renderer.setRenderTarget(null);
+        this.camera.layers.set(0);
+      }
       this.renderer.render(this.scene, this.camera);
       this.labels.render(this.scene, this.camera);
     });
@@ -67,6 +90,8 @@ export class Viewer {
     const r = this.element.getBoundingClientRect();
     if (r.width < 1 || r.height < 1) return;
     this.renderer.setSize(r.width, r.height, false);
+    this.renderer.getDrawingBufferSize(this.bufferSize);
+    this.depthTarget.setSize(this.bufferSize.x, this.bufferSize.y);
     this.labels.setSize(r.width, r.height);
     this.redraw();
     const side = this.longSide();

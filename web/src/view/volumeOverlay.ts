@@ -1,7 +1,8 @@
 // Owns the volume boxes drawn over the image: each box's outline and its voxel grid as a 3D
 // texture, ray-marched front to back in a shader (colour = the page's viridis legend of the
-// voxel's log luminance, opacity growing with it), blended over the SPPM image; and the gizmo
-// that moves and resizes the selected box along the world axes.
+// voxel's log luminance, opacity growing with it), blended over the SPPM image and stopped
+// at the scene's surfaces (the viewer's scene depth); and the gizmo that moves and resizes the
+// selected box along the world axes.
 import * as THREE from 'three';
 import { viridisTable } from '../colourMap';
 import type { Vec3Tuple, VolumeDef } from '../state/uiState';
@@ -30,12 +31,17 @@ void main() {
 }`;
 
 // In the unit box [-0.5, 0.5]^3: march from where the view ray enters (or the camera) to where
-// it leaves, in steps of 1/steps; `grid` holds 0 (no light) or the legend position in (0, 1].
+// it leaves or meets a surface of the scene, in steps of 1/steps; `grid` holds 0 (no light) or
+// the legend position in (0, 1].
 const fragmentShader = /* glsl */`
 precision highp float;
 precision highp sampler3D;
 uniform sampler3D grid;
 uniform sampler2D palette;
+uniform sampler2D sceneDepth;
+uniform vec2 bufferSize;
+uniform mat4 inverseViewProjection;
+uniform mat4 inverseModel;
 uniform float steps;
 uniform float opacity;
 in vec3 vOrigin;
@@ -47,6 +53,13 @@ void main() {
   vec3 t0 = (vec3(-0.5) - vOrigin) * inv, t1 = (vec3(0.5) - vOrigin) * inv;
   vec3 lo = min(t0, t1), hi = max(t0, t1);
   float enter = max(max(max(lo.x, lo.y), lo.z), 0.0), leave = min(min(hi.x, hi.y), hi.z);
+  vec2 uv = gl_FragCoord.xy / bufferSize;
+  float depth = texture(sceneDepth, uv).r;
+  if (depth < 1.0) {  // the surface seen here, in box coordinates
+    vec4 world = inverseViewProjection * vec4(vec3(uv, depth) * 2.0 - 1.0, 1.0);
+    vec3 surface = (inverseModel * vec4(world.xyz / world.w, 1.0)).xyz;
+    leave = min(leave, dot(surface - vOrigin, dir));
+  }
   if (enter >= leave) discard;
   float dt = 1.0 / steps;
   vec4 sum = vec4(0.0);
@@ -100,8 +113,17 @@ export class VolumeOverlay extends ToolOverlay<VolumeDef, VolumeObjects> {
       glslVersion: THREE.GLSL3, vertexShader, fragmentShader, side: THREE.BackSide,
       transparent: true, premultipliedAlpha: true, depthTest: false, depthWrite: false,
       uniforms: { grid: { value: null }, palette: { value: this.palette },
+                  sceneDepth: { value: this.viewer.sceneDepth(true) },
+                  bufferSize: { value: this.viewer.bufferSize },
+                  inverseViewProjection: { value: new THREE.Matrix4() },
+                  inverseModel: { value: new THREE.Matrix4() },
                   steps: { value: 64 }, opacity: { value: 12 } },
     }));
+    march.onBeforeRender = (_renderer, _scene, camera) => {
+      const u = march.material.uniforms;
+      u.inverseViewProjection.value.multiplyMatrices(camera.matrixWorld, camera.projectionMatrixInverse);
+      u.inverseModel.value.copy(march.matrixWorld).invert();
+    };
     march.visible = false;  // until the first grid
     const outline = new THREE.LineSegments(unitEdges, new THREE.LineBasicMaterial({
       color: 0x9fd4ff, transparent: true, opacity: 0.7 }));
@@ -116,6 +138,7 @@ export class VolumeOverlay extends ToolOverlay<VolumeDef, VolumeObjects> {
   }
 
   protected dispose(o: VolumeObjects): void {
+    this.viewer.sceneDepth(false);
     o.texture?.dispose();
     o.march.material.dispose();
     this.viewer.scene.remove(o.handle);

@@ -3,7 +3,8 @@
 // the server through an independent gRPC client:
 // - "+ volume box" draws the streamed grid inside the box, with its legend in W/(m² sr m); with
 //   the session paused, the page's total (from the LOG8 stream) is ExportVolume's (float32)
-//   within 2 %, and a page opened from the link lists and draws the same box;
+//   within 2 %, and a page opened from the link lists and draws the same box; seen from behind
+//   the back wall, the wall hides it;
 // - hovering a luminance false-colour image shows the value of the HALF frame (the same
 //   session, paused) at that pixel, within 1 % (3 digits shown);
 // - an emitter's particles move: each step by at most the emitter's speed, and the overlay
@@ -92,6 +93,31 @@ test('a volume box draws its grid in the box; its total is ExportVolume\'s', asy
     .filter({ hasText: '64³' }).waitFor({ timeout: 30000 });
   await waitFor('the linked page drawing the box', async () => drawnFraction(await overlayPixels(page, inside)) > 0.5);
   await sessions.call('ResumeSession', { session_id: sessionId });
+});
+
+test('the scene\'s surfaces hide the part of a volume behind them', async () => {
+  // The same view mirrored through the room's centre: from behind the back wall, looking in.
+  // The box is the scene's bounds, so the wall hides all of it, though the box's outline and
+  // its grid lie inside the view.
+  const { camera } = await sessions.call('GetSession', { session_id: sessionId });
+  const scenes = grpcService(pageServer.server.address, 'SceneService');
+  const { sessions: [info] } = await sessions.call('ListSessions', {});
+  const { bounds_min: lo, bounds_max: hi } = await scenes.call('GetScene', { scene_id: info.scene_id });
+  scenes.close();
+  const centre = { x: (lo.x + hi.x) / 2, y: (lo.y + hi.y) / 2, z: (lo.z + hi.z) / 2 };
+  const mirrored = Object.fromEntries(['x', 'y', 'z'].map((k) => [k, 2 * centre[k] - camera.position[k]]));
+  const forward = Object.fromEntries(['x', 'y', 'z'].map((k) => [k, -camera.forward[k]]));
+  const aside = [0.6, 0.6, 0.85, 0.85];  // inside the box, clear of the gizmo at its centre
+  await sessions.call('SetCamera', { session_id: sessionId, camera: { ...camera, position: mirrored, forward } });
+  let drawn = 1;
+  await waitFor('the wall hiding the volume', async () => {
+    drawn = drawnFraction(await overlayPixels(page, aside));
+    return drawn < 0.05;
+  }).catch((e) => { throw new Error(`${e.message}: ${drawn} of the region drawn`); })
+    .finally(() => page.screenshot({ path: path.join(shots, 'volume-behind-wall.png') }));
+  await sessions.call('SetCamera', { session_id: sessionId, camera });
+  await waitFor('the volume drawn again from the front', async () =>
+    drawnFraction(await overlayPixels(page, aside)) > 0.5);
 });
 
 test('hovering a luminance image shows the HALF frame\'s value at that pixel', async () => {
