@@ -4,8 +4,9 @@
 #   2. a short fuzzing run of the server's request handling (libFuzzer, ASan, UBSan),
 #   3. the server tests under AddressSanitizer and LeakSanitizer (build-fuzz; a small quarantine
 #      so that the memory-bound test measures the server, not ASan): clients killed
-#      mid-stream, bad input, hostile HTTP clients, HTTPS, the gRPC-Web bridge and shutdown
-#      must leave no leak and no memory error,
+#      mid-stream, bad input, hostile HTTP clients, HTTPS, the gRPC-Web bridge, heavy calls
+#      given up, store quotas, sessions restored after a restart and shutdown must leave no
+#      leak and no memory error,
 #   4. the tracer, renderer and thread-pool tests under ThreadSanitizer (build-tsan),
 #   5. the whole ctest suite (build-test): unit, physics, loader, server, client and CLI tests,
 #      then a few tracer and tool tests again on the OpenCL backend (PoCL),
@@ -26,12 +27,13 @@ if [ "${LIGHTSCOPE_QUICK:-0}" != "1" ]; then
 
   echo "== server tests under AddressSanitizer (build-fuzz: the same clang ASan build)"
   asan_tests=(lightscope-server scene_upload_test request_validation_test stream_test
-              http_port_test https_port_test concurrency_test grpc_web_frames_test)
+              http_port_test https_port_test concurrency_test grpc_web_frames_test
+              heavy_calls_test scene_store_limits_test session_restart_test)
   cmake --build "$root/build-fuzz" --parallel "$(nproc)" --target "${asan_tests[@]}"
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:quarantine_size_mb=16"
   export LSAN_OPTIONS="suppressions=$root/tests/server/lsan.supp:print_suppressions=0"
   ctest --test-dir "$root/build-fuzz" --output-on-failure --timeout 900 \
-    -R 'SceneUpload|RequestValidation|Stream\.|HttpPort|HttpsPort|Concurrency|GrpcWebFrames'
+    -R 'SceneUpload|RequestValidation|Stream\.|HttpPort|HttpsPort|Concurrency|GrpcWebFrames|HeavyCalls|SceneStoreLimits|SessionRestart'
   # The gRPC-Web bridge driven by a browser-style client, against the ASan server: a memory
   # error or leak makes the server's exit status, which the test checks, non-zero.
   "$root/scripts/npm-install.sh"

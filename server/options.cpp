@@ -53,16 +53,7 @@ void addServerOptions(CLI::App& app, ServerOptions& o) {
                    "Render devices: cpu (Embree), gpu (every OpenCL GPU), all (every OpenCL "
                    "device) or opencl:N[,N...]; OpenCL falls back to Embree when it cannot run")
         ->capture_default_str()
-        ->check(CLI::Validator(
-            [](const std::string& text) {
-                try {
-                    parseDeviceSpec(text);
-                    return std::string();
-                } catch (const std::invalid_argument& e) {
-                    return std::string(e.what());
-                }
-            },
-            "DEVICES"));
+        ->check(CLI::Validator(deviceSpecError, "DEVICES"));
     app.add_option("--session-idle-timeout", o.sessionIdleSeconds,
                    "Seconds after which a session with no watchers and no calls is closed")
         ->capture_default_str()

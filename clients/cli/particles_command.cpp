@@ -4,6 +4,9 @@
 #include "accel/accel.h"
 #include "camera_options.h"
 #include "core/thread_pool.h"
+#include "device/device_spec.h"
+#include "device/tracer_backend.h"
+#include "device_option.h"
 #include "image/image_io.h"
 #include "inspect/json_values.h"
 #include "inspect/particle_preview.h"
@@ -14,7 +17,6 @@
 #include "selection_options.h"
 #include "sppm/render_job.h"
 #include "text_file.h"
-#include "trace/embree/cpu_photon_tracer.h"
 
 #include <cstdio>
 #include <memory>
@@ -35,6 +37,7 @@ struct ParticlesOptions {
     std::string preview = "512x512";
     int backgroundIterations = 4;
     unsigned threads = 0;
+    std::string devices = "cpu";
     std::string output = "particles";
 };
 
@@ -134,10 +137,11 @@ int runParticles(ParticlesOptions o) {
     std::printf("%s\n", view.description.c_str());
     TraceSettings trace;
     trace.seed = o.settings.seed;
-    CpuPhotonTracer tracer(accel, pool, trace);
+    const TracerBackend backend = makePhotonTracer(accel, pool, trace, parseDeviceSpec(o.devices));
     std::vector<StepRecord> history;
     const PassStats stats = runPhotonPasses(
-        tracer, o.steps, o.photonsPerStep, "particles", [&](const SegmentBatch& batch, int step) {
+        *backend.tracer, o.steps, o.photonsPerStep, "particles",
+        [&](const SegmentBatch& batch, int step) {
             field.consume(batch, pool);
             field.step();
             history.push_back({step + 1, field.particles().size(), field.spawned()});
@@ -221,6 +225,7 @@ void addParticlesCommand(CLI::App& app, int& exitCode) {
         ->capture_default_str();
     cmd->add_option("-j,--threads", o->threads, "Worker threads (0 = one per core)")
         ->capture_default_str();
+    addDevicesOption(*cmd, o->devices);
     cmd->add_option("--preview", o->preview,
                     "Preview image size WIDTHxHEIGHT (pixels), seen from the scene camera")
         ->capture_default_str();

@@ -4,6 +4,9 @@
 #include "accel/accel.h"
 #include "core/thread_pool.h"
 #include "core/units.h"
+#include "device/device_spec.h"
+#include "device/tracer_backend.h"
+#include "device_option.h"
 #include "image/image_io.h"
 #include "inspect/probe_export.h"
 #include "inspect/probe_gltf.h"
@@ -12,7 +15,6 @@
 #include "scene_source.h"
 #include "selection_options.h"
 #include "text_file.h"
-#include "trace/embree/cpu_photon_tracer.h"
 
 #include <cstdio>
 #include <memory>
@@ -32,6 +34,7 @@ struct ProbeOptions {
     std::string by = "interaction";
     uint64_t seed = 1;
     unsigned threads = 0;
+    std::string devices = "cpu";
     std::string output = "probe";
     float plotScale = 0;
     int plotSubdivisions = 4;
@@ -62,7 +65,8 @@ int runProbe(const ProbeOptions& o) {
     const Accel accel(scene);
     TraceSettings trace;
     trace.seed = o.seed;
-    CpuPhotonTracer tracer(accel, pool, trace);
+    const TracerBackend backend = makePhotonTracer(accel, pool, trace, parseDeviceSpec(o.devices));
+    PhotonTracer& tracer = *backend.tracer;
 
     constexpr uint64_t kPerPass = 1'000'000; // bounds the memory of one pass
     const uint64_t passes = (o.photons + kPerPass - 1) / kPerPass;
@@ -144,6 +148,7 @@ void addProbeCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("-s,--seed", o->seed, "Random seed")->capture_default_str();
     cmd->add_option("-j,--threads", o->threads, "Worker threads (0 = one per core)")
         ->capture_default_str();
+    addDevicesOption(*cmd, o->devices);
     cmd->add_option(
            "--plot-scale", o->plotScale,
            "Spherical plot displacement (m per W/(m^2 sr)); 0 = longest spike ten probe radii")

@@ -3,6 +3,8 @@
 
 #include "camera_options.h"
 #include "core/thread_pool.h"
+#include "device/device_spec.h"
+#include "device_option.h"
 #include "false_colour_output.h"
 #include "image/image_io.h"
 #include "number_list.h"
@@ -34,6 +36,7 @@ struct RenderOptions {
     uint64_t photons = 200000;
     uint64_t seed = 1;
     unsigned threads = 0;
+    std::string devices = "cpu";
     std::string exposure = "auto";
     int maxDepth = 16;
     float radius = 0;
@@ -102,6 +105,7 @@ int runRender(const RenderOptions& o, bool iterationsGiven, bool widthGiven, boo
     settings.trace.seed = o.seed;
     settings.trace.maxDepth = o.maxDepth;
     settings.photonsPerIteration = o.photons;
+    settings.devices = parseDeviceSpec(o.devices);
     settings.sppm.selection = makeSelection(o.selection, scene);
     spdlog::info(
         "{}: {} objects, {} triangles, {} lights; {}x{} px, {} photons/iteration, {} threads",
@@ -226,6 +230,7 @@ void addRenderLikeCommand(CLI::App& app, const char* name, const char* descripti
     cmd->add_option("-j,--threads", options->threads,
                     "Worker threads, each pinned to a core (0 = one per core)")
         ->capture_default_str();
+    addDevicesOption(*cmd, options->devices);
     cmd->add_option("-e,--exposure", options->exposure,
                     "PNG/JPEG exposure in EV (stops): 'auto' maps the 99th-percentile luminance "
                     "to 90 % white (the EV chosen is printed); 0 maps 1 cd/m^2 to white. Ignored "

@@ -4,6 +4,9 @@
 #include "accel/accel.h"
 #include "camera_options.h"
 #include "core/thread_pool.h"
+#include "device/device_spec.h"
+#include "device/tracer_backend.h"
+#include "device_option.h"
 #include "image/image_io.h"
 #include "inspect/volume_preview.h"
 #include "inspect/volume_vdb.h"
@@ -13,7 +16,6 @@
 #include "scene_source.h"
 #include "selection_options.h"
 #include "text_file.h"
-#include "trace/embree/cpu_photon_tracer.h"
 
 #include <cstdio>
 #include <memory>
@@ -34,6 +36,7 @@ struct VolumeOptions {
     int passes = 8;
     uint64_t seed = 1;
     unsigned threads = 0;
+    std::string devices = "cpu";
     std::string preview = "512x512";
     std::string output = "volume";
 };
@@ -101,10 +104,10 @@ int runVolume(const VolumeOptions& o) {
     const Accel accel(scene);
     TraceSettings trace;
     trace.seed = o.seed;
-    CpuPhotonTracer tracer(accel, pool, trace);
+    const TracerBackend backend = makePhotonTracer(accel, pool, trace, parseDeviceSpec(o.devices));
     uint64_t crossings = 0;
-    const PassStats stats =
-        runPhotonPasses(tracer, o.passes, o.photons, "volume", [&](const SegmentBatch& batch, int) {
+    const PassStats stats = runPhotonPasses(
+        *backend.tracer, o.passes, o.photons, "volume", [&](const SegmentBatch& batch, int) {
             volume.consume(batch, pool);
             crossings += countCrossings(batch, selection, frame, pool);
         });
@@ -176,6 +179,7 @@ void addVolumeCommand(CLI::App& app, int& exitCode) {
         ->capture_default_str();
     cmd->add_option("-j,--threads", o->threads, "Worker threads (0 = one per core)")
         ->capture_default_str();
+    addDevicesOption(*cmd, o->devices);
     cmd->add_option(
            "--preview", o->preview,
            "Preview image size WIDTHxHEIGHT (pixels, 2 x 2 rays each), seen from the scene camera")

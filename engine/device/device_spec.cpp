@@ -80,4 +80,13 @@ DeviceSpec parseDeviceSpec(std::string_view text) {
     return spec;
 }
 
+std::string deviceSpecError(std::string_view text) {
+    try {
+        parseDeviceSpec(text);
+        return {};
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+}
+
 } // namespace ls

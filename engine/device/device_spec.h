@@ -23,4 +23,7 @@ struct DeviceSpec {
 // Throws std::invalid_argument with a message that shows the accepted forms.
 DeviceSpec parseDeviceSpec(std::string_view text);
 
+// The message parseDeviceSpec would throw, or "" when `text` is valid (for option checks).
+std::string deviceSpecError(std::string_view text);
+
 } // namespace ls

@@ -63,6 +63,28 @@ TEST(Cli, BadOptionValuesAreRefused) {
     EXPECT_NE(exposure.output.find("--exposure"), std::string::npos) << exposure.output;
 }
 
+TEST(Cli, DevicesPicksTheTracerAndSaysWhichOneRuns) {
+    const std::string render =
+        "render demo -W 16 -H 16 -n 1 -p 2000 -j 1 -o " + (tempDir() / "d.png").string();
+    const CommandResult cpu = lightscope(render + " --devices cpu");
+    ASSERT_EQ(cpu.status, 0) << cpu.output;
+    EXPECT_EQ(cpu.output.find("OpenCL"), std::string::npos) << cpu.output;
+    // No machine has OpenCL device 200: OpenCL is asked for and cannot run, so Embree traces
+    // and the log says why; the same for the probe command.
+    const std::string probe =
+        "probe demo --sphere 0,0.5,0,0.1 -p 2000 -j 1 -o " + (tempDir() / "p").string();
+    for (const std::string& command : {render, probe}) {
+        const CommandResult fallback = lightscope(command + " --devices opencl:200");
+        ASSERT_EQ(fallback.status, 0) << fallback.output;
+        EXPECT_NE(fallback.output.find("OpenCL backend unavailable, tracing on Embree: "),
+                  std::string::npos)
+            << fallback.output;
+    }
+    const CommandResult bad = lightscope(render + " --devices tpu");
+    EXPECT_NE(bad.status, 0);
+    EXPECT_NE(bad.output.find("opencl:"), std::string::npos) << bad.output;
+}
+
 TEST(Cli, ProbeInTheCausticNamesTheGlassSphereAndWritesItsFiles) {
     const auto prefix = (tempDir() / "caustic").string();
     const CommandResult run = lightscope(
