@@ -7,8 +7,8 @@
 //     throttles SetCamera to 15 per second), DRAGS drags (default 20);
 //   - bytes per second the page receives (Chromium's network events, all responses) with a
 //     sphere probe, a 64³ volume and an emitter of 1,000 particles on, for SECONDS (default 20);
-//   - the server's photons/s (lightscope_photons_total from /metrics) with 10 pages watching,
-//     against none before and after, SECONDS each.
+//   - the server's photons/s (lightscope_photons_total from /metrics) with 10 pages watching
+//     the image, against none before and after, SECONDS each.
 // Prints JSON with medians. On a machine of two cores or more the server runs on CPU 0 and
 // Chromium (with this script) on the others, so that the photon rates compare the server's
 // own cost of watchers, not the browsers' rendering, which runs elsewhere in a deployment.
@@ -59,8 +59,8 @@ async function photonRate() {
 const imageData = (page) => page.evaluate(() => ({ ...document.getElementById('image').dataset }));
 const firstFrame = (page) => waitFor('the first frame', async () => (await imageData(page)).firstFrameMs, 120000);
 
-async function openLive() {
-  const page = await openPage(browser, server.base + '/');
+async function openLive(viewport) {
+  const page = await openPage(browser, server.base + '/', viewport);
   await firstFrame(page);
   await page.getByTestId('connection').filter({ hasText: 'live' }).waitFor({ timeout: 60000 });
   return page;
@@ -133,10 +133,16 @@ const bytesPerSecond = received / ((performance.now() - bytesStart) / 1000);
 await cdp.detach();
 await page.context().close();
 
-// Photons/s with no page, with `watchers` pages, and with none again.
+// Photons/s with no page, with `watchers` pages, and with none again, on the image alone (the
+// tools off: ten pages decoding volumes and particles would be the browsers' limit on one core,
+// not the server's).
+for (const tool of (await sessions.call('GetSession', { session_id: id })).tools) {
+  await sessions.call('RemoveTool', { session_id: id, tool_id: tool.tool_id });
+}
 const idleBefore = await photonRate();
 const pages = [];
-for (let i = 0; i < watchers; ++i) pages.push(await openLive());
+// Small pages (frames of 640 px), so that Chromium on its core keeps up with ten of them.
+for (let i = 0; i < watchers; ++i) pages.push(await openLive({ width: 900, height: 500 }));
 const watched = await photonRate();
 for (const p of pages) await p.context().close();
 await sleep(2000);

@@ -45,8 +45,8 @@ export function launchBrowser() {
 }
 
 // A page of its own context (fresh sessionStorage) that collects uncaught errors in `errors`.
-export async function openPage(browser, url) {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+export async function openPage(browser, url, viewport = { width: 1280, height: 800 }) {
+  const page = await browser.newPage({ viewport });
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
   // Not waiting for 'load': on a loaded machine software WebGL can hold it back for long; the
