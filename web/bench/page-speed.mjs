@@ -22,6 +22,7 @@ import { parseArgs } from 'node:util';
 import {
   grpcService, launchBrowser, openPage, startPageServer, stopPageServer, waitFor,
 } from '../test/e2e/harness.mjs';
+import { addReviewTools } from './review-tools.mjs';
 
 const { values: opts } = parseArgs({ options: {
   seconds: { type: 'string', default: '20' }, drags: { type: 'string', default: '20' },
@@ -111,16 +112,7 @@ for (let i = 0; i < drags; ++i) {
 }
 
 // Bytes the page receives with a probe, a volume and 1,000 particles.
-const { sessions: [session] } = await sessions.call('ListSessions', {});
-const id = session.session_id;
-await sessions.call('AddProbe', { session_id: id, probe: { sphere: { centre: { x: 0.53, y: 0.09, z: 0.4 }, radius: 0.08 } } });
-await sessions.call('AddVolume', { session_id: id, volume: { resolution: 64 } });
-await sessions.call('AddEmitter', { session_id: id, emitter: {
-  centre: { x: 0, y: 1, z: 0 }, radius: 0.3, spawn_per_step: 100, max_particles: 1000, follow_reflections: true } });
-await waitFor('the three tools', async () => {
-  const { tools } = await sessions.call('GetSession', { session_id: id });
-  return tools.length >= 3;
-});
+const id = await addReviewTools(sessions);
 const cdp = await page.context().newCDPSession(page);
 await cdp.send('Network.enable');
 let received = 0;

@@ -14,6 +14,7 @@ import { createRequire } from 'node:module';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { grpcService, startPageServer, stopPageServer } from '../test/e2e/harness.mjs';
+import { addReviewTools } from './review-tools.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const require = createRequire(path.join(root, 'tests', 'server', 'node', 'package.json'));
@@ -23,12 +24,7 @@ const seconds = Number(process.argv[2] ?? 60);
 
 const server = await startPageServer();
 const sessions = grpcService(server.server.address);
-const { sessions: [session] } = await sessions.call('ListSessions', {});
-const id = session.session_id;
-await sessions.call('AddProbe', { session_id: id, probe: { sphere: { centre: { x: 0.53, y: 0.09, z: 0.4 }, radius: 0.08 } } });
-await sessions.call('AddVolume', { session_id: id, volume: { resolution: 64 } });
-await sessions.call('AddEmitter', { session_id: id, emitter: {
-  centre: { x: 0, y: 1, z: 0 }, radius: 0.3, spawn_per_step: 100, max_particles: 1000, follow_reflections: true } });
+const id = await addReviewTools(sessions);
 
 // The Watch with a pass-through deserializer, so that each event's wire size is known.
 const watch = grpc.loadPackageDefinition(loader.loadSync(['lightscope/v1/sessions.proto'], {
