@@ -1,8 +1,8 @@
 # Owns the headless Blender test of the Lightscope add-on (issue 11's "How we know it works"):
 # install the zip and enable it, build a point light + floor + mirror scene, send it to a real
 # lightscope-server on loopback, add a probe Empty, and check the light-path curves, a live
-# edit and the image; prints the speed figures (timer ms per update, Send scene -> first image)
-# as one JSON line.
+# edit, the image, and that only the tool Empties that changed are synced; prints the speed
+# figures (timer ms per update, Send scene -> first image) as one JSON line.
 """Run (ctest server_blender_addon does this):
 
     BLENDER_USER_SCRIPTS=$(mktemp -d) LIGHTSCOPE_SERVER=build/server/lightscope-server \
@@ -41,6 +41,8 @@ MIRROR_MOVE = 10.0           # m along x: its reflection of the lamp then misses
 LAMP_AT = (-1.0, 0.0, 1.0)
 STEADY = 3.0                 # s of updates (probe, paths, image) timed for the speed figures
 PLOT_VERTICES = 10 * 4 ** 3 + 2   # the server's default geodesic level, 3
+MOVES = 10                   # moves of a non-tool object, each sent and answered
+PROBE_MOVE = 0.05            # m up
 
 
 def fail(message):
@@ -235,7 +237,7 @@ def check_bad_expression(driver, link, probe):
 
 def check_volume_and_particles(driver):
     """A volume box and an emitter Empty: a Volume object of the box's grids (OpenVDB), lit
-    inside the box, and particle trails."""
+    inside the box, and particle trails. Returns the volume and emitter Empties."""
     bpy.context.scene.cursor.location = (0.0, 0.0, 1.0)
     bpy.ops.lightscope.add_tool(kind="VOLUME")
     volume = bpy.context.active_object
@@ -263,10 +265,74 @@ def check_volume_and_particles(driver):
     if not inside or numpy.ptp(corners, axis=0).min() < voxel:
         fail("the volume's voxels span %s, not inside the box of half size %.2f m around "
              "(0, 0, 1)" % (corners, volume.empty_display_size))
-    trails = driver.until("particle trails", lambda: (
+    driver.until("particle trails", lambda: (
         bpy.data.objects.get("Particle trails " + emitter.name) or None) and len(
         bpy.data.objects["Particle trails " + emitter.name].data.splines) > 0)
-    return trails
+    return volume, emitter
+
+
+def definitions_computed(addon, action):
+    """The names of the objects whose tool definition the add-on computed while action() ran."""
+    names, definition = [], addon.tools.definition
+    addon.tools.definition = lambda obj: names.append(obj.name) or definition(obj)
+    try:
+        action()
+    finally:
+        addon.tools.definition = definition
+    return names
+
+
+def check_only_changed_tools_synced(addon, driver, link, mirror, probe):
+    """Moving a non-tool object MOVES times, each move sent and answered, looks at no tool
+    Empty (the add-on used to look at every object of the scene on any object update); moving
+    the probe looks at the probe alone and moves it on the server by UpdateProbe (same id)."""
+    def move_mirror():
+        for _ in range(MOVES):
+            answered = link.edits_answered
+            mirror.location.y += 0.01
+            bpy.context.view_layer.update()
+            driver.until("the server accepts a mirror move",
+                         lambda: link.edits_answered > answered)
+
+    looked_at = definitions_computed(addon, move_mirror)
+    if looked_at:
+        fail("%d moves of the mirror looked at the tool definitions of %d objects: %s"
+             % (MOVES, len(looked_at), sorted(set(looked_at))))
+    tool_id = link.tools[probe.name].tool_id
+
+    def move_probe():
+        probe.location.z += PROBE_MOVE
+        bpy.context.view_layer.update()
+        want = addon.axes.to_gltf(probe.matrix_world.translation)
+        driver.until("the probe's move", lambda: not link.tools[probe.name].pending and close(
+            link.tools[probe.name].definition["centre"], want))
+
+    looked_at = definitions_computed(addon, move_probe)
+    if set(looked_at) != {probe.name} or link.tools[probe.name].tool_id != tool_id:
+        fail("moving the probe looked at %s and left tool %s, expected the probe alone and "
+             "tool %s" % (sorted(set(looked_at)), link.tools[probe.name].tool_id, tool_id))
+
+
+def check_tools_removed(driver, link, probe, volume, emitter):
+    """Renaming the volume box re-adds its tool under the new name and deleting the emitter
+    Empty removes its tool: the server's tools are the add-on's, the old names' results gone."""
+    old = volume.name, emitter.name
+    volume.name = "Renamed box"
+    bpy.data.objects.remove(emitter)
+    bpy.context.view_layer.update()
+    names = sorted([probe.name, volume.name])
+
+    def in_step():
+        if sorted(link.tools) != names or any(s.pending for s in link.tools.values()):
+            return False
+        on_server = link.client.get_session(link.session_id).tools
+        return sorted(t.tool_id for t in on_server) == sorted(
+            s.tool_id for s in link.tools.values())
+
+    driver.until("the server's tools after a rename and a delete", in_step)
+    left = [o.name for o in bpy.data.objects if o.get("lightscope_result") in old]
+    if left:
+        fail("results of the renamed and deleted tools are still there: %s" % left)
 
 
 def close(a, b, tolerance=1e-5):
@@ -379,9 +445,11 @@ def main():
             fail("no lamp curve after the edit: %s" % link.paths[probe.name])
 
         check_live_edits(driver, link)
+        check_only_changed_tools_synced(addon, driver, link, mirror, probe)
         check_disc_probe(driver, link, probe)
         check_bad_expression(driver, link, probe)
-        check_volume_and_particles(driver)
+        volume, emitter = check_volume_and_particles(driver)
+        check_tools_removed(driver, link, probe, volume, emitter)
 
         pump = link.pump
         bpy.ops.preferences.addon_disable(module="lightscope_blender")

@@ -1,7 +1,8 @@
 # Owns live edits: a depsgraph handler notes what changed (cheaply, on every update); at most
 # FLUSH_HZ times a second flush() compares the changed objects, the camera, the lights and the
 # materials with what the server was last sent and sends the differences as one EditScene and
-# one SetCamera on the request thread. Transforms go as world-space moves (new x old^-1).
+# one SetCamera on the request thread, and hands the changed tool Empties to tools.sync.
+# Transforms go as world-space moves (new x old^-1).
 import math
 import time
 
@@ -18,12 +19,15 @@ TOLERANCE = 1e-6
 class Changes:
     def __init__(self):
         self.objects = set()
-        self.camera = self.lights = self.materials = self.tools = False
+        self.tools = set()         # tool Empties (or Empties that were tools) updated
+        self.collections = False   # objects linked or unlinked: a tool's Empty may be gone
+        self.camera = self.lights = self.materials = False
         self.last_flush = 0.0
         self.in_flight = False
 
     def any(self):
-        return bool(self.objects) or self.camera or self.lights or self.materials or self.tools
+        return (bool(self.objects) or bool(self.tools) or self.collections or self.camera
+                or self.lights or self.materials)
 
 
 CHANGES = Changes()
@@ -31,9 +35,10 @@ CHANGES = Changes()
 
 def compare_everything():
     """The next flush compares every object, light and material and the camera with what the
-    server was sent (used when a session opens: the user may have edited during the upload)."""
+    server was sent (used when a session opens: the user may have edited during the upload;
+    tools.sync adds every tool Empty then)."""
     CHANGES.objects.update(LINK.objects)
-    CHANGES.camera = CHANGES.lights = CHANGES.materials = CHANGES.tools = True
+    CHANGES.camera = CHANGES.lights = CHANGES.materials = True
 
 
 def on_depsgraph_update(scene, depsgraph):
@@ -43,7 +48,8 @@ def on_depsgraph_update(scene, depsgraph):
     for update in depsgraph.updates:
         data = update.id
         if isinstance(data, bpy.types.Object):
-            CHANGES.tools = True
+            if data.name in LINK.tools or tools.is_tool(data):
+                CHANGES.tools.add(data.name)
             if update.is_updated_transform:
                 CHANGES.objects.add(data.name)
                 if scene.camera is not None and data.name == scene.camera.name:
@@ -54,6 +60,8 @@ def on_depsgraph_update(scene, depsgraph):
             CHANGES.lights = True
         elif isinstance(data, bpy.types.Camera):
             CHANGES.camera = True
+        elif isinstance(data, bpy.types.Collection):
+            CHANGES.collections = True
 
 
 # -- what Blender holds now, in the API's terms ------------------------------------------------
@@ -140,9 +148,8 @@ def flush(scene, now=None):
             or now - CHANGES.last_flush < 1.0 / FLUSH_HZ):
         return False
     CHANGES.last_flush = now
-    if CHANGES.tools:
-        CHANGES.tools = False
-        tools.sync(scene)
+    if CHANGES.tools or CHANGES.collections:
+        CHANGES.tools, CHANGES.collections = tools.sync(scene, CHANGES.tools), False
     transforms = _transforms(scene)
     materials = _edits(LINK.materials, "material", material_fields) if CHANGES.materials else {}
     lights = _edits(LINK.lights, "light", light_fields) if CHANGES.lights else {}

@@ -1,6 +1,7 @@
 # Owns the tools as Blender objects: the definition an Empty tagged as a probe, volume box or
 # particle emitter stands for (in the server's axes), and keeping the session's tools in step
-# with them (add, update, remove with its results) through the request thread. Probes change by
+# with them (add, update, remove with its results) through the request thread: every tool Empty
+# when a session opens, then only the Empties a depsgraph update named. Probes change by
 # UpdateProbe; volumes and emitters have no update call, so a changed one is removed and added.
 import dataclasses
 
@@ -19,11 +20,17 @@ class ToolState:
     pending: bool = True
 
 
+def is_tool(obj):
+    """Whether an object is a tool Empty (cheap: the depsgraph handler asks it per update)."""
+    tool = getattr(obj, "lightscope", None)
+    return obj.type == "EMPTY" and tool is not None and tool.kind != "NONE"
+
+
 def definition(obj):
     """(kind, client arguments) of a tool Empty, or None when the object is not a tool."""
-    tool = getattr(obj, "lightscope", None)
-    if obj.type != "EMPTY" or tool is None or tool.kind == "NONE":
+    if not is_tool(obj):
         return None
+    tool = obj.lightscope
     m = obj.matrix_world
     rotation = m.to_3x3().normalized()
     scale = [abs(s) for s in m.to_scale()]
@@ -49,31 +56,38 @@ def _add(client, session_id, kind, args):
     return getattr(client, "add_" + kind)(session_id, **args).tool_id
 
 
-def sync(scene):
-    """Main thread: sends what changed among the scene's tool Empties since the last call."""
+def sync(scene, names=None):
+    """Main thread: sends what changed among the tool Empties of `names` (objects a depsgraph
+    update named; None: every object of the scene) and removes the tools whose Empty left the
+    scene (deleted, unlinked or renamed). Returns the names to look at again: tools whose last
+    call is still in flight, so that a change made meanwhile is sent once it is answered."""
     if not LINK.live:
-        return
+        return set()
     client, sid = LINK.client, LINK.session_id
-    wanted = {}
-    for obj in scene.objects:
-        d = definition(obj)
-        if d is not None:
-            wanted[obj.name] = d
-    for name in [n for n in LINK.tools if n not in wanted]:
-        state = LINK.tools.pop(name)
-        for obj in results_collection.objects_of(name):
-            results_collection.remove_object(obj)
-        if state.tool_id is not None:
-            tool_id = state.tool_id
-            LINK.submit(lambda: client.remove_tool(sid, tool_id))
-    for name, (kind, args) in wanted.items():
+    objects = scene.objects
+    if names is None:
+        found = {obj.name: obj for obj in objects}
+    else:
+        found = {name: objects.get(name) for name in names}
+    for name in [n for n in LINK.tools if n not in found and objects.get(n) is None]:
+        _remove(client, sid, name)
+    again = set()
+    for name, obj in found.items():
+        wanted = definition(obj) if obj is not None else None
         state = LINK.tools.get(name)
-        if state is not None and (state.pending or (state.kind, state.definition) == (kind, args)):
+        if wanted is None:
+            if state is not None:
+                _remove(client, sid, name)
+            continue
+        kind, args = wanted
+        if state is not None and state.pending:
+            again.add(name)
+            continue
+        if state is not None and (state.kind, state.definition) == (kind, args):
             continue
         old = state.tool_id if state is not None and state.kind == kind else None
         if state is not None and state.kind != kind and state.tool_id is not None:
-            stale = state.tool_id
-            LINK.submit(lambda: client.remove_tool(sid, stale))
+            _remove_on_server(client, sid, state.tool_id)
         new_state = ToolState(kind, args)
         LINK.tools[name] = new_state
 
@@ -93,6 +107,22 @@ def sync(scene):
             LINK.report_error(error)
 
         LINK.submit(job, done, failed)
+    return again
+
+
+def _remove(client, sid, name):
+    """A tool whose Empty is gone or no longer a tool: its results and its server tool."""
+    state = LINK.tools.pop(name)
+    for obj in results_collection.objects_of(name):
+        results_collection.remove_object(obj)
+    if state.tool_id is not None:
+        _remove_on_server(client, sid, state.tool_id)
+
+
+def _remove_on_server(client, sid, tool_id):
+    """RemoveTool on the request thread (a function of its own, so that each queued call keeps
+    its own tool id: a closure in sync's loop would see the loop's last one)."""
+    LINK.submit(lambda: client.remove_tool(sid, tool_id))
 
 
 def name_of(tool_id):
