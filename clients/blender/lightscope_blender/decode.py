@@ -6,8 +6,9 @@ import dataclasses
 
 import numpy
 
-from . import axes
-from . import volume_files
+from . import axes, encodings, volume_files
+
+MIN_TRAIL_FLOATS = 2 * 3  # two points, xyz each: the shortest trail drawn as a polyline
 
 
 @dataclasses.dataclass
@@ -74,9 +75,9 @@ class EventDecoder:
 
     @staticmethod
     def _frame(frame):
-        if frame.encoding != 3:  # FRAME_ENCODING_HALF, as the add-on subscribes
+        if frame.encoding != encodings.events().FRAME_ENCODING_HALF:  # as link.py subscribes
             raise ValueError("frame encoding %d; the add-on subscribes to half" % frame.encoding)
-        rgb = numpy.frombuffer(frame.data, dtype="<f2").astype(numpy.float32)
+        rgb = numpy.frombuffer(frame.data, dtype=encodings.HALF).astype(numpy.float32)
         if rgb.size != frame.width * frame.height * 3:
             raise ValueError("half frame of %dx%d holds %d values"
                              % (frame.width, frame.height, rgb.size))
@@ -96,7 +97,8 @@ class EventDecoder:
     def _probe(update):
         cube = None
         if update.radiance:
-            dtype = "<f2" if update.radiance_encoding == 1 else "<f4"
+            half = update.radiance_encoding == encodings.events().RADIANCE_ENCODING_HALF
+            dtype = encodings.HALF if half else encodings.FLOAT32
             cube = cube_map_strip(numpy.frombuffer(update.radiance, dtype=dtype),
                                   update.resolution)
         plot = None
@@ -112,4 +114,5 @@ class EventDecoder:
 
     @staticmethod
     def _particles(states):
-        return [axes.points_to_blender(p.trail) for p in states.particles if len(p.trail) >= 6]
+        return [axes.points_to_blender(p.trail) for p in states.particles
+                if len(p.trail) >= MIN_TRAIL_FLOATS]

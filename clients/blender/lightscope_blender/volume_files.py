@@ -9,7 +9,7 @@ import zlib
 
 import numpy
 
-from . import axes, vdb
+from . import axes, encodings, vdb
 
 KEEP = 3  # newest files kept per session
 
@@ -17,12 +17,13 @@ KEEP = 3  # newest files kept per session
 def volume_grid(update):
     """VolumeUpdate -> (res, res, res, 3) float32 array indexed [z, y, x], W/(m^2 sr m)."""
     n = update.resolution
-    if update.encoding == 2:  # FLOAT32 (Export)
-        values = numpy.frombuffer(update.radiance, dtype="<f4")
-    else:  # LOG8_ZLIB (Watch)
+    if update.encoding == encodings.events().VOLUME_ENCODING_FLOAT32:  # Export
+        values = numpy.frombuffer(update.radiance, dtype=encodings.FLOAT32)
+    else:  # VOLUME_ENCODING_LOG8_ZLIB (Watch)
         codes = numpy.frombuffer(zlib.decompress(update.radiance), dtype=numpy.uint8)
-        table = update.max_radiance * numpy.exp2(16.0 * (numpy.arange(256) / 255.0 - 1.0))
-        table[0] = 0.0
+        levels = numpy.arange(encodings.LOG8_TOP + 1) / encodings.LOG8_TOP
+        table = update.max_radiance * numpy.exp2(encodings.LOG8_STOPS * (levels - 1.0))
+        table[0] = 0.0  # no light
         values = table[codes]
     return numpy.asarray(values, dtype=numpy.float32).reshape(n, n, n, 3)
 
