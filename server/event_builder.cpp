@@ -11,6 +11,7 @@
 #include "server/api_error.h"
 #include "server/convert.h"
 
+#include <algorithm>
 #include <cmath>
 #include <zlib.h>
 
@@ -127,11 +128,20 @@ pb::Frame buildFrame(const FrameSource& source, const pb::FrameSubscription& f) 
     return frame;
 }
 
-pb::ProbeUpdate buildProbeUpdate(const LiveSession& live, uint32_t id, const Probe& probe,
-                                 const pb::ProbeSubscription& options, Precision precision) {
+std::optional<ProbeSource> probeSource(const LiveSession& live, uint32_t id) {
+    const Probe* probe = live.probe(id);
+    if (!probe) {
+        return std::nullopt;
+    }
+    return ProbeSource{id, live.pass(), *probe, live.sharedScene()};
+}
+
+pb::ProbeUpdate buildProbeUpdate(const ProbeSource& source, const pb::ProbeSubscription& options,
+                                 Precision precision) {
+    const Probe& probe = source.probe;
     pb::ProbeUpdate u;
-    u.set_tool_id(id);
-    u.set_iteration(live.pass());
+    u.set_tool_id(source.id);
+    u.set_iteration(source.iteration);
     u.set_photons_emitted(probe.photonsEmitted());
     toProto(probe.totalFlux(), *u.mutable_total_flux());
     toProto(probe.irradiance(), *u.mutable_irradiance());
@@ -181,8 +191,8 @@ pb::ProbeUpdate buildProbeUpdate(const LiveSession& live, uint32_t id, const Pro
     return u;
 }
 
-pb::LightPaths buildLightPaths(const LiveSession& live, uint32_t id, const Probe& probe,
-                               std::optional<float> epsilon, ClusterBy by) {
+pb::LightPaths buildLightPaths(const ProbeSource& source, std::optional<float> epsilon,
+                               ClusterBy by) {
     LightPathSettings settings;
     settings.by = by;
     if (epsilon) {
@@ -192,9 +202,9 @@ pb::LightPaths buildLightPaths(const LiveSession& live, uint32_t id, const Probe
         settings.epsilon = *epsilon;
     }
     pb::LightPaths out;
-    out.set_tool_id(id);
-    out.set_iteration(live.pass());
-    for (const LightPath& path : clusterLightPaths(probe, settings)) {
+    out.set_tool_id(source.id);
+    out.set_iteration(source.iteration);
+    for (const LightPath& path : clusterLightPaths(source.probe, settings)) {
         pb::LightPath* p = out.add_paths();
         p->set_share(path.share);
         toProto(path.flux, *p->mutable_flux());
@@ -212,41 +222,54 @@ pb::LightPaths buildLightPaths(const LiveSession& live, uint32_t id, const Probe
         for (const Rgb& c : path.segmentChroma) {
             toProto(c, *p->add_segment_chroma());
         }
-        p->set_description(describeLightPath(path, live.scene()));
+        p->set_description(describeLightPath(path, *source.scene));
     }
     return out;
 }
 
-pb::VolumeUpdate buildVolumeUpdate(const LiveSession& live, uint32_t id, const Volume& volume,
-                                   Precision precision) {
+std::optional<VolumeSource> volumeSource(const LiveSession& live, uint32_t id,
+                                         Precision precision) {
+    const Volume* volume = live.volume(id);
+    if (!volume) {
+        return std::nullopt;
+    }
+    const int n = volume->resolution();
+    VolumeSource out{id, live.pass(), n, volume->box(), {}, {}};
+    const size_t voxels = size_t(n) * size_t(n) * size_t(n);
+    out.radiance.resize(voxels * 3);
+    for (size_t v = 0; v < voxels; ++v) {
+        const Rgb r = volume->radiance(v);
+        out.radiance[3 * v] = r.x, out.radiance[3 * v + 1] = r.y, out.radiance[3 * v + 2] = r.z;
+    }
+    if (precision == Precision::Export) {
+        out.counts.resize(voxels);
+        for (size_t v = 0; v < voxels; ++v) {
+            out.counts[v] = volume->count(v);
+        }
+    }
+    return out;
+}
+
+pb::VolumeUpdate buildVolumeUpdate(const VolumeSource& source, Precision precision) {
     pb::VolumeUpdate u;
-    u.set_tool_id(id);
-    u.set_iteration(live.pass());
-    const int n = volume.resolution();
-    u.set_resolution(uint32_t(n));
-    const VolumeBox& box = volume.box();
+    u.set_tool_id(source.id);
+    u.set_iteration(source.iteration);
+    u.set_resolution(uint32_t(source.resolution));
+    const VolumeBox& box = source.box;
     toProto(box.centre, *u.mutable_centre());
     toProto(box.halfExtent, *u.mutable_half_extent());
     toProto(box.axes[0], *u.mutable_axis_x());
     toProto(box.axes[1], *u.mutable_axis_y());
     toProto(box.axes[2], *u.mutable_axis_z());
-    const size_t voxels = size_t(n) * size_t(n) * size_t(n);
-    std::vector<float> radiance(voxels * 3);
-    float max = 0;
-    for (size_t v = 0; v < voxels; ++v) {
-        const Rgb r = volume.radiance(v);
-        radiance[3 * v] = r.x, radiance[3 * v + 1] = r.y, radiance[3 * v + 2] = r.z;
-        max = std::max(max, maxComponent(r));
-    }
+    const std::vector<float>& radiance = source.radiance;
+    const float max = radiance.empty() ? 0 : *std::max_element(radiance.begin(), radiance.end());
     u.set_max_radiance(max);
     if (precision == Precision::Export) {
         u.set_encoding(pb::VOLUME_ENCODING_FLOAT32);
         u.set_radiance(std::string(reinterpret_cast<const char*>(radiance.data()),
                                    radiance.size() * sizeof(float)));
         u.set_raw_bytes(radiance.size() * sizeof(float));
-        for (size_t v = 0; v < voxels; ++v) {
-            u.add_counts(volume.count(v));
-        }
+        u.mutable_counts()->Add(source.counts.begin(), source.counts.end());
         return u;
     }
     std::string raw(radiance.size(), '\0');
@@ -281,13 +304,20 @@ std::vector<float> decodeLog8Volume(const std::string& compressed, size_t voxels
     return out;
 }
 
-pb::ParticleStates buildParticleStates(const LiveSession& live, uint32_t id,
-                                       const ParticleField& field) {
+std::optional<ParticleSource> particleSource(const LiveSession& live, uint32_t id) {
+    const ParticleField* field = live.emitter(id);
+    if (!field) {
+        return std::nullopt;
+    }
+    return ParticleSource{id, live.pass(), field->spawned(), field->particles()};
+}
+
+pb::ParticleStates buildParticleStates(const ParticleSource& source) {
     pb::ParticleStates out;
-    out.set_tool_id(id);
-    out.set_iteration(live.pass());
-    out.set_spawned(field.spawned());
-    for (const Particle& p : field.particles()) {
+    out.set_tool_id(source.id);
+    out.set_iteration(source.iteration);
+    out.set_spawned(source.spawned);
+    for (const Particle& p : source.particles) {
         pb::Particle* q = out.add_particles();
         q->set_id(p.id);
         toProto(p.position, *q->mutable_position());

@@ -9,6 +9,8 @@
 #include "lightscope/v1/sessions.pb.h"
 #include "session/live_session.h"
 
+#include <memory>
+#include <optional>
 #include <string>
 
 namespace ls::server {
@@ -35,14 +37,40 @@ enum class Precision : uint8_t {
     Export
 }; // half floats and no counts, or float32 with counts
 
-pb::ProbeUpdate buildProbeUpdate(const LiveSession& live, uint32_t id, const Probe& probe,
-                                 const pb::ProbeSubscription& options, Precision precision);
-pb::LightPaths buildLightPaths(const LiveSession& live, uint32_t id, const Probe& probe,
-                               std::optional<float> epsilon, ClusterBy by);
-pb::VolumeUpdate buildVolumeUpdate(const LiveSession& live, uint32_t id, const Volume& volume,
-                                   Precision precision);
-pb::ParticleStates buildParticleStates(const LiveSession& live, uint32_t id,
-                                       const ParticleField& field);
+// What a tool's events need from the live state, copied under the session's lock like a frame's
+// source, so that the plots, clusters, quantisation and compression run off it. nullopt: the
+// session has no such tool of that kind.
+struct ProbeSource {
+    uint32_t id = 0;
+    uint64_t iteration = 0;
+    Probe probe;                        // a copy of its accumulators
+    std::shared_ptr<const Scene> scene; // the names light paths are described with
+};
+std::optional<ProbeSource> probeSource(const LiveSession& live, uint32_t id);
+pb::ProbeUpdate buildProbeUpdate(const ProbeSource& source, const pb::ProbeSubscription& options,
+                                 Precision precision);
+pb::LightPaths buildLightPaths(const ProbeSource& source, std::optional<float> epsilon,
+                               ClusterBy by);
+
+struct VolumeSource {
+    uint32_t id = 0;
+    uint64_t iteration = 0;
+    int resolution = 0;
+    VolumeBox box;
+    std::vector<float> radiance;  // RGB per voxel, W/(m^2 sr m)
+    std::vector<uint32_t> counts; // photons per voxel; only for Precision::Export
+};
+std::optional<VolumeSource> volumeSource(const LiveSession& live, uint32_t id, Precision precision);
+pb::VolumeUpdate buildVolumeUpdate(const VolumeSource& source, Precision precision);
+
+struct ParticleSource {
+    uint32_t id = 0;
+    uint64_t iteration = 0;
+    uint32_t spawned = 0;
+    std::vector<Particle> particles;
+};
+std::optional<ParticleSource> particleSource(const LiveSession& live, uint32_t id);
+pb::ParticleStates buildParticleStates(const ParticleSource& source);
 
 // The inverse of the stream's volume encoding, for clients and tests: RGB per voxel.
 std::vector<float> decodeLog8Volume(const std::string& compressed, size_t voxels,

@@ -29,6 +29,9 @@ std::string Metrics::prometheusText(uint64_t sessions, double photonsPerSecond) 
            "Bytes of Watch events written to clients.", double(bytesSent.load()));
     metric(out, "lightscope_stream_events_sent_total", "counter", "Watch events written.",
            double(eventsSent.load()));
+    metric(out, "lightscope_stream_events_built_total", "counter",
+           "Watch events built; the others were shared from a session's event cache.",
+           double(eventsBuilt.load()));
     metric(out, "lightscope_stream_states_skipped_total", "counter",
            "States slow watchers skipped (latest wins).", double(eventsSkipped.load()));
     metric(out, "lightscope_calls_total", "counter", "Finished gRPC calls.", double(calls.load()));

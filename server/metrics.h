@@ -14,6 +14,7 @@ struct Metrics {
     std::atomic<uint64_t> photons{0};       // photons traced by all sessions
     std::atomic<uint64_t> bytesSent{0};     // Watch event bytes written
     std::atomic<uint64_t> eventsSent{0};    // Watch events written
+    std::atomic<uint64_t> eventsBuilt{0};   // Watch events built (the rest came from a cache)
     std::atomic<uint64_t> eventsSkipped{0}; // states a slow watcher skipped (latest wins)
     std::atomic<int64_t> streamClients{0};  // open Watch streams
     std::atomic<int64_t> uploadsOpen{0};

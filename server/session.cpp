@@ -330,32 +330,60 @@ void Session::wakeWatchers() {
 std::shared_ptr<const pb::Event>
 Session::cachedEvent(const std::string& key, const std::function<pb::Event()>& build) const {
     const uint64_t v = version_;
+    std::promise<std::shared_ptr<const pb::Event>> built;
     {
-        std::lock_guard lock(cacheMutex_);
+        std::unique_lock lock(cacheMutex_);
+        if (const auto it = cache_.find(key); it != cache_.end() && it->second.version == v) {
+            const auto event = it->second.event; // built, or being built by another watcher
+            lock.unlock();
+            return event.get();
+        }
+        // Only the current state's events are worth keeping: an older one is never asked for
+        // again.
+        std::erase_if(cache_, [&](const auto& entry) {
+            if (entry.second.version >= v) {
+                return false;
+            }
+            cacheBytes_ -= entry.second.bytes;
+            return true;
+        });
+        if (cache_.contains(key) || cache_.size() >= kMaxCachedEvents ||
+            cacheBytes_ >= kMaxCachedBytes) {
+            lock.unlock(); // kept for a newer state meanwhile, or the cache is full
+            return std::make_shared<const pb::Event>(build());
+        }
+        cache_.emplace(key, CachedEvent{v, built.get_future().share(), 0});
+    }
+    // This key's entry of version v is this call's until it is filled in (bytes > 0) or evicted;
+    // with cacheMutex_ held.
+    const auto ours = [&] {
         const auto it = cache_.find(key);
-        if (it != cache_.end() && it->second.version == v) {
-            return it->second.event;
+        return it != cache_.end() && it->second.version == v && it->second.bytes == 0
+                   ? it
+                   : cache_.end();
+    };
+    try {
+        auto event = std::make_shared<const pb::Event>(build());
+        built.set_value(event);
+        const size_t bytes = std::max<size_t>(event->ByteSizeLong(), 1);
+        std::lock_guard lock(cacheMutex_);
+        if (const auto it = ours(); it != cache_.end()) {
+            if (cacheBytes_ + bytes > kMaxCachedBytes) {
+                cache_.erase(it); // too large to keep: the watchers waiting for it have it
+            } else {
+                it->second.bytes = bytes;
+                cacheBytes_ += bytes;
+            }
         }
-    }
-    auto event = std::make_shared<const pb::Event>(build());
-    const size_t bytes = event->ByteSizeLong();
-    std::lock_guard lock(cacheMutex_);
-    // Only the current state's events are worth keeping: an older one is never asked for again.
-    std::erase_if(cache_, [&](const auto& entry) {
-        if (entry.second.version >= v) {
-            return false;
+        return event;
+    } catch (...) {
+        built.set_exception(std::current_exception()); // the waiting watchers fail as this one
+        std::lock_guard lock(cacheMutex_);
+        if (const auto it = ours(); it != cache_.end()) {
+            cache_.erase(it); // the next watcher tries again
         }
-        cacheBytes_ -= entry.second.bytes;
-        return true;
-    });
-    const auto it = cache_.find(key);
-    if (it != cache_.end() || cache_.size() >= kMaxCachedEvents ||
-        cacheBytes_ + bytes > kMaxCachedBytes) {
-        return event; // built meanwhile (perhaps for a newer state), or the cache is full
+        throw;
     }
-    cache_.emplace(key, CachedEvent{v, event, bytes});
-    cacheBytes_ += bytes;
-    return event;
 }
 
 } // namespace ls::server

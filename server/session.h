@@ -19,6 +19,7 @@
 #include <chrono>
 #include <deque>
 #include <functional>
+#include <future>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -124,7 +125,8 @@ public:
     void touch();
 
     // An event for `key` (event_cache_key.h) at the current version, built once per version for
-    // all watchers while the cache has room.
+    // all watchers while the cache has room: a watcher that asks while another builds it waits
+    // for that one's event instead of building its own.
     std::shared_ptr<const pb::Event> cachedEvent(const std::string& key,
                                                  const std::function<pb::Event()>& build) const;
 
@@ -165,8 +167,8 @@ private:
     static constexpr size_t kMaxCachedBytes = 256u << 20;
     struct CachedEvent {
         uint64_t version = 0;
-        std::shared_ptr<const pb::Event> event;
-        size_t bytes = 0;
+        std::shared_future<std::shared_ptr<const pb::Event>> event;
+        size_t bytes = 0; // 0 while it is being built
     };
     mutable std::mutex cacheMutex_;
     mutable std::map<std::string, CachedEvent> cache_;

@@ -18,11 +18,15 @@ template <class Request> std::shared_ptr<Session> sessionOf(SessionManager& m, c
     return m.get(r.session_id());
 }
 
-const Probe& probeOf(const LiveSession& live, uint32_t id) {
-    if (const Probe* probe = live.probe(id)) {
-        return *probe;
+// A tool's state copied under the session's lock (event_builder.h), so that the export is
+// built off it; NOT_FOUND for an unknown tool.
+template <class Source>
+auto copiedTool(Session& session, uint32_t id, const char* kind, Source source) {
+    auto copy = session.read([&](const LiveSession& live) { return source(live, id); });
+    if (!copy) {
+        throw notFound(std::string(kind) + " " + std::to_string(id));
     }
-    throw notFound("probe " + std::to_string(id));
+    return std::move(*copy);
 }
 
 void toolInfo(uint32_t id, ToolKind kind, pb::ToolInfo& out) {
@@ -211,11 +215,10 @@ grpc::ServerUnaryReactor* SessionServiceImpl::QueryLightPaths(grpc::CallbackServ
                                                               const pb::QueryLightPathsRequest* r,
                                                               pb::LightPaths* out) {
     return guardHeavy(env_, "QueryLightPaths", c, [=, this] {
-        sessionOf(sessions_, *r)->read([&](const LiveSession& live) {
-            *out = buildLightPaths(live, r->tool_id(), probeOf(live, r->tool_id()),
-                                   r->has_epsilon() ? std::optional(r->epsilon()) : std::nullopt,
-                                   clusterByFromProto(r->cluster_by(), "cluster_by"));
-        });
+        const ClusterBy by = clusterByFromProto(r->cluster_by(), "cluster_by");
+        *out = buildLightPaths(
+            copiedTool(*sessionOf(sessions_, *r), r->tool_id(), "probe", probeSource),
+            r->has_epsilon() ? std::optional(r->epsilon()) : std::nullopt, by);
     });
 }
 
@@ -249,10 +252,9 @@ grpc::ServerUnaryReactor* SessionServiceImpl::ExportProbe(grpc::CallbackServerCo
                                                           const pb::ToolRef* r,
                                                           pb::ProbeUpdate* out) {
     return guardHeavy(env_, "ExportProbe", c, [=, this] {
-        sessionOf(sessions_, *r)->read([&](const LiveSession& live) {
-            *out = buildProbeUpdate(live, r->tool_id(), probeOf(live, r->tool_id()), {},
-                                    Precision::Export);
-        });
+        *out = buildProbeUpdate(
+            copiedTool(*sessionOf(sessions_, *r), r->tool_id(), "probe", probeSource), {},
+            Precision::Export);
     });
 }
 
@@ -260,13 +262,12 @@ grpc::ServerUnaryReactor* SessionServiceImpl::ExportVolume(grpc::CallbackServerC
                                                            const pb::ToolRef* r,
                                                            pb::VolumeUpdate* out) {
     return guardHeavy(env_, "ExportVolume", c, [=, this] {
-        sessionOf(sessions_, *r)->read([&](const LiveSession& live) {
-            const Volume* volume = live.volume(r->tool_id());
-            if (!volume) {
-                throw notFound("volume " + std::to_string(r->tool_id()));
-            }
-            *out = buildVolumeUpdate(live, r->tool_id(), *volume, Precision::Export);
-        });
+        const auto exported = [](const LiveSession& live, uint32_t id) {
+            return volumeSource(live, id, Precision::Export);
+        };
+        *out = buildVolumeUpdate(
+            copiedTool(*sessionOf(sessions_, *r), r->tool_id(), "volume", exported),
+            Precision::Export);
     });
 }
 

@@ -219,31 +219,35 @@ pb::Event WatchReactor::build(const std::string& key) const {
         event.mutable_frame()->set_scene_version(sceneVersion);
         return event;
     }
-    session_->read([&](const LiveSession& live) {
-        if (kind == "probe" || kind == "paths") {
-            const Probe* probe = live.probe(id);
-            if (!probe) {
-                return; // removed meanwhile
-            }
+    // Tools' events as frames: their state is copied under the session's lock, encoded off it.
+    // A tool removed meanwhile gives an empty event.
+    const auto copied = [&](auto source) {
+        return session_->read([&](const LiveSession& live) { return source(live, id); });
+    };
+    if (kind == "probe" || kind == "paths") {
+        if (const auto source = copied(probeSource)) {
             if (kind == "probe") {
                 *event.mutable_probe() =
-                    buildProbeUpdate(live, id, *probe, request_.probes(), Precision::Stream);
+                    buildProbeUpdate(*source, request_.probes(), Precision::Stream);
             } else {
                 const auto& lp = request_.light_paths();
                 *event.mutable_light_paths() = buildLightPaths(
-                    live, id, *probe, lp.has_epsilon() ? std::optional(lp.epsilon()) : std::nullopt,
+                    *source, lp.has_epsilon() ? std::optional(lp.epsilon()) : std::nullopt,
                     clusterByFromProto(lp.cluster_by(), "light_paths.cluster_by"));
             }
-        } else if (kind == "volume") {
-            if (const Volume* v = live.volume(id)) {
-                *event.mutable_volume() = buildVolumeUpdate(live, id, *v, Precision::Stream);
-            }
-        } else if (kind == "particles") {
-            if (const ParticleField* f = live.emitter(id)) {
-                *event.mutable_particles() = buildParticleStates(live, id, *f);
-            }
         }
-    });
+    } else if (kind == "volume") {
+        const auto source = copied([](const LiveSession& live, uint32_t tool) {
+            return volumeSource(live, tool, Precision::Stream);
+        });
+        if (source) {
+            *event.mutable_volume() = buildVolumeUpdate(*source, Precision::Stream);
+        }
+    } else if (kind == "particles") {
+        if (const auto source = copied(particleSource)) {
+            *event.mutable_particles() = buildParticleStates(*source);
+        }
+    }
     return event;
 }
 
@@ -293,7 +297,10 @@ std::shared_ptr<const pb::Event> WatchReactor::nextEvent() {
         } else if (key.rfind("paths:", 0) == 0) {
             cacheKey += pathsKey_;
         }
-        auto event = session_->cachedEvent(cacheKey, [&] { return build(key); });
+        auto event = session_->cachedEvent(cacheKey, [&] {
+            ++metrics_.eventsBuilt;
+            return build(key);
+        });
         if (event->event_case() == pb::Event::EVENT_NOT_SET) {
             continue; // the tool is gone
         }

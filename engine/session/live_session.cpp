@@ -217,6 +217,10 @@ const Scene& LiveSession::scene() const {
     return *pipeline_->scene;
 }
 
+std::shared_ptr<const Scene> LiveSession::sharedScene() const {
+    return pipeline_->scene;
+}
+
 const SppmRenderer& LiveSession::renderer() const {
     return pipeline_->renderer;
 }

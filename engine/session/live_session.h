@@ -68,7 +68,9 @@ class LiveSession {
 public:
     // The scene version, its accelerator, tracer and SPPM renderer.
     struct Pipeline {
-        std::unique_ptr<Scene> scene; // first: the accelerator and everything after refer to it
+        // First: the accelerator and everything after refer to it. Shared so that an event being
+        // encoded off the session's lock can still name the scene's objects after an edit.
+        std::shared_ptr<const Scene> scene;
         Accel accel;
         TracerBackend tracer; // Embree, or OpenCL with Embree as its fall back
         SppmRenderer renderer;
@@ -110,6 +112,7 @@ public:
     void continueToolIdsFrom(uint32_t next) { nextToolId_ = std::max(nextToolId_, next); }
 
     const Scene& scene() const;
+    std::shared_ptr<const Scene> sharedScene() const;
     // The memory this session would hold with `settings` and its tools, but for the tool
     // `excluding` (0: none) (session/memory_estimate.h).
     uint64_t estimatedBytes(const RenderSettings& settings, uint32_t excluding = 0) const;

@@ -1,10 +1,12 @@
 // The session's event cache against a real server: watchers whose subscriptions differ in ways
 // that do not change an event's bytes (rates, unknown fields) or that do (sizes) leave the
-// server's memory bounded however many of them come and go.
+// server's memory bounded however many of them come and go, and watchers that arrive together
+// share one encode.
 #include "server/session_helpers.h"
 
 #include <google/protobuf/unknown_field_set.h>
 #include <gtest/gtest.h>
+#include <thread>
 
 namespace ls::test {
 namespace {
@@ -56,6 +58,39 @@ TEST(StreamEventCache, ThousandsOfDistinctWatchesLeaveTheServersMemoryBounded) {
     // One cached frame per watch would be 750 MB or more; the cache keeps the current state's
     // frames only, a bounded number of them.
     EXPECT_LT(after - before, 96 * 1024) << "RSS " << before << " kB -> " << after << " kB";
+    EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+// Watchers that ask for the same event while it is being built wait for that build: a state's
+// frame is encoded once, however many watchers arrive at once.
+TEST(StreamEventCache, WatchersArrivingTogetherShareOneEncode) {
+    ServerProcess server;
+    pb::RenderSettings settings;
+    settings.set_width(1024); // a PNG that takes a while to encode: watchers overlap it
+    settings.set_height(1024);
+    settings.set_photons_per_iteration(20000);
+    settings.set_max_iterations(2);
+    const DemoSession demo = openDemoSession(server, settings);
+    waitForState(server, demo.sessionId, pb::SESSION_STATE_FINISHED); // one state from now on
+    const double before = metricValue(server, "lightscope_stream_events_built_total");
+    ASSERT_GE(before, 0);
+    pb::WatchRequest w;
+    w.set_session_id(demo.sessionId);
+    w.mutable_frames()->set_encoding(pb::FRAME_ENCODING_PNG);
+    constexpr int kWatchers = 16;
+    std::atomic<int> frames{0};
+    std::vector<std::thread> watchers;
+    for (int i = 0; i < kWatchers; ++i) {
+        watchers.emplace_back([&] {
+            auto stub = server.sessions();
+            frames += readOneFrame(*stub, w) ? 1 : 0;
+        });
+    }
+    for (std::thread& t : watchers) {
+        t.join();
+    }
+    EXPECT_EQ(frames, kWatchers);
+    EXPECT_EQ(metricValue(server, "lightscope_stream_events_built_total") - before, 1);
     EXPECT_EQ(server.stop(), 0) << server.output();
 }
 

@@ -44,12 +44,9 @@ int openSessions(const ServerProcess& server) {
     return list.sessions_size();
 }
 
-// The server's lightscope_heavy_calls_pending gauge, read from /metrics.
+// The server's lightscope_heavy_calls_pending gauge.
 int pendingHeavyCalls(const ServerProcess& server) {
-    const std::string text = httpGet(server.httpPort(), "/metrics");
-    const std::string name = "\nlightscope_heavy_calls_pending ";
-    const size_t at = text.find(name);
-    return at == std::string::npos ? -1 : std::atoi(text.c_str() + at + name.size());
+    return int(metricValue(server, "lightscope_heavy_calls_pending"));
 }
 
 TEST(HeavyCalls, ClientsLoopingHeavyCallsDoNotStallAnotherClientsGetSession) {

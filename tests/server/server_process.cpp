@@ -250,6 +250,15 @@ std::string httpGet(int port, const std::string& path) {
     return body == std::string::npos ? "" : reply.substr(body + 4);
 }
 
+double metricValue(const ServerProcess& server, const std::string& name) {
+    std::string text = "\n", line = "\n";
+    text += httpGet(server.httpPort(), "/metrics");
+    line += name;
+    line += ' ';
+    const size_t at = text.find(line);
+    return at == std::string::npos ? -1 : std::strtod(text.c_str() + at + line.size(), nullptr);
+}
+
 std::string demoSceneGlb() {
     const std::vector<uint8_t> glb = makeCornellBox(CornellLight::Area).toGlb();
     return {glb.begin(), glb.end()};

@@ -55,6 +55,8 @@ int connectLoopback(int port);
 
 // GET http://127.0.0.1:port/path; returns the body ("" on failure).
 std::string httpGet(int port, const std::string& path);
+// A value of the server's /metrics (Prometheus text); -1 when it is not there.
+double metricValue(const ServerProcess& server, const std::string& name);
 
 // The built-in demo scene as .glb bytes.
 std::string demoSceneGlb();
