@@ -1,4 +1,4 @@
-# Benchmark programs (print JSON; run by hand or by scripts/bench.sh, never as timed tests).
+# Benchmark programs (print JSON; run by hand, never as timed tests; the README lists them).
 add_executable(trace_bench trace_bench.cpp)
 target_link_libraries(trace_bench PRIVATE lightscope_test_support CLI11::CLI11 embree)
 add_executable(frame_bench frame_bench.cpp)
@@ -10,6 +10,9 @@ add_dependencies(server_bench lightscope-server)
 add_executable(soak_bench soak_bench.cpp)
 target_link_libraries(soak_bench PRIVATE lightscope_server_test_support CLI11::CLI11)
 add_dependencies(soak_bench lightscope-server)
+add_executable(watcher_bench watcher_bench.cpp)
+target_link_libraries(watcher_bench PRIVATE lightscope_server_test_support CLI11::CLI11)
+add_dependencies(watcher_bench lightscope-server)
 add_executable(startup_bench startup_bench.cpp)
 target_include_directories(startup_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(startup_bench PRIVATE CLI11::CLI11)

@@ -6,10 +6,12 @@
 //   - bad requests (unknown ids, bad paths, bad settings);
 //   - slow-loris sockets on the gRPC and HTTP ports that send one byte a second;
 //   - a prober calling GetSession on the reference session every 20 ms.
-// Prints JSON: the server's RSS at the start and end of the traffic, the prober's p50/p99
-// latency, the reference session's photons/s (wall clock) on an idle server against during the
-// traffic, and counts per kind of traffic. Goals (issue 9): RSS growth < 10 %, p99 < 50 ms,
-// photons/s within 10 %.
+// Prints JSON: the server's RSS at the start and end of the traffic and after it has stopped and
+// the server has had --settle-seconds to let go of what it held (expired uploads, closed
+// sessions): growth there is what the traffic left behind. Then the prober's p50/p99 latency, the
+// reference session's photons/s (wall clock) on an idle server against during the traffic, and
+// counts per kind of traffic. Goals (issue 9): RSS growth < 10 %, p99 < 50 ms, photons/s within 10
+// %.
 #include "server/session_helpers.h"
 #include "support/statistics.h"
 
@@ -42,13 +44,6 @@ pb::RenderSettings referenceSettings() {
 
 uint64_t photons(const ServerProcess& server, const std::string& sessionId) {
     return sessionInfo(server, sessionId).progress().photons();
-}
-
-double photonsPerSecond(const ServerProcess& server, const std::string& sessionId, double seconds) {
-    const uint64_t before = photons(server, sessionId);
-    const auto start = Clock::now();
-    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-    return double(photons(server, sessionId) - before) / (msSince(start) / 1000.0);
 }
 
 struct Counts {
@@ -179,10 +174,13 @@ int main(int argc, char** argv) {
     CLI::App app{"Soak run of the render server on loopback: mixed traffic beside one rendering "
                  "session; RSS, GetSession latency and photons/s (JSON)"};
     unsigned threads = 2;
-    double seconds = 60, idleSeconds = 10;
+    double seconds = 60, idleSeconds = 10, settleSeconds = 10;
     app.add_option("-j,--threads", threads, "Render threads")->capture_default_str();
     app.add_option("--seconds", seconds, "Length of the mixed traffic (s)")->capture_default_str();
     app.add_option("--idle-seconds", idleSeconds, "Photons/s measured on the idle server (s)")
+        ->capture_default_str();
+    app.add_option("--settle-seconds", settleSeconds,
+                   "Wait after the traffic before the settled RSS is read (s)")
         ->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     using namespace ls::test;
@@ -226,24 +224,30 @@ int main(int argc, char** argv) {
     for (auto& t : traffic) {
         t.join();
     }
+    std::this_thread::sleep_for(std::chrono::duration<double>(settleSeconds));
+    const long rssSettled = server.residentKb();
     std::sort(latencies.begin(), latencies.end());
     const double p99 = latencies[latencies.size() * 99 / 100];
     std::printf("{\"benchmark\": \"soak\", \"seconds\": %.0f, \"threads\": %u,\n"
                 " \"rss_start_mb\": %.1f, \"rss_end_mb\": %.1f, \"rss_growth\": %.3f,\n"
+                " \"rss_settled_mb\": %.1f, \"rss_settled_growth\": %.3f,\n"
                 " \"get_session_ms\": {\"calls\": %zu, \"p50\": %.2f, \"p99\": %.2f, "
                 "\"max\": %.2f},\n"
                 " \"photons_per_second\": {\"idle\": %.0f, \"traffic\": %.0f, \"ratio\": %.3f},\n"
                 " \"traffic\": {\"uploads\": %llu, \"abandoned_uploads\": %llu, \"sessions\": "
                 "%llu, \"watchers\": %llu, \"bad_requests\": %llu, \"slow_loris_bytes\": %llu},\n"
-                " \"goals\": {\"rss_growth_below_10_percent\": %s, \"p99_below_50_ms\": %s, "
+                " \"goals\": {\"rss_growth_below_10_percent\": %s, "
+                "\"settled_rss_growth_below_10_percent\": %s, \"p99_below_50_ms\": %s, "
                 "\"photons_within_10_percent\": %s}}\n",
                 seconds, threads, rssStart / 1024.0, rssEnd / 1024.0,
-                double(rssEnd - rssStart) / double(rssStart), latencies.size(), median(latencies),
-                p99, latencies.back(), idle, loaded, loaded / idle,
+                double(rssEnd - rssStart) / double(rssStart), rssSettled / 1024.0,
+                double(rssSettled - rssStart) / double(rssStart), latencies.size(),
+                median(latencies), p99, latencies.back(), idle, loaded, loaded / idle,
                 (unsigned long long)n.uploads.load(), (unsigned long long)n.abandoned.load(),
                 (unsigned long long)n.sessions.load(), (unsigned long long)n.watchers.load(),
                 (unsigned long long)n.badRequests.load(), (unsigned long long)n.slowBytes.load(),
-                rssEnd < rssStart * 1.1 ? "true" : "false", p99 < 50 ? "true" : "false",
+                rssEnd < rssStart * 1.1 ? "true" : "false",
+                rssSettled < rssStart * 1.1 ? "true" : "false", p99 < 50 ? "true" : "false",
                 loaded > 0.9 * idle ? "true" : "false");
     return server.stop() == 0 ? 0 : 1;
 }

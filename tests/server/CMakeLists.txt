@@ -29,13 +29,6 @@ lightscope_server_test(connection_limits_test)
 lightscope_server_test(scene_durability_test)
 lightscope_server_test(scene_store_limits_test)
 lightscope_server_test(heavy_calls_test)
-# Not registered with ctest: a timed check (photons/s with 500 distinct watchers against idle)
-# that misses its goal today, 0.83-0.87 of idle against 0.9 (issue 9 item 7), and a timed unit
-# test does not belong in the suite. Run it by hand until it becomes a JSON benchmark.
-add_executable(watcher_load_test watcher_load_test.cpp)
-target_link_libraries(watcher_load_test PRIVATE lightscope_server_test_support lightscope_test_support
-  GTest::gtest_main)
-add_dependencies(watcher_load_test lightscope-server)
 lightscope_server_test(session_restart_test)
 lightscope_test(grpc_web_frames_test grpc_web_frames_test.cpp)
 target_link_libraries(grpc_web_frames_test PRIVATE lightscope_server_core)

@@ -35,6 +35,15 @@ pb::SessionInfo sessionInfo(const ServerProcess& server, const std::string& sess
     return info;
 }
 
+double photonsPerSecond(const ServerProcess& server, const std::string& sessionId, double seconds) {
+    const uint64_t before = sessionInfo(server, sessionId).progress().photons();
+    const auto start = std::chrono::steady_clock::now();
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    const uint64_t after = sessionInfo(server, sessionId).progress().photons();
+    return double(after - before) /
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 pb::SessionInfo waitForState(const ServerProcess& server, const std::string& sessionId,
                              pb::SessionState state, double seconds) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);

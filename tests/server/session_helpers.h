@@ -18,6 +18,9 @@ DemoSession openDemoSession(const ServerProcess& server, const pb::RenderSetting
 
 pb::SessionInfo sessionInfo(const ServerProcess& server, const std::string& sessionId);
 
+// The session's photons per wall-clock second over `seconds`, from its photon count.
+double photonsPerSecond(const ServerProcess& server, const std::string& sessionId, double seconds);
+
 // Polls GetSession until the state is reached (fails the test after `seconds`).
 pb::SessionInfo waitForState(const ServerProcess& server, const std::string& sessionId,
                              pb::SessionState state, double seconds = 60);

@@ -1,32 +1,20 @@
-// Watchers do not slow rendering, against a real server: with 500 watchers on distinct frame
-// subscriptions (500 encodes per state, none shared) a session's photons per second stays within
-// 10 % of what it renders with none. Encoding runs on the event encoders, not on the scheduler's
-// thread, and picking the next session to run waits for no session's lock.
-//
-// On a loaded machine one measurement can be off by more than 10 % for reasons of its own, so the
-// test takes up to three rounds (none, watchers, none) and passes on the first round within 10 %;
-// a systematic slowdown fails all three.
+// Benchmark (not a test): watchers do not slow rendering, against a real server. With --watchers
+// watchers (500) on distinct frame subscriptions (one encode each per state, none shared), a
+// session's photons per second is measured in rounds of idle, watched, idle. Encoding runs on the
+// event encoders, not on the scheduler's thread, and picking the next session to run waits for no
+// session's lock. Prints JSON: each round's photons/s idle (the mean of before and after) and
+// watched, their ratio, the median ratio and the frames the watchers received. Goal (issue 9,
+// item 7): the median ratio >= 0.9.
 #include "server/session_helpers.h"
+#include "support/statistics.h"
 
+#include <CLI/CLI.hpp>
 #include <chrono>
-#include <gtest/gtest.h>
+#include <cstdio>
 #include <thread>
 
 namespace ls::test {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-constexpr int kWatchers = 500;
-
-// Photons per wall-clock second over `seconds`, from the session's photon count.
-double photonsPerSecond(const ServerProcess& server, const std::string& sessionId, double seconds) {
-    const uint64_t before = sessionInfo(server, sessionId).progress().photons();
-    const auto start = Clock::now();
-    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-    const uint64_t after = sessionInfo(server, sessionId).progress().photons();
-    return double(after - before) / std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // Watch streams read on one completion-queue thread, spread over several connections (each
 // connection carries at most --max-streams-per-connection calls).
@@ -104,8 +92,21 @@ private:
     std::thread thread_;
 };
 
-TEST(WatcherLoad, FiveHundredDistinctWatchersKeepPhotonsPerSecondWithinTenPercent) {
-    ServerProcess server({"--max-watchers=1000"});
+} // namespace
+} // namespace ls::test
+
+int main(int argc, char** argv) {
+    CLI::App app{"Photons/s of a session with many watchers on distinct subscriptions against "
+                 "none, on a real server (JSON)"};
+    int watchers = 500, rounds = 5;
+    double seconds = 2;
+    app.add_option("--watchers", watchers, "Watch streams, each with its own frame subscription")
+        ->capture_default_str();
+    app.add_option("--rounds", rounds, "Rounds of idle, watched, idle")->capture_default_str();
+    app.add_option("--seconds", seconds, "Length of each measurement (s)")->capture_default_str();
+    CLI11_PARSE(app, argc, argv);
+    using namespace ls::test;
+    ServerProcess server({"--max-watchers=" + std::to_string(std::max(watchers, 1) * 2)});
     pb::RenderSettings settings;
     settings.set_width(64);
     settings.set_height(64);
@@ -114,25 +115,32 @@ TEST(WatcherLoad, FiveHundredDistinctWatchersKeepPhotonsPerSecondWithinTenPercen
     const DemoSession demo = openDemoSession(server, settings);
     waitForState(server, demo.sessionId, pb::SESSION_STATE_RUNNING);
     photonsPerSecond(server, demo.sessionId, 1.0); // warm-up
-    double best = 0;
-    for (int round = 0; round < 3 && best < 0.9; ++round) {
-        const double before = photonsPerSecond(server, demo.sessionId, 2.0);
-        double watched = 0;
+    std::vector<double> ratios;
+    std::string roundsJson;
+    for (int round = 0; round < rounds; ++round) {
+        const double before = photonsPerSecond(server, demo.sessionId, seconds);
+        double watched = 0, framesPerSecond = 0;
         {
-            Watchers watchers(server, demo.sessionId, kWatchers);
+            Watchers w(server, demo.sessionId, watchers);
             std::this_thread::sleep_for(std::chrono::seconds(2)); // all connected, frames flowing
-            const uint64_t events = watchers.events();
-            watched = photonsPerSecond(server, demo.sessionId, 2.0);
-            EXPECT_GT(watchers.events(), events + kWatchers / 2) << "the watchers got frames";
+            const uint64_t events = w.events();
+            watched = photonsPerSecond(server, demo.sessionId, seconds);
+            framesPerSecond = double(w.events() - events) / seconds;
         }
-        const double after = photonsPerSecond(server, demo.sessionId, 2.0);
-        const double ratio = watched / (0.5 * (before + after));
-        std::printf("round %d: %.0f photons/s idle, %.0f with %d watchers (%.2f)\n", round,
-                    0.5 * (before + after), watched, kWatchers, ratio);
-        best = std::max(best, ratio);
+        const double after = photonsPerSecond(server, demo.sessionId, seconds);
+        const double idle = 0.5 * (before + after);
+        ratios.push_back(watched / idle);
+        char line[200];
+        std::snprintf(line, sizeof line,
+                      "%s\n  {\"idle\": %.0f, \"watched\": %.0f, \"ratio\": %.3f, "
+                      "\"frames_per_second\": %.0f}",
+                      round ? "," : "", idle, watched, ratios.back(), framesPerSecond);
+        roundsJson += line;
     }
-    EXPECT_GE(best, 0.9);
+    const double ratio = median(ratios);
+    std::printf("{\"benchmark\": \"watchers\", \"watchers\": %d, \"seconds\": %.1f,\n"
+                " \"rounds\": [%s],\n \"median_ratio\": %.3f,\n"
+                " \"goals\": {\"photons_within_10_percent\": %s}}\n",
+                watchers, seconds, roundsJson.c_str(), ratio, ratio >= 0.9 ? "true" : "false");
+    return server.stop() == 0 ? 0 : 1;
 }
-
-} // namespace
-} // namespace ls::test
