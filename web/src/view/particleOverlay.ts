@@ -1,32 +1,24 @@
-// Owns the particle emitters drawn over the image: each emitter's sphere, its particles' trails
-// as smooth lines fading with age, and their heads, which glide from one streamed state to the
-// next over the time between states (the server steps once per photon pass); and the gizmo
-// that moves and resizes the selected emitter.
+// Owns the particle emitters drawn over the image: each emitter's sphere, its particles (see
+// ParticleDrawing) with their heads gliding from one streamed state to the next over the time
+// between states (the server steps once per photon pass); and the gizmo that moves and resizes
+// the selected emitter.
 import * as THREE from 'three';
 import type { ParticleStates } from '../gen/lightscope/v1/events_pb';
-import { headsAt, smoothTrail, type ParticleState, type Point } from '../particleMotion';
+import { headsAt, type ParticleState, type Point } from '../particleMotion';
 import type { EmitterDef } from '../state/uiState';
+import { ParticleDrawing } from './particleDrawing';
 import { ToolOverlay } from './toolOverlay';
 
 const unitSphere = new THREE.IcosahedronGeometry(1, 2);
-const trailColour = new THREE.Color(0xffc14d);
 
 interface EmitterObjects {
   def: EmitterDef;
   handle: THREE.Group;  // at the centre, scaled by the radius; what the gizmo moves
-  trails: THREE.LineSegments;
-  tips: THREE.LineSegments;  // each trail's last segment, to the moving head
-  heads: THREE.Points;
+  drawing: ParticleDrawing;
   states: ParticleState[];
   previous: Map<number, Point>;   // heads as drawn when the latest state came
-  tails: Point[];                 // per particle of `states`: where its tip segment starts
   arrival: number;                // ms, performance.now() of the latest state
   interval: number;               // ms, smoothed time between states
-}
-
-function setPositions(geometry: THREE.BufferGeometry, xyz: Float32Array | number[]): void {
-  geometry.setAttribute('position', new THREE.Float32BufferAttribute(xyz, 3));
-  geometry.computeBoundingSphere();
 }
 
 export class ParticleOverlay extends ToolOverlay<EmitterDef, EmitterObjects> {
@@ -43,21 +35,7 @@ export class ParticleOverlay extends ToolOverlay<EmitterDef, EmitterObjects> {
     o.arrival = now;
     o.states = update.particles.map((p) => ({
       id: p.id, position: [p.position?.x ?? 0, p.position?.y ?? 0, p.position?.z ?? 0] }));
-    const lines: number[] = [], colours: number[] = [];
-    o.tails = update.particles.map((p, i) => {
-      const points = Math.floor(p.trail.length / 3);
-      const body = points >= 2 ? smoothTrail(p.trail.slice(0, 3 * (points - 1))) : [];
-      const m = body.length / 3;
-      for (let k = 0; k + 1 < m; ++k) {
-        lines.push(...body.slice(3 * k, 3 * k + 6));
-        for (const a of [k / m, (k + 1) / m]) {
-          colours.push(trailColour.r, trailColour.g, trailColour.b, 0.1 + 0.8 * a);
-        }
-      }
-      return m ? body.slice(3 * m - 3) as Point : o.states[i].position;
-    });
-    setPositions(o.trails.geometry, lines);
-    o.trails.geometry.setAttribute('color', new THREE.Float32BufferAttribute(colours, 4));
+    o.drawing.setTrails(update.particles.map((p) => p.trail), o.states.map((p) => p.position));
     this.animate();
   }
 
@@ -75,9 +53,7 @@ export class ParticleOverlay extends ToolOverlay<EmitterDef, EmitterObjects> {
       for (const o of this.items.values()) {
         const f = this.fraction(o, now);
         moving ||= f < 1;
-        const heads = headsAt(o.previous, o.states, f);
-        setPositions(o.heads.geometry, heads.flat());
-        setPositions(o.tips.geometry, heads.flatMap((h, i) => [...o.tails[i], ...h]));
+        o.drawing.setHeads(headsAt(o.previous, o.states, f));
       }
       this.viewer.redraw();
       if (moving) requestAnimationFrame(frame); else this.animating = false;
@@ -91,16 +67,9 @@ export class ParticleOverlay extends ToolOverlay<EmitterDef, EmitterObjects> {
       color: 0xffc14d, transparent: true, opacity: 0.12, depthWrite: false })));
     handle.add(new THREE.LineSegments(new THREE.EdgesGeometry(unitSphere), new THREE.LineBasicMaterial({
       color: 0xffc14d, transparent: true, opacity: 0.5 })));
-    const trails = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({
-      vertexColors: true, transparent: true, depthWrite: false }));
-    const tips = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({
-      color: trailColour, transparent: true, opacity: 0.9, depthWrite: false }));
-    const heads = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({
-      color: 0xfff1c4, size: 4, sizeAttenuation: false }));
-    for (const o of [trails, tips, heads]) o.frustumCulled = false;
-    this.viewer.scene.add(handle, trails, tips, heads);
-    return { def, handle, trails, tips, heads, states: [], previous: new Map(), tails: [],
-             arrival: performance.now(), interval: 250 };
+    const drawing = new ParticleDrawing();
+    this.viewer.scene.add(handle, ...drawing.objects);
+    return { def, handle, drawing, states: [], previous: new Map(), arrival: performance.now(), interval: 250 };
   }
 
   protected place(o: EmitterObjects): void {
@@ -109,7 +78,7 @@ export class ParticleOverlay extends ToolOverlay<EmitterDef, EmitterObjects> {
   }
 
   protected dispose(o: EmitterObjects): void {
-    for (const obj of [o.handle, o.trails, o.tips, o.heads]) {
+    for (const obj of [o.handle, ...o.drawing.objects]) {
       obj.traverse((c) => {
         const m = c as THREE.Mesh;
         if (m.geometry && m.geometry !== unitSphere) m.geometry.dispose();
