@@ -253,7 +253,7 @@ async function start(): Promise<void> {
       case 'frame': image.show(event.value); break;
       case 'probe':
         if (!probeIds.includes(event.value.toolId)) void refreshTools();
-        probePanel.setProbe(event.value);
+        probePanel.setReading(event.value.toolId, event.value);
         overlay.setPlot(event.value.toolId, event.value.plot);
         break;
       case 'lightPaths':

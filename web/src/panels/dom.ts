@@ -67,7 +67,14 @@ export function renderToolList(list: HTMLElement, items: ToolListItem[], selecte
   list.replaceChildren(...items.map(({ id, label, reading }) =>
     h('li', { class: id === selected ? 'selected' : '', 'data-tool': id, onclick: () => onSelect(id) },
       h('span', {}, `#${id}`), h('span', { class: 'grow' }, label),
-      h('span', { class: 'muted' }, reading),
+      h('span', { class: 'muted', 'data-reading': true }, reading),
       h('button', { title: 'remove', onclick: (e: Event) => { e.stopPropagation(); onRemove(id); } }, '×'))));
   if (!items.length) list.append(h('li', { class: 'muted' }, empty));
+}
+
+// Shows a new reading of tool `id` in a list renderToolList made, in place: the entries stay,
+// so that a click on one is not lost to a list redrawn between press and release.
+export function setToolListReading(list: HTMLElement, id: number, reading: string): void {
+  const span = list.querySelector(`li[data-tool="${id}"] [data-reading]`);
+  if (span) span.textContent = reading;
 }

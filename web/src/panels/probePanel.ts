@@ -7,68 +7,45 @@ import { selectionLabel } from '../api/convert';
 import { cubeCross } from '../cubeMap';
 import { IrradianceKind, RadianceEncoding } from '../gen/lightscope/v1/events_pb';
 import { decodeHalf } from '../halfFloat';
-import { formatNumber, formatPercent, withUnit } from '../format';
+import { formatPercent, withUnit } from '../format';
 import { pathChain, type SceneNames } from '../lightPaths';
 import type { Store } from '../state/store';
 import { isProbe, type ProbeDef } from '../state/uiState';
-import type { GizmoMode } from '../view/toolGizmo';
-import { h, panel, renderToolList, segmented } from './dom';
+import { h, numberRow, segmented } from './dom';
 import { SelectionEditor, type SelectionContext } from './selectionEditor';
+import { ToolPanel, type ToolPanelActions } from './toolPanel';
 
-export interface ProbeActions {
+export interface ProbeActions extends ToolPanelActions {
   place(kind: 'sphere' | 'disc'): void;
-  remove(id: number): void;
   update(id: number, def: ProbeDef): void;
-  setMode(mode: GizmoMode): void;
   highlight(id: number, index: number | null): void;
 }
+
+const kinds = ['sphere', 'disc'] as const;
 
 const rgbCss = (r: number, g: number, b: number) =>
   `rgb(${[r, g, b].map((c) => Math.round(255 * Math.min(1, c) ** (1 / 2.2))).join(',')})`;
 
-export class ProbePanel {
-  readonly element: HTMLElement;
+export class ProbePanel extends ToolPanel<ProbeUpdate> {
   private placeButtons: HTMLButtonElement[];
-  private list = h('ul', { class: 'tools', 'data-testid': 'probe-list' });
-  private details = h('div');
-  private readings = h('dl', { class: 'kv', 'data-testid': 'probe-readings' });
   private cube = h('canvas', { class: 'cube-map', 'data-testid': 'probe-cube', width: 128, height: 96,
                                title: 'the light arriving at the probe: -X +Z +X -Z, +Y above, -Y below' });
   private paths = h('ul', { class: 'paths', 'data-testid': 'light-paths' });
   private pathsNote = h('div', { class: 'muted' });
-  private ids: number[] = [];
-  private latest = new Map<number, ProbeUpdate>();
-  private mode: GizmoMode = 'translate';
 
-  constructor(private store: Store, private selection: SelectionContext,
-              private names: SceneNames, private actions: ProbeActions) {
-    this.placeButtons = (['sphere', 'disc'] as const).map((kind) => h('button', {
+  constructor(store: Store, private selection: SelectionContext, private names: SceneNames,
+              private actions: ProbeActions) {
+    const placeButtons = kinds.map((kind) => h('button', {
       'data-testid': `place-${kind}`, title: `click a surface to place a ${kind} probe`,
       onclick: () => actions.place(kind) }, `+ ${kind} probe`));
-    this.element = panel('Probes', h('div', { class: 'row' }, ...this.placeButtons), this.list, this.details);
-    store.subscribe((s, p) => {
-      if (s.selected !== p.selected || s.tools !== p.tools) this.renderList();
-      if (s.selected !== p.selected) this.renderDetails();
-    });
-    this.renderDetails();
+    super(store, 'Probe', 'Probes', h('div', { class: 'row' }, ...placeButtons), 'probe-readings', actions);
+    this.placeButtons = placeButtons;
+    this.renderList();
   }
 
   // Which button waits for a click on the scene ('' = none).
   setPlacing(kind: string): void {
-    this.placeButtons.forEach((b, i) => b.classList.toggle('active', ['sphere', 'disc'][i] === kind));
-  }
-
-  setTools(ids: number[]): void {
-    if (ids.join() === this.ids.join()) return;
-    this.ids = ids;
-    this.renderList();
-    this.renderDetails();
-  }
-
-  setProbe(update: ProbeUpdate): void {
-    this.latest.set(update.toolId, update);
-    if (update.toolId === this.store.get().selected) { this.renderReadings(); this.renderCube(update); }
-    this.renderList();
+    this.placeButtons.forEach((b, i) => b.classList.toggle('active', kinds[i] === kind));
   }
 
   setPaths(update: LightPaths): void {
@@ -85,16 +62,28 @@ export class ProbePanel {
     }));
   }
 
-  private renderList(): void {
-    const { selected, tools } = this.store.get();
-    renderToolList(this.list, this.ids.map((id) => {
-      const def = tools[id];
-      const lux = this.latest.get(id)?.illuminanceLux;
-      return { id, label: isProbe(def) ? `${def.kind}, ${selectionLabel(def.selection)}`
-                                       : 'probe (placed by another viewer)',
-               reading: lux === undefined ? '' : withUnit(lux, 'lx') };
-    }), selected, (id) => this.store.set({ selected: id }), (id) => this.actions.remove(id),
-    'no probes: place one on a surface');
+  protected listItem(id: number) {
+    const def = this.store.get().tools[id];
+    const lux = this.latest.get(id)?.illuminanceLux;
+    return { id, label: isProbe(def) ? `${def.kind}, ${selectionLabel(def.selection)}`
+                                     : 'probe (placed by another viewer)',
+             reading: lux === undefined ? '' : withUnit(lux, 'lx') };
+  }
+
+  protected emptyList(): string { return 'no probes: place one on a surface'; }
+
+  protected renderReadings(): void {
+    const u = this.latest.get(this.store.get().selected);
+    if (!u) { this.showReadings(null, 'waiting for the first update…'); return; }
+    // A sphere gathers from all directions: flux over πr² is scalar irradiance (fluence rate).
+    const scalar = u.irradianceKind === IrradianceKind.SCALAR ? 'scalar ' : '';
+    this.showReadings([
+      [`${scalar}illuminance`, withUnit(u.illuminanceLux, 'lx')],
+      [`${scalar}irradiance`, withUnit(((u.irradiance?.r ?? 0) + (u.irradiance?.g ?? 0) + (u.irradiance?.b ?? 0)) / 3, 'W/m²')],
+      ['flux', withUnit(((u.totalFlux?.r ?? 0) + (u.totalFlux?.g ?? 0) + (u.totalFlux?.b ?? 0)) / 3, 'W per pass')],
+      ['iteration', `${u.iteration}`],
+    ], '');
+    this.renderCube(u);
   }
 
   private renderCube(u: ProbeUpdate): void {
@@ -106,61 +95,39 @@ export class ProbePanel {
     this.cube.getContext('2d')!.putImageData(new ImageData(rgba as Uint8ClampedArray<ArrayBuffer>, width, height), 0, 0);
   }
 
-  private renderReadings(): void {
-    const u = this.latest.get(this.store.get().selected);
-    // A sphere gathers from all directions: flux over πr² is scalar irradiance (fluence rate).
-    const scalar = u?.irradianceKind === IrradianceKind.SCALAR ? 'scalar ' : '';
-    const rows: Array<[string, string]> = u ? [
-      [`${scalar}illuminance`, withUnit(u.illuminanceLux, 'lx')],
-      [`${scalar}irradiance`, withUnit(((u.irradiance?.r ?? 0) + (u.irradiance?.g ?? 0) + (u.irradiance?.b ?? 0)) / 3, 'W/m²')],
-      ['flux', withUnit(((u.totalFlux?.r ?? 0) + (u.totalFlux?.g ?? 0) + (u.totalFlux?.b ?? 0)) / 3, 'W per pass')],
-      ['iteration', `${u.iteration}`],
-    ] : [['', 'waiting for the first update…']];
-    this.readings.replaceChildren(...rows.flatMap(([k, v]) => [h('dt', {}, k), h('dd', {}, v)]));
-  }
-
-  private renderDetails(): void {
+  protected detailRows(id: number): HTMLElement[] {
     const state = this.store.get();
-    const id = state.selected;
-    const known = state.tools[id];
-    const def = isProbe(known) ? known : undefined;
-    // Details of a probe: one this page knows, or another viewer's (its shape unknown).
-    if (!id || (!def && (known || !this.ids.includes(id)))) { this.details.replaceChildren(); return; }
+    const def = state.tools[id];
     const edit = (patch: Partial<ProbeDef>) => {
       const current = this.store.get().tools[id];
-      if (current) this.actions.update(id, { ...current, ...patch } as ProbeDef);
+      if (isProbe(current)) this.actions.update(id, { ...current, ...patch } as ProbeDef);
     };
-    const shape = def ? [
-      h('div', { class: 'row' }, h('label', {}, 'radius'),
-        h('input', { type: 'number', step: 'any', min: 0.001, value: formatNumber(def.radius),
-                     onchange: (e: Event) => {
-                       const r = Number((e.target as HTMLInputElement).value);
-                       if (r > 0) edit({ radius: r });
-                     } }),
-        h('span', { class: 'muted' }, 'm'),
-        segmented([['translate', 'move'], ['scale', 'resize'], ...(def.kind === 'disc' ? [['rotate', 'turn'] as [string, string]] : [])],
-                  this.mode, (m) => { this.mode = m as GizmoMode; this.actions.setMode(this.mode); this.renderDetails(); })),
-      ...(def.kind === 'disc' ? [h('div', { class: 'row' }, h('label', {}, 'counts light'),
-        segmented([['front', 'front'], ['back', 'back'], ['both', 'both']], def.side,
-                  (side) => edit({ side: side as 'front' | 'back' | 'both' })))] : []),
-      new SelectionEditor(this.selection, def.selection, (selection) => edit({ selection }),
-                          'probe-selection').element,
-    ] : [h('div', { class: 'muted' }, 'placed by another viewer: its shape is not known to this page')];
+    const shape = isProbe(def) ? this.shapeRows(def, edit)
+      : [h('div', { class: 'muted' }, 'placed by another viewer: its shape is not known to this page')];
     const epsilon = h('input', { type: 'range', min: 0, max: 0.5, step: 0.01, value: state.epsilon,
                                  'data-testid': 'epsilon',
                                  oninput: () => { epsilonText.textContent = formatPercent(Number(epsilon.value)); },
                                  onchange: () => this.store.set({ epsilon: Number(epsilon.value) }) });
     const epsilonText = h('span', { class: 'num' }, formatPercent(state.epsilon));
-    this.details.replaceChildren(
-      h('h2', { style: 'margin-top:12px' }, `Probe #${id}`),
-      this.readings, this.cube, ...shape,
+    this.paths.replaceChildren();
+    return [this.readings, this.cube, ...shape,
       h('h2', { style: 'margin-top:12px' }, 'Light paths'),
       h('div', { class: 'row' }, h('label', { title: 'paths under this share of the flux are dropped' }, 'ε'),
         epsilon, epsilonText,
         segmented([['interaction', 'by event'], ['object', 'by object']], state.clusterBy,
                   (by) => this.store.set({ clusterBy: by as 'interaction' | 'object' }))),
-      this.pathsNote, this.paths);
-    this.paths.replaceChildren();
-    this.renderReadings();
+      this.pathsNote, this.paths];
+  }
+
+  // The rows that change a probe this page knows: size and gizmo, side (discs), selection.
+  private shapeRows(def: ProbeDef, edit: (patch: Partial<ProbeDef>) => void): HTMLElement[] {
+    const radius = numberRow('radius', def.radius, 'm', (r) => edit({ radius: r }), { min: 0.001 });
+    radius.append(this.gizmoButtons(def.kind === 'disc'));
+    return [radius,
+      ...(def.kind === 'disc' ? [h('div', { class: 'row' }, h('label', {}, 'counts light'),
+        segmented([['front', 'front'], ['back', 'back'], ['both', 'both']], def.side,
+                  (side) => edit({ side: side as 'front' | 'back' | 'both' })))] : []),
+      new SelectionEditor(this.selection, def.selection, (selection) => edit({ selection }),
+                          'probe-selection').element];
   }
 }

@@ -1,9 +1,10 @@
-// Owns what the volume and particle panels share: the session's tools of one kind as a list
-// (every viewer's), the latest reading of each, the selected tool's details and readings,
-// re-rendered when the selection or the tools change, and the gizmo's move/resize buttons.
+// Owns what the probe, volume and particle panels share: the session's tools of one kind as a
+// list (every viewer's) with the latest reading of each, the selected tool's details,
+// re-rendered when the selection or the tools change, its readings, re-rendered with each new
+// one, and the gizmo's move/resize (and turn) buttons.
 import type { Store } from '../state/store';
 import type { GizmoMode } from '../view/toolGizmo';
-import { h, panel, renderToolList, segmented, type ToolListItem } from './dom';
+import { h, panel, renderToolList, segmented, setToolListReading, type ToolListItem } from './dom';
 
 export interface ToolPanelActions {
   remove(id: number): void;
@@ -41,6 +42,7 @@ export abstract class ToolPanel<Reading> {
   setReading(id: number, reading: Reading): void {
     this.latest.set(id, reading);
     if (id === this.store.get().selected) this.renderReadings();
+    setToolListReading(this.list, id, this.listItem(id).reading);
   }
 
   protected abstract listItem(id: number): ToolListItem;
@@ -68,8 +70,10 @@ export abstract class ToolPanel<Reading> {
     this.readings.replaceChildren(...(rows ?? [['', waiting]]).flatMap(([k, v]) => [h('dt', {}, k), h('dd', {}, v)]));
   }
 
-  protected gizmoButtons(): HTMLElement {
-    return segmented([['translate', 'move'], ['scale', 'resize']], this.mode, (m) => {
+  // With `turns`, a turn button too (for tools that have a direction).
+  protected gizmoButtons(turns = false): HTMLElement {
+    const modes: Array<[GizmoMode, string]> = [['translate', 'move'], ['scale', 'resize']];
+    return segmented(turns ? [...modes, ['rotate', 'turn']] : modes, this.mode, (m) => {
       this.mode = m as GizmoMode;
       this.toolActions.setMode(this.mode);
       this.renderDetails();
