@@ -6,12 +6,15 @@
 //   - bad requests (unknown ids, bad paths, bad settings);
 //   - slow-loris sockets on the gRPC and HTTP ports that send one byte a second;
 //   - a prober calling GetSession on the reference session every 20 ms.
-// Prints JSON: the server's RSS at the start and end of the traffic and after it has stopped and
-// the server has had --settle-seconds to let go of what it held (expired uploads, closed
-// sessions): growth there is what the traffic left behind. Then the prober's p50/p99 latency, the
-// reference session's photons/s (wall clock) on an idle server against during the traffic, and
-// counts per kind of traffic. Goals (issue 9): RSS growth < 10 %, p99 < 50 ms, photons/s within 10
-// %.
+// Prints JSON: the server's RSS, all of it and the anonymous part (what it allocated, without
+// shared libraries' pages): cold (before any traffic), at the start of the measured --seconds
+// (after --warmup-seconds of traffic, which load the image module and its libraries and give
+// threads their arenas, once), at their end, and settled (after the traffic has stopped and the
+// server has had --settle-seconds to let go of expired uploads and closed sessions). Growth of
+// the anonymous part from start to settled is what the traffic left behind. Then the prober's
+// p50/p99 latency, the reference session's photons/s (wall clock) on an idle server against
+// during the traffic, and counts per kind of traffic. Goals (issue 9): settled anonymous RSS
+// growth < 10 %, p99 < 50 ms, photons/s within 10 %.
 #include "server/session_helpers.h"
 #include "support/statistics.h"
 
@@ -44,6 +47,16 @@ pb::RenderSettings referenceSettings() {
 
 uint64_t photons(const ServerProcess& server, const std::string& sessionId) {
     return sessionInfo(server, sessionId).progress().photons();
+}
+
+// The server's resident memory: all of it, and what it allocated (without the pages of shared
+// libraries, which the image module brings in once, when the first texture is decoded).
+struct Memory {
+    long totalKb, anonKb;
+};
+
+Memory memory(const ServerProcess& server) {
+    return {server.residentKb(), server.anonymousResidentKb()};
 }
 
 struct Counts {
@@ -174,10 +187,14 @@ int main(int argc, char** argv) {
     CLI::App app{"Soak run of the render server on loopback: mixed traffic beside one rendering "
                  "session; RSS, GetSession latency and photons/s (JSON)"};
     unsigned threads = 2;
-    double seconds = 60, idleSeconds = 10, settleSeconds = 10;
+    double seconds = 60, idleSeconds = 10, warmupSeconds = 5, settleSeconds = 10;
     app.add_option("-j,--threads", threads, "Render threads")->capture_default_str();
     app.add_option("--seconds", seconds, "Length of the mixed traffic (s)")->capture_default_str();
     app.add_option("--idle-seconds", idleSeconds, "Photons/s measured on the idle server (s)")
+        ->capture_default_str();
+    app.add_option("--warmup-seconds", warmupSeconds,
+                   "Traffic before the measured --seconds: what it loads once (the image module, "
+                   "thread arenas) is not counted as growth (s)")
         ->capture_default_str();
     app.add_option("--settle-seconds", settleSeconds,
                    "Wait after the traffic before the settled RSS is read (s)")
@@ -188,7 +205,7 @@ int main(int argc, char** argv) {
     const DemoSession reference = openDemoSession(server, referenceSettings());
     photonsPerSecond(server, reference.sessionId, 2.0); // warm-up
     const double idle = photonsPerSecond(server, reference.sessionId, idleSeconds);
-    const long rssStart = server.residentKb();
+    const Memory cold = memory(server);
 
     std::atomic<bool> stop{false};
     Counts n;
@@ -203,6 +220,8 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 4; ++i) {
         traffic.emplace_back([&, i] { slowLoris(i % 2 ? server.httpPort() : grpcPort, stop, n); });
     }
+    std::this_thread::sleep_for(std::chrono::duration<double>(warmupSeconds));
+    const Memory before = memory(server);
     std::vector<double> latencies;
     const uint64_t photonsBefore = photons(server, reference.sessionId);
     const auto start = Clock::now();
@@ -219,35 +238,38 @@ int main(int argc, char** argv) {
     }
     const double loaded =
         double(photons(server, reference.sessionId) - photonsBefore) / (msSince(start) / 1000.0);
-    const long rssEnd = server.residentKb();
+    const Memory end = memory(server);
     stop = true;
     for (auto& t : traffic) {
         t.join();
     }
     std::this_thread::sleep_for(std::chrono::duration<double>(settleSeconds));
-    const long rssSettled = server.residentKb();
+    const Memory settled = memory(server);
     std::sort(latencies.begin(), latencies.end());
     const double p99 = latencies[latencies.size() * 99 / 100];
-    std::printf("{\"benchmark\": \"soak\", \"seconds\": %.0f, \"threads\": %u,\n"
-                " \"rss_start_mb\": %.1f, \"rss_end_mb\": %.1f, \"rss_growth\": %.3f,\n"
-                " \"rss_settled_mb\": %.1f, \"rss_settled_growth\": %.3f,\n"
-                " \"get_session_ms\": {\"calls\": %zu, \"p50\": %.2f, \"p99\": %.2f, "
-                "\"max\": %.2f},\n"
-                " \"photons_per_second\": {\"idle\": %.0f, \"traffic\": %.0f, \"ratio\": %.3f},\n"
-                " \"traffic\": {\"uploads\": %llu, \"abandoned_uploads\": %llu, \"sessions\": "
-                "%llu, \"watchers\": %llu, \"bad_requests\": %llu, \"slow_loris_bytes\": %llu},\n"
-                " \"goals\": {\"rss_growth_below_10_percent\": %s, "
-                "\"settled_rss_growth_below_10_percent\": %s, \"p99_below_50_ms\": %s, "
-                "\"photons_within_10_percent\": %s}}\n",
-                seconds, threads, rssStart / 1024.0, rssEnd / 1024.0,
-                double(rssEnd - rssStart) / double(rssStart), rssSettled / 1024.0,
-                double(rssSettled - rssStart) / double(rssStart), latencies.size(),
-                median(latencies), p99, latencies.back(), idle, loaded, loaded / idle,
-                (unsigned long long)n.uploads.load(), (unsigned long long)n.abandoned.load(),
-                (unsigned long long)n.sessions.load(), (unsigned long long)n.watchers.load(),
-                (unsigned long long)n.badRequests.load(), (unsigned long long)n.slowBytes.load(),
-                rssEnd < rssStart * 1.1 ? "true" : "false",
-                rssSettled < rssStart * 1.1 ? "true" : "false", p99 < 50 ? "true" : "false",
-                loaded > 0.9 * idle ? "true" : "false");
+    const auto growth = [&](const Memory& m) {
+        return double(m.anonKb) / double(before.anonKb) - 1;
+    };
+    std::printf(
+        "{\"benchmark\": \"soak\", \"seconds\": %.0f, \"threads\": %u,\n"
+        " \"rss_mb\": {\"cold\": %.1f, \"start\": %.1f, \"end\": %.1f, \"settled\": %.1f},\n"
+        " \"anon_rss_mb\": {\"cold\": %.1f, \"start\": %.1f, \"end\": %.1f, "
+        "\"settled\": %.1f, "
+        "\"end_growth\": %.3f, \"settled_growth\": %.3f},\n"
+        " \"get_session_ms\": {\"calls\": %zu, \"p50\": %.2f, \"p99\": %.2f, "
+        "\"max\": %.2f},\n"
+        " \"photons_per_second\": {\"idle\": %.0f, \"traffic\": %.0f, \"ratio\": %.3f},\n"
+        " \"traffic\": {\"uploads\": %llu, \"abandoned_uploads\": %llu, \"sessions\": "
+        "%llu, \"watchers\": %llu, \"bad_requests\": %llu, \"slow_loris_bytes\": %llu},\n"
+        " \"goals\": {\"settled_anon_rss_growth_below_10_percent\": %s, "
+        "\"p99_below_50_ms\": %s, \"photons_within_10_percent\": %s}}\n",
+        seconds, threads, cold.totalKb / 1024.0, before.totalKb / 1024.0, end.totalKb / 1024.0,
+        settled.totalKb / 1024.0, cold.anonKb / 1024.0, before.anonKb / 1024.0, end.anonKb / 1024.0,
+        settled.anonKb / 1024.0, growth(end), growth(settled), latencies.size(), median(latencies),
+        p99, latencies.back(), idle, loaded, loaded / idle, (unsigned long long)n.uploads.load(),
+        (unsigned long long)n.abandoned.load(), (unsigned long long)n.sessions.load(),
+        (unsigned long long)n.watchers.load(), (unsigned long long)n.badRequests.load(),
+        (unsigned long long)n.slowBytes.load(), growth(settled) < 0.1 ? "true" : "false",
+        p99 < 50 ? "true" : "false", loaded > 0.9 * idle ? "true" : "false");
     return server.stop() == 0 ? 0 : 1;
 }

@@ -193,15 +193,28 @@ std::string ServerProcess::output() const {
     return s.str();
 }
 
-long ServerProcess::residentKb() const {
-    std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
+namespace {
+
+// A "Name:   N kB" line of /proc/PID/status; -1 when it is not there.
+long statusKb(int pid, const std::string& name) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/status");
     std::string line;
     while (std::getline(in, line)) {
-        if (line.rfind("VmRSS:", 0) == 0) {
-            return std::stol(line.substr(6));
+        if (line.rfind(name + ":", 0) == 0) {
+            return std::stol(line.substr(name.size() + 1));
         }
     }
     return -1;
+}
+
+} // namespace
+
+long ServerProcess::residentKb() const {
+    return statusKb(pid_, "VmRSS");
+}
+
+long ServerProcess::anonymousResidentKb() const {
+    return statusKb(pid_, "RssAnon");
 }
 
 std::shared_ptr<grpc::Channel> ServerProcess::channel() const {

@@ -34,6 +34,9 @@ public:
     const std::filesystem::path& dataDir() const { return dataDir_; }
     std::string output() const; // everything the process printed so far
     long residentKb() const;    // VmRSS from /proc
+    // RssAnon from /proc: the resident memory the process allocated, without the pages of its
+    // files (shared libraries, which a lazily loaded module adds once).
+    long anonymousResidentKb() const;
 
     std::shared_ptr<grpc::Channel> channel() const;
     std::unique_ptr<pb::SceneService::Stub> scenes() const;
