@@ -17,6 +17,16 @@ int64_t nowTicks() {
 
 constexpr size_t kRatePasses = 8; // photons/s is measured over this many recent passes
 
+void setDefinition(pb::ToolInfo& t, const pb::ProbeDefinition& d) {
+    *t.mutable_probe() = d;
+}
+void setDefinition(pb::ToolInfo& t, const pb::VolumeDefinition& d) {
+    *t.mutable_volume() = d;
+}
+void setDefinition(pb::ToolInfo& t, const pb::EmitterDefinition& d) {
+    *t.mutable_emitter() = d;
+}
+
 } // namespace
 
 Session::Session(std::string id, std::string sceneId, const Scene& scene,
@@ -168,6 +178,9 @@ pb::SessionInfo Session::info() const {
         pb::ToolInfo* t = out.add_tools();
         t->set_tool_id(toolId);
         t->set_kind(toProto(kind));
+        if (const auto it = toolLog_.find(toolId); it != toolLog_.end()) {
+            std::visit([&](const auto& definition) { setDefinition(*t, definition); }, it->second);
+        }
     }
     return out;
 }
