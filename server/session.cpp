@@ -59,6 +59,7 @@ void Session::setCamera(const Camera& camera) {
     std::lock_guard lock(mutex_);
     pendingCamera_ = camera;
     changesPending_ = true;
+    cameraPending_ = true; // a gather of the old view in progress stops
 }
 
 void Session::setSettings(const RenderSettings& engine, pb::RenderSettings settings) {
@@ -224,24 +225,33 @@ void Session::applyPending(std::unique_lock<std::mutex>& lock) {
         lock.unlock(); // the accelerator builds while readers go on with the old state
         auto pipeline = LiveSession::buildPipeline(std::move(scene), engine, camera, pool_);
         lock.lock();
-        live_->setCamera(camera, false);
+        live_->setCamera(camera, LiveSession::FirstLook::None);
         live_->replace(std::move(pipeline), engine);
         if (settings) {
             settings_ = settings->second;
         }
         pendingCamera_.reset();
+        cameraPending_ = false;
         recentPasses_.clear();
         resetTime_ = std::chrono::steady_clock::now();
         sceneChanged(edits ? pb::SCENE_CHANGE_REASON_EDIT : pb::SCENE_CHANGE_REASON_SETTINGS);
         ++version_;
     }
     if (pendingCamera_) {
-        live_->setCamera(*pendingCamera_, true);
+        cameraPending_ = false;
+        live_->setCamera(*pendingCamera_, firstLook());
         pendingCamera_.reset();
         sceneChanged(pb::SCENE_CHANGE_REASON_CAMERA);
         ++version_;
     }
     settled();
+}
+
+LiveSession::FirstLook Session::firstLook() const {
+    // A view that renders on gets a cheap first frame, its passes follow at once; one that has
+    // stopped (paused meanwhile, or finished) gets its exact first iteration.
+    return state_ == pb::SESSION_STATE_RUNNING ? LiveSession::FirstLook::Preview
+                                               : LiveSession::FirstLook::Full;
 }
 
 void Session::sceneChanged(pb::SceneChangeReason reason) {
@@ -267,15 +277,20 @@ void Session::step() {
     }
     if (state_ == pb::SESSION_STATE_RUNNING) {
         lock.unlock();
-        live_->trace(); // touches nothing readers see
+        live_->trace(&cameraPending_); // touches nothing readers see
         lock.lock();
-        if (pendingCamera_) { // arrived during the trace: this pass is the new view's first
-            live_->setCamera(*pendingCamera_, false);
+        // A camera that arrived during the trace: the pass gives the new view its first look and
+        // feeds the tools. Rendering on, the view's first iteration is the next pass (gathering
+        // this one in full first would hold the preview back by a whole gather).
+        const bool viewChanged = pendingCamera_.has_value();
+        if (viewChanged) {
+            cameraPending_ = false;
+            live_->setCamera(*pendingCamera_, firstLook());
             pendingCamera_.reset();
             sceneChanged(pb::SCENE_CHANGE_REASON_CAMERA);
             settled();
         }
-        const IterationStats stats = live_->consume();
+        const IterationStats stats = live_->consume(!viewChanged);
         recentPasses_.emplace_back(stats.photons, stats.traceSeconds + stats.gatherSeconds);
         if (recentPasses_.size() > kRatePasses) {
             recentPasses_.pop_front();
@@ -286,6 +301,12 @@ void Session::step() {
             pb::SessionState running = pb::SESSION_STATE_RUNNING;
             state_.compare_exchange_strong(running, pb::SESSION_STATE_FINISHED);
         }
+    }
+    if (state_ != pb::SESSION_STATE_RUNNING && live_->renderer().showsPreview()) {
+        // Paused or finished just after a camera change gave a preview: no pass follows to
+        // replace it, so the view gets its exact first iteration now.
+        live_->setCamera(live_->camera(), LiveSession::FirstLook::Full);
+        ++version_;
     }
     const bool changed = version_ != before;
     lock.unlock();

@@ -4,9 +4,12 @@
 // a cache of encoded events shared by all watchers (a hundred reviewers cost one PNG encode).
 //
 // Locking: `mutex_` guards the LiveSession and the pending changes. The scheduler holds it while a
-// pass is consumed, not while it is traced, so readers wait at most one gather. Whether a pass is
-// due is read without it (atomics), so the scheduler never waits for a reader to pick a session.
-// Watchers are woken on the event encoders (worker_pool.h), never on the scheduler's thread.
+// pass is added to the image and the tools, not while it is traced and the image's estimates of
+// it are gathered (LiveSession::trace), so readers wait at most for the tools' share of a pass.
+// A camera change stops a gather in progress and shows a preview at once (LiveSession::FirstLook).
+// Whether a pass is due is read without it (atomics), so the scheduler never waits for a reader to
+// pick a session. Watchers are woken on the event encoders (worker_pool.h), never on the
+// scheduler's thread.
 #pragma once
 
 #include "lightscope/v1/sessions.pb.h"
@@ -134,6 +137,7 @@ private:
     void applyPending(std::unique_lock<std::mutex>& lock);
     void sceneChanged(pb::SceneChangeReason reason); // with mutex_ held
     void settled();                                  // with mutex_ held: changesPending_ again
+    LiveSession::FirstLook firstLook() const;        // what a camera change shows at once
     void forEachWatcher(const std::function<void(SessionWatcher*)>& f);
 
     const std::string id_, sceneId_;
@@ -147,8 +151,9 @@ private:
     std::optional<Camera> pendingCamera_;
     std::optional<std::pair<RenderSettings, pb::RenderSettings>> pendingSettings_;
     std::optional<SceneEdits> pendingEdits_;
-    std::atomic<bool> changesPending_{false};         // any of the three above
-    std::vector<pb::EditSceneRequest> editLog_;       // every edit, for the record
+    std::atomic<bool> changesPending_{false};   // any of the three above
+    std::atomic<bool> cameraPending_{false};    // pendingCamera_ is set: the trace's gather stops
+    std::vector<pb::EditSceneRequest> editLog_; // every edit, for the record
     std::map<uint32_t, ToolDefinitionProto> toolLog_; // every tool's definition, for the record
     std::atomic<bool> wakeQueued_{false};
     std::atomic<uint64_t> version_{1}, sceneVersion_{1};

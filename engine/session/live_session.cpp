@@ -206,7 +206,7 @@ std::unique_ptr<LiveSession::Pipeline> LiveSession::buildPipeline(Scene scene,
 void LiveSession::replace(std::unique_ptr<Pipeline> pipeline, RenderSettings settings) {
     pipeline_ = std::move(pipeline);
     settings_ = settings;
-    batchTraced_ = false;
+    batchTraced_ = imageGathered_ = false;
     pass_ = photons_ = 0;
     for (auto& [id, tool] : tools_) {
         tool.consumer = makeConsumer(tool);
@@ -225,15 +225,18 @@ const SppmRenderer& LiveSession::renderer() const {
     return pipeline_->renderer;
 }
 
-void LiveSession::trace() {
+void LiveSession::trace(const std::atomic<bool>* abandonImage) {
     const auto start = std::chrono::steady_clock::now();
     pipeline_->tracer.tracer->trace(static_cast<uint32_t>(pass_), settings_.photonsPerIteration,
                                     batch_);
     traceSeconds_ = secondsSince(start);
     batchTraced_ = true;
+    const auto gatherStart = std::chrono::steady_clock::now();
+    imageGathered_ = pipeline_->renderer.gatherPass(batch_, pool_, abandonImage);
+    gatherSeconds_ = secondsSince(gatherStart);
 }
 
-IterationStats LiveSession::consume() {
+IterationStats LiveSession::consume(bool image) {
     if (!batchTraced_) {
         throw std::logic_error("LiveSession::consume without a traced pass");
     }
@@ -243,23 +246,35 @@ IterationStats LiveSession::consume() {
     stats.segments = batch_.segmentCount();
     stats.radius = pipeline_->renderer.currentRadius();
     const auto start = std::chrono::steady_clock::now();
-    pipeline_->renderer.consume(batch_, pool_);
+    if (image && imageGathered_) {
+        pipeline_->renderer.commitPass();
+    } else if (image) {
+        pipeline_->renderer.consume(batch_, pool_);
+    }
+    imageGathered_ = false;
     for (auto& [id, tool] : tools_) {
         tool.consumer->consume(batch_, pool_);
         if (auto* field = dynamic_cast<ParticleField*>(tool.consumer.get())) {
             field->step();
         }
     }
-    stats.gatherSeconds = secondsSince(start);
+    stats.gatherSeconds = gatherSeconds_ + secondsSince(start);
+    gatherSeconds_ = 0;
     ++pass_;
     photons_ += batch_.photonCount;
     return stats;
 }
 
-void LiveSession::setCamera(const Camera& camera, bool regather) {
+void LiveSession::setCamera(const Camera& camera, FirstLook look) {
     camera_ = camera;
     pipeline_->renderer.setCamera(camera);
-    if (regather && batchTraced_) {
+    imageGathered_ = false; // estimates for the old view
+    if (!batchTraced_) {
+        return;
+    }
+    if (look == FirstLook::Preview) {
+        pipeline_->renderer.preview(batch_, pool_, kPreviewStride);
+    } else if (look == FirstLook::Full) {
         pipeline_->renderer.consume(batch_, pool_);
     }
 }

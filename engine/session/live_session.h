@@ -82,16 +82,23 @@ public:
                 ThreadPool& pool);
     ~LiveSession();
 
-    // Traces the next photon pass into the session's batch. Changes nothing readers see.
-    void trace();
-    // Feeds the traced pass to the image and every tool, steps the particles. Returns the pass's
-    // statistics (trace time included).
-    IterationStats consume();
+    // Traces the next photon pass into the session's batch and gathers the image's estimates of
+    // it for the current camera (SppmRenderer::gatherPass), the bulk of a pass's work. Changes
+    // nothing readers see. The gather stops early once `abandonImage` is true (the view is about
+    // to change).
+    void trace(const std::atomic<bool>* abandonImage = nullptr);
+    // Adds the traced pass to the image (unless `image` is false: the view has changed since it
+    // was traced; a gather that was abandoned is done again) and feeds it to every tool, steps
+    // the particles. Returns the pass's statistics (trace and gather times included).
+    IterationStats consume(bool image = true);
 
-    // A camera change resets the image only. With `regather` the last pass is gathered again at
-    // once, so the new view has a first frame without waiting for a photon pass (leave it out
-    // when a traced pass is about to be consumed anyway).
-    void setCamera(const Camera& camera, bool regather);
+    // A camera change resets the image only. What the new view shows before its first pass is
+    // consumed, from the last traced pass: nothing, a preview (SppmRenderer::preview, a sixteenth
+    // of a pass's camera work: a view that renders on gets a first frame at once), or the pass
+    // gathered again in full (a paused view's exact first iteration).
+    enum class FirstLook : uint8_t { None, Preview, Full };
+    static constexpr int kPreviewStride = 4; // pixels per preview pixel along each axis
+    void setCamera(const Camera& camera, FirstLook look);
     // New settings or a new scene: a fresh pipeline and every accumulator reset. The pipeline is
     // built apart from the session so that a caller can build it off its lock (an accelerator
     // build takes seconds for millions of triangles) and swap it in with replace().
@@ -140,8 +147,9 @@ private:
     Camera camera_;
     std::unique_ptr<Pipeline> pipeline_;
     SegmentBatch batch_;
-    bool batchTraced_ = false; // batch_ holds a pass of the current pipeline
-    double traceSeconds_ = 0;
+    bool batchTraced_ = false;   // batch_ holds a pass of the current pipeline
+    bool imageGathered_ = false; // and the renderer holds its estimates for the current camera
+    double traceSeconds_ = 0, gatherSeconds_ = 0;
     uint64_t pass_ = 0, photons_ = 0;
     std::map<uint32_t, Tool> tools_;
     uint32_t nextToolId_ = 1;

@@ -28,7 +28,9 @@ constexpr uint64_t kParticleGridBytes = 8 * (2 * sizeof(uint32_t)) + 3 * sizeof(
 
 uint64_t estimatedRenderBytes(const RenderSettings& s) {
     const uint64_t pixels = uint64_t(s.sppm.width) * uint64_t(s.sppm.height);
-    const uint64_t image = pixels * (sizeof(VisiblePoint) + 2 * 3 * sizeof(double));
+    // visible points, the running sums (radiance, irradiance) and a pass's estimates of both
+    const uint64_t image =
+        pixels * (sizeof(VisiblePoint) + 2 * 3 * sizeof(double) + 2 * 3 * sizeof(float));
     const uint64_t vertices = s.photonsPerIteration * uint64_t(std::max(1, s.trace.maxDepth) + 1);
     return image + vertices * sizeof(PathVertex) + maxSegments(s) * kGridBytesPerDeposit;
 }

@@ -95,6 +95,7 @@ void SppmRenderer::reset() {
     sum_.assign(size_t(settings_.width) * size_t(settings_.height) * 3, 0.0);
     irradianceSum_.assign(sum_.size(), 0.0);
     iterations_ = 0;
+    previewImage_ = previewIrradiance_ = Image();
     const float r1 = settings_.initialRadius > 0
                          ? settings_.initialRadius
                          : automaticRadius(accel_.scene(), settings_.photonsPerPass);
@@ -144,43 +145,102 @@ SppmRenderer::Gathered SppmRenderer::gather(const VisiblePoint& vp, float radius
     return gathered;
 }
 
-void SppmRenderer::consume(const SegmentBatch& batch, ThreadPool& pool) {
-    const CameraRays rays(camera_, settings_.width, settings_.height);
-    const VisiblePointSettings vps{settings_.width, settings_.height, settings_.maxCameraDepth,
-                                   settings_.seed};
-    traceVisiblePoints(accel_, rays, vps, batch.pass, pool, points_);
-
-    const float radius = currentRadius();
-    grid_.build(batch, radius, settings_.selection, pool);
+template <class Out>
+void SppmRenderer::estimate(const std::vector<VisiblePoint>& points, int width, int height,
+                            float radius, ThreadPool& pool, Out&& out,
+                            const std::atomic<bool>* abandon) const {
     const bool withEmission = settings_.selection.selectsAll();
     const float norm = 1.0f / (kPi * radius * radius);
     // Tiles of pixels, whose visible points mostly share a few neighbourhoods of the grid.
     constexpr int kTile = 8;
-    const int width = settings_.width, height = settings_.height;
     const int tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
     pool.parallelFor(size_t(tilesX) * size_t(tilesY), [&](size_t tile, unsigned) {
+        if (abandon && abandon->load(std::memory_order_relaxed)) {
+            return;
+        }
         PhotonGrid::NeighbourhoodCache hoods;
         const int x0 = int(tile % size_t(tilesX)) * kTile, y0 = int(tile / size_t(tilesX)) * kTile;
         for (int y = y0; y < std::min(height, y0 + kTile); ++y) {
             for (int x = x0; x < std::min(width, x0 + kTile); ++x) {
-                const size_t pixel = size_t(y) * size_t(width) + size_t(x);
-                const VisiblePoint& vp = points_[pixel];
-                Rgb estimate = withEmission ? vp.emitted : Rgb{}, irradiance{};
+                const VisiblePoint& vp = points[size_t(y) * size_t(width) + size_t(x)];
+                Rgb radiance = withEmission ? vp.emitted : Rgb{}, irradiance{};
                 if (maxComponent(vp.throughput) > 0) {
                     const Gathered g = gather(vp, radius, hoods.get(grid_, vp.surface.position));
-                    estimate += vp.throughput * g.reflected * (norm / vp.coverage);
+                    radiance += vp.throughput * g.reflected * (norm / vp.coverage);
                     irradiance = g.incident * (norm / vp.coverage);
                 }
-                double* s = &sum_[3 * pixel];
-                s[0] += estimate.x, s[1] += estimate.y, s[2] += estimate.z;
-                double* e = &irradianceSum_[3 * pixel];
-                e[0] += irradiance.x, e[1] += irradiance.y, e[2] += irradiance.z;
+                out(x, y, radiance, irradiance);
             }
         }
     });
+}
+
+void SppmRenderer::consume(const SegmentBatch& batch, ThreadPool& pool) {
+    gatherPass(batch, pool);
+    commitPass();
+}
+
+bool SppmRenderer::gatherPass(const SegmentBatch& batch, ThreadPool& pool,
+                              const std::atomic<bool>* abandon) {
+    const auto abandoned = [&] { return abandon && abandon->load(); };
+    const CameraRays rays(camera_, settings_.width, settings_.height);
+    const VisiblePointSettings vps{settings_.width, settings_.height, settings_.maxCameraDepth,
+                                   settings_.seed};
+    traceVisiblePoints(accel_, rays, vps, batch.pass, pool, points_);
+    if (abandoned()) {
+        return false;
+    }
+    const float radius = currentRadius();
+    grid_.build(batch, radius, settings_.selection, pool);
+    passRadiance_.resize(sum_.size());
+    passIrradiance_.resize(sum_.size());
+    estimate(
+        points_, settings_.width, settings_.height, radius, pool,
+        [&](int x, int y, Rgb radiance, Rgb irradiance) {
+            const size_t i = 3 * (size_t(y) * size_t(settings_.width) + size_t(x));
+            passRadiance_[i] = radiance.x, passRadiance_[i + 1] = radiance.y,
+            passRadiance_[i + 2] = radiance.z;
+            passIrradiance_[i] = irradiance.x, passIrradiance_[i + 1] = irradiance.y,
+            passIrradiance_[i + 2] = irradiance.z;
+        },
+        abandon);
+    return !abandoned();
+}
+
+void SppmRenderer::commitPass() {
+    for (size_t i = 0; i < sum_.size(); ++i) {
+        sum_[i] += passRadiance_[i];
+        irradianceSum_[i] += passIrradiance_[i];
+    }
     ++iterations_;
     const double k = iterations_;
     radius2_ *= (k + settings_.alpha) / (k + 1.0);
+    previewImage_ = previewIrradiance_ = Image();
+}
+
+void SppmRenderer::preview(const SegmentBatch& batch, ThreadPool& pool, int stride) {
+    const int width = settings_.width, height = settings_.height;
+    const int w = std::max(1, width / stride), h = std::max(1, height / stride);
+    const CameraRays rays(camera_, w, h);
+    const VisiblePointSettings vps{w, h, settings_.maxCameraDepth, settings_.seed};
+    std::vector<VisiblePoint> points;
+    traceVisiblePoints(accel_, rays, vps, batch.pass, pool, points);
+    const float radius = currentRadius();
+    grid_.build(batch, radius, settings_.selection, pool);
+    Image image(width, height), irradiance(width, height);
+    estimate(points, w, h, radius, pool, [&](int x, int y, Rgb l, Rgb e) {
+        // The block of full-size pixels this preview pixel covers.
+        for (int j = y * height / h; j < (y + 1) * height / h; ++j) {
+            for (int i = x * width / w; i < (x + 1) * width / w; ++i) {
+                float* p = &image.data[3 * (size_t(j) * size_t(width) + size_t(i))];
+                p[0] = l.x, p[1] = l.y, p[2] = l.z;
+                float* q = &irradiance.data[3 * (size_t(j) * size_t(width) + size_t(i))];
+                q[0] = e.x, q[1] = e.y, q[2] = e.z;
+            }
+        }
+    });
+    previewImage_ = std::move(image);
+    previewIrradiance_ = std::move(irradiance);
 }
 
 Image SppmRenderer::averaged(const std::vector<double>& sum) const {
@@ -193,11 +253,11 @@ Image SppmRenderer::averaged(const std::vector<double>& sum) const {
 }
 
 Image SppmRenderer::image() const {
-    return averaged(sum_);
+    return showsPreview() ? previewImage_ : averaged(sum_);
 }
 
 Image SppmRenderer::irradiance() const {
-    return averaged(irradianceSum_);
+    return showsPreview() ? previewIrradiance_ : averaged(irradianceSum_);
 }
 
 } // namespace ls

@@ -9,6 +9,8 @@
 #include "sppm/visible_points.h"
 #include "trace/segment_batch.h"
 
+#include <atomic>
+
 namespace ls {
 
 struct SppmSettings {
@@ -33,6 +35,15 @@ public:
 
     // One iteration: camera visible points for the batch's pass, then the gather.
     void consume(const SegmentBatch& batch, ThreadPool& pool) override;
+    // The same in two halves, for a caller that lets readers at the image meanwhile.
+    // gatherPass() computes the pass's estimates for the current camera into scratch space that
+    // nothing else reads (it changes nothing image(), irradiance(), iterations() or
+    // currentRadius() show); commitPass() adds them to the running average. When `abandon`
+    // becomes true the gather stops early and returns false (a camera change has made it
+    // worthless); an abandoned gather must not be committed.
+    bool gatherPass(const SegmentBatch& batch, ThreadPool& pool,
+                    const std::atomic<bool>* abandon = nullptr);
+    void commitPass();
 
     int iterations() const { return iterations_; }
     float currentRadius() const; // radius of the next iteration (m)
@@ -46,6 +57,13 @@ public:
     // Clears the image (a camera change); the radius schedule restarts too.
     void reset();
     void setCamera(const Camera& camera);
+    // A first look at a new view before its first iteration, at a fraction of an iteration's
+    // cost: the batch gathered at one pixel of every `stride` x `stride` block (a camera of
+    // width/stride x height/stride pixels), each estimate filling its block. image() and
+    // irradiance() show it until the view's first iteration is consumed. It accumulates nothing,
+    // so the image the iterations converge to is unchanged.
+    void preview(const SegmentBatch& batch, ThreadPool& pool, int stride);
+    bool showsPreview() const { return iterations_ == 0 && !previewImage_.data.empty(); }
 
 private:
     // Sums over the photons within `radius` of a visible point, on the side it is seen from:
@@ -57,6 +75,12 @@ private:
     Gathered gather(const VisiblePoint& vp, float radius,
                     const PhotonGrid::Neighbourhood& hood) const;
     Image averaged(const std::vector<double>& sum) const;
+    // One iteration's estimates (radiance, irradiance) at the visible points of a width x height
+    // camera, gathered with the grid as built for `radius`: out(x, y, radiance, irradiance) for
+    // every pixel, from the pool's threads, each pixel once.
+    template <class Out>
+    void estimate(const std::vector<VisiblePoint>& points, int width, int height, float radius,
+                  ThreadPool& pool, Out&& out, const std::atomic<bool>* abandon = nullptr) const;
 
     const Accel& accel_;
     Camera camera_;
@@ -64,6 +88,8 @@ private:
     std::vector<VisiblePoint> points_;
     std::vector<double> sum_;           // sum of per-iteration radiance estimates, RGB per pixel
     std::vector<double> irradianceSum_; // the same for the irradiance at the visible points
+    std::vector<float> passRadiance_, passIrradiance_; // gatherPass()'s estimates, RGB per pixel
+    Image previewImage_, previewIrradiance_; // empty but between preview() and the next iteration
     PhotonGrid grid_;
     double radius2_ = 0; // r_i^2 of the next iteration
     int iterations_ = 0;

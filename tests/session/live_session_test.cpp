@@ -91,13 +91,67 @@ TEST(LiveSession, ToolsAccumulateEveryPassAndACameraChangeKeepsThePasses) {
     EXPECT_EQ(live.probe(probe)->photonsEmitted(), 15000u);
     Camera moved = live.camera();
     moved.position.z += 0.5f;
-    live.setCamera(moved, true);
+    live.setCamera(moved, LiveSession::FirstLook::Full);
     EXPECT_EQ(live.renderer().iterations(), 1); // the last pass gathered again for the new view
     EXPECT_EQ(live.pass(), 3u);                 // and the tools keep what they have
     EXPECT_EQ(live.probe(probe)->passes(), 3);
     EXPECT_TRUE(live.removeTool(probe));
     EXPECT_EQ(live.probe(probe), nullptr);
     EXPECT_FALSE(live.removeTool(probe));
+}
+
+// A camera change's preview: the new view at once, in blocks of kPreviewStride pixels, as bright
+// as the same pass gathered in full; and it accumulates nothing, so the view's iterations after
+// it are bit for bit those of a change with no first look.
+TEST(LiveSession, APreviewShowsTheNewViewAtOnceAndChangesNoIteration) {
+    ThreadPool pool(2);
+    RenderSettings settings;
+    settings.sppm.width = settings.sppm.height = 64;
+    settings.photonsPerIteration = 20000;
+    LiveSession previewed(demo(), settings, std::nullopt, pool);
+    LiveSession full(demo(), settings, std::nullopt, pool);
+    LiveSession none(demo(), settings, std::nullopt, pool);
+    Camera moved = previewed.camera();
+    moved.position.z += 0.5f;
+    const auto pass = [](LiveSession& live) {
+        live.trace();
+        live.consume();
+    };
+    for (LiveSession* live : {&previewed, &full, &none}) {
+        pass(*live);
+    }
+    previewed.setCamera(moved, LiveSession::FirstLook::Preview);
+    full.setCamera(moved, LiveSession::FirstLook::Full);
+    none.setCamera(moved, LiveSession::FirstLook::None);
+
+    EXPECT_EQ(previewed.renderer().iterations(), 0);
+    const Image preview = previewed.renderer().image();
+    ASSERT_EQ(preview.width, 64);
+    constexpr int s = LiveSession::kPreviewStride;
+    int varying = 0;
+    double previewSum = 0, fullSum = 0;
+    const Image gathered = full.renderer().image();
+    for (int y = 0; y < 64; ++y) {
+        for (int x = 0; x < 64; ++x) {
+            const Rgb c = preview.at(x, y), corner = preview.at(x - x % s, y - y % s);
+            varying += c.x != corner.x || c.y != corner.y || c.z != corner.z;
+            previewSum += luminance(c);
+            fullSum += luminance(gathered.at(x, y));
+        }
+    }
+    EXPECT_EQ(varying, 0) << "a preview pixel covers a block of " << s << " x " << s;
+    ASSERT_GT(fullSum, 0);
+    // 256 preview pixels against 4,096: the same photons, seen at a sixteenth of the points.
+    EXPECT_NEAR(previewSum / fullSum, 1.0, 0.1);
+    EXPECT_EQ(none.renderer().image().data, std::vector<float>(preview.data.size(), 0.0f));
+
+    for (int i = 0; i < 2; ++i) {
+        pass(previewed);
+        pass(none);
+    }
+    EXPECT_EQ(previewed.renderer().iterations(), 2);
+    EXPECT_TRUE(previewed.renderer().image().data == none.renderer().image().data)
+        << "the preview changed the view's iterations";
 }
 
 } // namespace
