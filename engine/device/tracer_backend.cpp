@@ -42,10 +42,11 @@ public:
                    const TraceSettings& settings)
         : device_(std::move(device)), accel_(accel), pool_(pool), settings_(settings) {}
 
-    void trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) override {
+    void trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch,
+               const std::atomic<bool>* cutShort) override {
         if (!cpu_) {
             try {
-                device_->trace(pass, photonCount, batch);
+                device_->trace(pass, photonCount, batch, cutShort);
                 return;
             } catch (const std::exception& e) {
                 spdlog::error("OpenCL pass {} failed, tracing on Embree from now on: {}", pass,
@@ -54,7 +55,7 @@ public:
                 device_.reset();
             }
         }
-        cpu_->trace(pass, photonCount, batch);
+        cpu_->trace(pass, photonCount, batch, cutShort);
     }
 
 private:

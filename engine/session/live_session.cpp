@@ -225,14 +225,14 @@ const SppmRenderer& LiveSession::renderer() const {
     return pipeline_->renderer;
 }
 
-void LiveSession::trace(const std::atomic<bool>* abandonImage) {
+void LiveSession::trace(const std::atomic<bool>* viewChanging) {
     const auto start = std::chrono::steady_clock::now();
     pipeline_->tracer.tracer->trace(static_cast<uint32_t>(pass_), settings_.photonsPerIteration,
-                                    batch_);
+                                    batch_, viewChanging);
     traceSeconds_ = secondsSince(start);
     batchTraced_ = true;
     const auto gatherStart = std::chrono::steady_clock::now();
-    imageGathered_ = pipeline_->renderer.gatherPass(batch_, pool_, abandonImage);
+    imageGathered_ = pipeline_->renderer.gatherPass(batch_, pool_, viewChanging);
     gatherSeconds_ = secondsSince(gatherStart);
 }
 

@@ -84,9 +84,9 @@ public:
 
     // Traces the next photon pass into the session's batch and gathers the image's estimates of
     // it for the current camera (SppmRenderer::gatherPass), the bulk of a pass's work. Changes
-    // nothing readers see. The gather stops early once `abandonImage` is true (the view is about
-    // to change).
-    void trace(const std::atomic<bool>* abandonImage = nullptr);
+    // nothing readers see. Once `viewChanging` is true (a camera change is on its way) the
+    // photon pass may be cut short (PhotonTracer::trace) and the gather stops.
+    void trace(const std::atomic<bool>* viewChanging = nullptr);
     // Adds the traced pass to the image (unless `image` is false: the view has changed since it
     // was traced; a gather that was abandoned is done again) and feeds it to every tool, steps
     // the particles. Returns the pass's statistics (trace and gather times included).

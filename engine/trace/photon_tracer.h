@@ -5,6 +5,7 @@
 
 #include "trace/segment_batch.h"
 
+#include <atomic>
 #include <cstdint>
 
 namespace ls {
@@ -22,7 +23,13 @@ public:
     // Emits `photonCount` photons of pass `pass` and traces their paths into `batch`, replacing
     // its contents but reusing its memory (pass the same batch every time: fresh memory for every
     // pass costs page faults that rival the ray casting).
-    virtual void trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) = 0;
+    //
+    // Once `cutShort` is true a backend may end the pass early (a camera change wants a first
+    // frame now; photons do not depend on the view): the photons traced by then, at least an
+    // eighth of the pass, stand for all of it, their flux scaled up, and batch.photonCount says
+    // how many there are. Such a pass depends on timing, so only interactive callers pass a flag.
+    virtual void trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch,
+                       const std::atomic<bool>* cutShort = nullptr) = 0;
 };
 
 } // namespace ls

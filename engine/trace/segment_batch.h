@@ -72,10 +72,12 @@ struct EnergyTally {
     double truncated[3] = {};
     double roulette[3] = {}; // flux removed by Russian roulette minus flux it added to survivors
 
-    void add(const EnergyTally& o) {
+    // Adds `o` times `scale`.
+    void add(const EnergyTally& o, double scale = 1) {
         for (int c = 0; c < 3; ++c) {
-            emitted[c] += o.emitted[c], absorbed[c] += o.absorbed[c], escaped[c] += o.escaped[c];
-            truncated[c] += o.truncated[c], roulette[c] += o.roulette[c];
+            emitted[c] += scale * o.emitted[c], absorbed[c] += scale * o.absorbed[c];
+            escaped[c] += scale * o.escaped[c], truncated[c] += scale * o.truncated[c];
+            roulette[c] += scale * o.roulette[c];
         }
     }
 };

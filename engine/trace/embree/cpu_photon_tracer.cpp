@@ -21,19 +21,39 @@ CpuPhotonTracer::CpuPhotonTracer(const Accel& accel, ThreadPool& pool, TraceSett
     settings_.photonsPerBlock = std::max(1u, settings_.photonsPerBlock);
 }
 
-void CpuPhotonTracer::trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) {
+void CpuPhotonTracer::trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch,
+                            const std::atomic<bool>* cutShort) {
     const uint32_t perBlock = settings_.photonsPerBlock;
     const size_t blockCount = batch.beginPass(pass, lights_.empty() ? 0 : photonCount, perBlock);
     std::vector<EnergyTally> tallies(blockCount);
     const float share = batch.photonCount > 0 ? 1.0f / float(batch.photonCount) : 0.0f;
+    const size_t kept = std::max<size_t>(1, blockCount / 8); // traced even when cut short
     pool_.parallelFor(blockCount, [&](size_t b, unsigned) {
         PhotonBlock& block = batch.startBlock(b, perBlock);
+        if (b >= kept && cutShort && cutShort->load(std::memory_order_relaxed)) {
+            block.photonCount = 0;
+            return;
+        }
         for (uint32_t i = 0; i < block.photonCount; ++i) {
             tracePhoton(pass, block.firstPhoton + i, share, block, tallies[b]);
         }
     });
+    uint64_t traced = 0;
+    for (const PhotonBlock& block : batch.blocks) {
+        traced += block.photonCount;
+    }
+    // Cut short: the photons traced stand for the pass, each carrying its share of the whole.
+    const double scale = traced > 0 ? double(batch.photonCount) / double(traced) : 1.0;
+    if (traced < batch.photonCount) {
+        for (PhotonBlock& block : batch.blocks) {
+            for (PathVertex& v : block.vertices) {
+                v.flux = v.flux * float(scale);
+            }
+        }
+        batch.photonCount = traced;
+    }
     for (const auto& t : tallies) {
-        batch.energy.add(t);
+        batch.energy.add(t, scale);
     }
 }
 

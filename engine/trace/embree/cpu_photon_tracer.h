@@ -15,7 +15,8 @@ class CpuPhotonTracer final : public PhotonTracer {
 public:
     CpuPhotonTracer(const Accel& accel, ThreadPool& pool, TraceSettings settings);
 
-    void trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) override;
+    void trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch,
+               const std::atomic<bool>* cutShort = nullptr) override;
     const LightSampler& lights() const { return lights_; }
 
 private:

@@ -128,7 +128,8 @@ std::vector<uint64_t> OpenClPhotonTracer::lastSplit() const {
     return split;
 }
 
-void OpenClPhotonTracer::trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) {
+void OpenClPhotonTracer::trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch,
+                               const std::atomic<bool>*) {
     const uint32_t perBlock = settings_.photonsPerBlock;
     const size_t blockCount =
         batch.beginPass(pass, scene_.emitters.empty() ? 0 : photonCount, perBlock);

@@ -30,7 +30,9 @@ public:
                        std::vector<OpenClDevice> devices, OpenClTraceOptions options = {});
     ~OpenClPhotonTracer() override;
 
-    void trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch) override;
+    // Traces every pass in full: `cutShort` is not looked at (a kernel launch is not split).
+    void trace(uint32_t pass, uint64_t photonCount, SegmentBatch& batch,
+               const std::atomic<bool>* cutShort = nullptr) override;
 
     size_t deviceCount() const { return devices_.size(); }
     // Photons each device traced in the last pass (the speed-balanced split).
