@@ -391,9 +391,11 @@ def main():
         prefs = addon.preferences.get()
         prefs.address, prefs.max_size, prefs.photons = server.address, 96, 100000
 
-        prefs.address = "127.0.0.1:%d" % server_process.free_port()  # nobody listens
-        bpy.ops.lightscope.connect()
-        driver.until("the connection error", lambda: link.state == "Error", check_errors=False)
+        with server_process.refusing_address() as nobody:
+            prefs.address = nobody
+            bpy.ops.lightscope.connect()
+            driver.until("the connection error", lambda: link.state == "Error",
+                         check_errors=False)
         if not link.message.startswith("UNAVAILABLE: "):
             fail("a refused connection shows %r" % link.message)
         prefs.address = server.address

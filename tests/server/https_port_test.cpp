@@ -137,7 +137,7 @@ TEST(HttpsPort, AStalledHandshakeIsCutOffByTheRequestDeadline) {
 
 TEST(HttpsPort, NonLoopbackHttpNeedsTheSameCredentialAsTheGrpcPort) {
     const TestCertificates certs = makeTestCertificates();
-    const std::string anyHttp = "--http=0.0.0.0:" + std::to_string(freePort());
+    const std::string anyHttp = "--http=0.0.0.0:0";
     expectRefused({anyHttp}, "serve HTTP (gRPC-Web, the page) on 0.0.0.0");
     expectRefused({anyHttp, tokenFile()}, "bearer tokens over plaintext");
     EXPECT_TRUE(ServerProcess({anyHttp, tokenFile(), "--insecure"}).running());

@@ -50,9 +50,6 @@ private:
     std::filesystem::path dataDir_, log_;
 };
 
-// A loopback TCP port nobody listens on right now.
-int freePort();
-
 // A TCP connection to 127.0.0.1:port (a blocking socket; the caller closes it), or -1.
 int connectLoopback(int port);
 

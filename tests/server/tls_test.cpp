@@ -35,7 +35,7 @@ grpc::Status listScenes(const std::shared_ptr<grpc::Channel>& channel, bool with
 
 TEST(TlsGuard, NonLoopbackNeedsATokenOverTlsOrMutualTls) {
     const TestCertificates certs = makeTestCertificates();
-    const std::vector<std::string> anyAddress{"--listen=0.0.0.0:" + std::to_string(freePort())};
+    const std::vector<std::string> anyAddress{"--listen=0.0.0.0:0"};
     const std::vector<std::string> clientCa{"--tls-client-ca=" + certs.caCert.string()};
     expectRefused(anyAddress, "without --token-file or mutual TLS");
     expectRefused(anyAddress + std::vector<std::string>{"--insecure"},

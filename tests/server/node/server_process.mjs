@@ -1,7 +1,6 @@
-// Owns starting and stopping a real lightscope-server process for the Node tests: free loopback
-// ports, a scratch data folder, readiness on its "ready" line, SIGTERM at the end, its log.
+// Owns starting and stopping a real lightscope-server process for the Node tests: loopback
+// ports the server picks itself, a scratch data folder, readiness on its "ready" line, SIGTERM at the end, its log.
 import { spawn } from 'node:child_process';
-import { createServer } from 'node:net';
 import path from 'node:path';
 
 export function requiredEnv(name) {
@@ -10,21 +9,20 @@ export function requiredEnv(name) {
   return path.resolve(v);
 }
 
-export function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = createServer();
-    s.once('error', reject);
-    s.listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => resolve(port)); });
-  });
+// The port the server printed after `prefix` (it prints the ports it bound).
+function printedPort(log, prefix) {
+  const at = log.indexOf(prefix);
+  if (at < 0) throw new Error(`the server did not print "${prefix}":\n${log}`);
+  return Number.parseInt(log.slice(at + prefix.length), 10);
 }
 
-// Starts `binary` with --data-dir, --listen and (when `http` is true) --http on free ports, plus
-// `args`. Resolves when it prints that it is ready (rejects after 20 s or if it exits).
+// Starts `binary` with --data-dir, --listen and (when `http` is true) --http on port 0, plus
+// `args`, and reads back the ports it bound: a port found free here could be taken by another
+// test before the server binds it. Resolves when it prints that it is ready (rejects after 20 s
+// or if it exits).
 export async function startServer(binary, dataDir, { http = false, args = [] } = {}) {
-  const port = await freePort();
-  const httpPort = http ? await freePort() : 0;
-  const proc = spawn(binary, ['--data-dir', dataDir, '--listen', `127.0.0.1:${port}`,
-                              '--http', http ? `127.0.0.1:${httpPort}` : '', ...args],
+  const proc = spawn(binary, ['--data-dir', dataDir, '--listen', '127.0.0.1:0',
+                              '--http', http ? '127.0.0.1:0' : '', ...args],
                      { stdio: ['ignore', 'pipe', 'pipe'] });
   let log = '';
   proc.stdout.on('data', (d) => { log += d; });
@@ -38,7 +36,12 @@ export async function startServer(binary, dataDir, { http = false, args = [] } =
     proc.once('exit', (code) => fail(`server exited ${code}:\n${log}`));
     proc.once('error', (e) => fail(`cannot start ${binary}: ${e.message}`));
   });
-  return { proc, address: `127.0.0.1:${port}`, httpPort, log: () => log };
+  const text = log;
+  return { proc, address: `127.0.0.1:${printedPort(text, 'gRPC on 127.0.0.1:')}`,
+           httpPort: http ? printedPort(text, 'metrics on ' + (text.includes('metrics on https://')
+                                                                ? 'https' : 'http') + '://127.0.0.1:')
+                          : 0,
+           log: () => log };
 }
 
 // SIGTERM; resolves with the exit code.

@@ -1,22 +1,30 @@
 # Owns starting and stopping a real lightscope-server for the Python, example and Blender tests:
-# a free loopback port, its own data directory, the log in a file, "ready" awaited in the log.
+# a loopback port it picks itself, its own data directory, the log in a file, "ready" awaited in
+# the log; and an address that refuses connections, for tests of a server that is not there.
+import contextlib
 import os
+import re
 import signal
 import socket
 import subprocess
 import time
 
 
-def free_port():
+@contextlib.contextmanager
+def refusing_address():
+    """A loopback address that refuses connections while the block runs: its port is bound here
+    and never listened on, so no other process can take it meanwhile."""
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+        yield "127.0.0.1:%d" % s.getsockname()[1]
 
 
 class ServerProcess:
-    """The real lightscope-server (the binary `server`, default $LIGHTSCOPE_SERVER) on a free
-    loopback port; its output goes to DATA_DIR.log. start() again after stop() restarts it on
-    the same data directory (and a new port unless `port` is given)."""
+    """The real lightscope-server (the binary `server`, default $LIGHTSCOPE_SERVER) on a loopback
+    port it picks itself (port 0, read back from what it prints: a port found free here could be
+    taken by another test before the server binds it); its output goes to DATA_DIR.log. start()
+    again after stop() restarts it on the same data directory (and a new port unless `port` is
+    given)."""
 
     def __init__(self, data_dir, *extra, server=None):
         self.server = server or os.environ["LIGHTSCOPE_SERVER"]
@@ -26,13 +34,13 @@ class ServerProcess:
         self.port = None
 
     def start(self, timeout=20.0, port=None):
-        self.port = port or free_port()
-        self.address = "127.0.0.1:%d" % self.port
+        self.port, self.address = None, None
         self.log_path = os.path.join(self.data_dir + ".log")
         log = open(self.log_path, "a")
         self.log_start = log.tell()  # a restart appends: look for "ready" after this
         self.process = subprocess.Popen(
-            [self.server, "--data-dir", self.data_dir, "--listen", self.address, "--http", ""]
+            [self.server, "--data-dir", self.data_dir, "--listen", "127.0.0.1:%d" % (port or 0),
+             "--http", ""]
             + self.extra, stdout=log, stderr=subprocess.STDOUT)
         log.close()
         deadline = time.monotonic() + timeout
@@ -40,7 +48,10 @@ class ServerProcess:
             if self.process.poll() is not None:
                 raise AssertionError("lightscope-server exited with %d:\n%s"
                                      % (self.process.returncode, self.log()))
-            if "lightscope-server: ready" in self.log()[self.log_start:]:
+            output = self.log()[self.log_start:]
+            if "lightscope-server: ready" in output:
+                self.port = int(re.search(r"gRPC on 127\.0\.0\.1:(\d+)", output).group(1))
+                self.address = "127.0.0.1:%d" % self.port
                 return self
             time.sleep(0.02)
         raise AssertionError("lightscope-server not ready after %.0f s:\n%s"
