@@ -1,5 +1,5 @@
 // Four-wide float and int lanes (GCC's and Clang's vector types) for the loops that test several
-// photons, segments or particles at once: the types, an unaligned load and a mask test.
+// photons, segments or particles at once: the types, an unaligned load, |x| and a mask test.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +16,11 @@ inline Floats load(const float* v) {
     Floats f;
     std::memcpy(&f, v, sizeof f);
     return f;
+}
+
+// |f| in each lane (the sign bit cleared).
+inline Floats abs(Floats f) {
+    return (Floats)((Ints)f & (Ints{} + 0x7fffffff));
 }
 
 // Whether any lane of a comparison mask is set.

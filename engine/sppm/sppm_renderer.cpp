@@ -40,7 +40,7 @@ void forEachNearLanes(const PhotonColumns& d, const PhotonGrid::Neighbourhood& h
     const Lanes px = lanes(x.x), py = lanes(x.y), pz = lanes(x.z);
     const Lanes nx = lanes(n.x), ny = lanes(n.y), nz = lanes(n.z);
     const Lanes r2 = lanes(radius * radius), maxOffset = lanes(0.25f * radius);
-    const Mask front = Mask{} - (woFront ? 1 : 0), magnitude = Mask{} + 0x7fffffff;
+    const Mask front = Mask{} - (woFront ? 1 : 0);
     Mask laneIndex;
     for (size_t lane = 0; lane < kLanes; ++lane) {
         laneIndex[lane] = int32_t(lane);
@@ -54,10 +54,9 @@ void forEachNearLanes(const PhotonColumns& d, const PhotonGrid::Neighbourhood& h
             const Lanes vx = load(dx, i) - px, vy = load(dy, i) - py, vz = load(dz, i) - pz;
             const Lanes offset = vx * nx + vy * ny + vz * nz;
             const Lanes wx = load(dwx, i), wy = load(dwy, i), wz = load(dwz, i);
-            const Mask near = (laneIndex < int32_t(run.end - i)) &
-                              (vx * vx + vy * vy + vz * vz <= r2) &
-                              ((Lanes)((Mask)offset & magnitude) <= maxOffset) &
-                              ((wx * nx + wy * ny + wz * nz > 0) == front);
+            const Mask near =
+                (laneIndex < int32_t(run.end - i)) & (vx * vx + vy * vy + vz * vz <= r2) &
+                (lanes::abs(offset) <= maxOffset) & ((wx * nx + wy * ny + wz * nz > 0) == front);
             visit(near, wx, wy, wz, near ? load(dr, i) : Lanes{}, near ? load(dg, i) : Lanes{},
                   near ? load(db, i) : Lanes{});
         }
@@ -113,34 +112,47 @@ float SppmRenderer::currentRadius() const {
 
 SppmRenderer::Gathered SppmRenderer::gather(const VisiblePoint& vp, float radius,
                                             const PhotonGrid::Neighbourhood& hood) const {
-    const Vec3 n = vp.surface.geometricNormal;
+    const Vec3 n = vp.surface.geometricNormal, ns = vp.surface.shadingNormal;
     const bool woFront = dot(vp.wo, n) > 0;
     const bool constant = isConstantLobe(vp.choice.lobe, vp.params);
-    Lanes r{}, g{}, b{};
+    // A photon's flux per unit area is an integral of L_i |wi.ng|, the light the geometric
+    // surface receives; the reflection integral wants |wi.ns| (Veach 1997, section 5.3). With a
+    // shading normal that is not the geometric one (interpolated or normal-mapped), each photon's
+    // reflected share is scaled by |wi.ns| / |wi.ng|; the incident flux (irradiance) is not.
+    const bool bent = dot(n, ns) < 1.0f - 1e-6f;
+    const Lanes nsx = Lanes{} + ns.x, nsy = Lanes{} + ns.y, nsz = Lanes{} + ns.z;
+    const Lanes ngx = Lanes{} + n.x, ngy = Lanes{} + n.y, ngz = Lanes{} + n.z;
+    const auto cosineRatio = [&](Lanes wx, Lanes wy, Lanes wz) {
+        const Lanes cs = lanes::abs(wx * nsx + wy * nsy + wz * nsz);
+        const Lanes cg = lanes::abs(wx * ngx + wy * ngy + wz * ngz);
+        return cs / (cg > 1e-6f ? cg : Lanes{} + 1e-6f);
+    };
+    Lanes r{}, g{}, b{}, rs{}, gs{}, bs{};
     Gathered gathered;
-    if (constant) { // f is applied once, below
-        forEachNearLanes(grid_.deposits(), hood, vp.surface.position, n, radius, woFront,
-                         [&](Mask, Lanes, Lanes, Lanes, Lanes fr, Lanes fg, Lanes fb) {
-                             r += fr, g += fg, b += fb;
-                         });
-    } else {
-        forEachNearLanes(
-            grid_.deposits(), hood, vp.surface.position, n, radius, woFront,
-            [&](Mask near, Lanes wx, Lanes wy, Lanes wz, Lanes fr, Lanes fg, Lanes fb) {
-                r += fr, g += fg, b += fb;
-                for (size_t lane = 0; lane < kLanes; ++lane) {
-                    if (near[lane]) {
-                        gathered.reflected += evaluateLobe(vp.choice, vp.params, vp.surface, vp.wo,
-                                                           {wx[lane], wy[lane], wz[lane]}) *
-                                              Rgb{fr[lane], fg[lane], fb[lane]};
-                    }
-                }
-            });
-    }
+    forEachNearLanes(grid_.deposits(), hood, vp.surface.position, n, radius, woFront,
+                     [&](Mask near, Lanes wx, Lanes wy, Lanes wz, Lanes fr, Lanes fg, Lanes fb) {
+                         r += fr, g += fg, b += fb;
+                         if (bent) {
+                             const Lanes ratio = cosineRatio(wx, wy, wz);
+                             fr *= ratio, fg *= ratio, fb *= ratio;
+                         }
+                         if (constant) { // f is applied once, below
+                             rs += fr, gs += fg, bs += fb;
+                             return;
+                         }
+                         for (size_t lane = 0; lane < kLanes; ++lane) {
+                             if (near[lane]) {
+                                 gathered.reflected +=
+                                     evaluateLobe(vp.choice, vp.params, vp.surface, vp.wo,
+                                                  {wx[lane], wy[lane], wz[lane]}) *
+                                     Rgb{fr[lane], fg[lane], fb[lane]};
+                             }
+                         }
+                     });
     gathered.incident = {sum(r), sum(g), sum(b)};
     if (constant) {
-        gathered.reflected =
-            gathered.incident * evaluateLobe(vp.choice, vp.params, vp.surface, vp.wo, vp.wo);
+        gathered.reflected = Rgb{sum(rs), sum(gs), sum(bs)} *
+                             evaluateLobe(vp.choice, vp.params, vp.surface, vp.wo, vp.wo);
     }
     return gathered;
 }

@@ -23,10 +23,12 @@ Rgb grey(float albedo) {
 
 } // namespace
 
-GltfBuilder pointLightOverFloor(float intensityCd, float height, float floorHalfSize, Rgb albedo) {
+GltfBuilder pointLightOverFloor(float intensityCd, float height, float floorHalfSize, Rgb albedo,
+                                Vec3 shadingNormal) {
     GltfBuilder b("point_light_over_floor");
-    b.addMeshNode("floor", floorQuad(floorHalfSize),
-                  b.addMaterial(MaterialDesc::lambert("floor", albedo)));
+    MeshData floor = floorQuad(floorHalfSize);
+    floor.normals.assign(floor.positions.size(), normalize(shadingNormal));
+    b.addMeshNode("floor", floor, b.addMaterial(MaterialDesc::lambert("floor", albedo)));
     b.addPointLight("point_light", {0, height, 0}, intensityCd);
     b.addCameraNode({.name = "camera", .yfov = 60.0f * kDegree, .aspectRatio = 1.0f},
                     {0, 2 * height, 0}, {0, 0, 0}, {0, 0, -1});

@@ -15,7 +15,9 @@ namespace ls::test {
 // "point_light" of `intensityCd` at (0, height, 0); camera "camera" at (0, 2 height, 0) looking
 // straight down at the origin (image up = -Z), yfov 60 degrees, aspect 1.
 // Direct irradiance at floor point (x, 0, z): E = I h / (h^2 + x^2 + z^2)^(3/2).
-GltfBuilder pointLightOverFloor(float intensityCd, float height, float floorHalfSize, Rgb albedo);
+// `shadingNormal` (normalised) replaces the floor's vertex normals; the geometry stays flat.
+GltfBuilder pointLightOverFloor(float intensityCd, float height, float floorHalfSize, Rgb albedo,
+                                Vec3 shadingNormal = {0, 1, 0});
 
 // A closed cube [-1, 1]^3 ("furnace", one mesh of six inward-facing faces, 2 x 2 quads each),
 // material "furnace": Lambertian grey `albedo`, emissiveFactor (1,1,1) x strength `emission`.
