@@ -7,7 +7,8 @@
 #      mid-stream, bad input, hostile HTTP clients, HTTPS, the gRPC-Web bridge, heavy calls
 #      given up, store quotas, sessions restored after a restart and shutdown must leave no
 #      leak and no memory error,
-#   4. the tracer, renderer and thread-pool tests under ThreadSanitizer (build-tsan),
+#   4. the tracer, renderer and thread-pool tests under ThreadSanitizer (build-tsan), then the
+#      server tests there too (streams, parallel calls, heavy calls, HTTP, uploads, restarts),
 #   5. the whole ctest suite (build-test): unit, physics, loader, server, client and CLI tests,
 #      then a few tracer and tool tests again on the OpenCL backend (PoCL),
 #   6. the browser page: its unit tests (vitest) and an end-to-end run in Debian's Chromium.
@@ -49,6 +50,25 @@ if [ "${LIGHTSCOPE_QUICK:-0}" != "1" ]; then
   TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
     ctest --test-dir "$root/build-tsan" --output-on-failure --timeout 900 \
     -R 'Determinism|ThreadPool|EnrichedState|EventHistory|PhotonGrid|Rng|Sampling|DiscreteDistribution'
+
+  echo "== server tests under ThreadSanitizer (build-tsan: the server and its test clients)"
+  # gRPC is not instrumented: tests/server/tsan.supp says what that hides and what it does not.
+  # Every process writes its reports to its own file under the log folder; any file fails the run
+  # (a race in a server process does not fail the test that drove it).
+  tsan_server_tests=(lightscope-server stream_test concurrency_test heavy_calls_test
+                     http_port_test request_validation_test scene_upload_test
+                     session_restart_test session_tools_test)
+  cmake --build "$root/build-tsan" --parallel "$(nproc)" --target "${tsan_server_tests[@]}"
+  tsan_logs=$(mktemp -d)
+  TSAN_OPTIONS="halt_on_error=0 history_size=4 ignore_noninstrumented_modules=1 second_deadlock_stack=1 suppressions=$root/tests/server/tsan.supp log_path=$tsan_logs/report" \
+    ctest --test-dir "$root/build-tsan" --output-on-failure --timeout 900 \
+    -R 'Stream\.|ServerConcurrency|HeavyCalls|HttpPort|RequestValidation|SceneUpload|SessionRestart|SessionTools'
+  if compgen -G "$tsan_logs/report.*" >/dev/null; then
+    cat "$tsan_logs"/report.*
+    echo "ThreadSanitizer reported races in the server tests (above)" >&2
+    exit 1
+  fi
+  rm -rf "$tsan_logs"
 fi
 
 echo "== npm packages of the Node client test"

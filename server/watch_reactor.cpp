@@ -130,6 +130,10 @@ void WatchReactor::OnCancel() {
 }
 
 void WatchReactor::OnDone() {
+    // gRPC runs OnCancel and OnWriteDone before OnDone, maybe on other threads, ordered by its
+    // own synchronisation, which ThreadSanitizer cannot see (Debian's gRPC is not instrumented);
+    // taking the lock that their writes were made under shows it the order.
+    { std::lock_guard lock(mutex_); }
     session_->removeWatcher(this);
     --metrics_.streamClients;
     release();

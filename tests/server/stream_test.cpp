@@ -56,26 +56,34 @@ TEST(Stream, AClientThatReadsNothingDoesNotGrowTheServer) {
         return kinds.size() >= 5;
     }));
     const long before = server.residentKb();
-    // Eight streams that never read, for five seconds, while the session renders on.
+    // Eight streams that never read, for five seconds and ten iterations at least (a slow
+    // machine or a sanitizer build renders fewer per second), while the session renders on.
     std::vector<std::unique_ptr<grpc::ClientContext>> contexts;
     std::vector<std::unique_ptr<grpc::ClientReader<pb::Event>>> readers;
     auto stub = server.sessions();
+    const uint64_t first = sessionInfo(server, demo.sessionId).progress().iteration();
     for (int i = 0; i < 8; ++i) {
         contexts.push_back(std::make_unique<grpc::ClientContext>());
         readers.push_back(stub->Watch(contexts.back().get(), everything(demo.sessionId)));
     }
-    std::this_thread::sleep_for(std::chrono::seconds(5));
+    const auto start = std::chrono::steady_clock::now();
+    uint64_t iterations = first;
+    while (std::chrono::steady_clock::now() - start < std::chrono::seconds(5) ||
+           (iterations < first + 10 &&
+            std::chrono::steady_clock::now() - start < std::chrono::seconds(120))) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        iterations = sessionInfo(server, demo.sessionId).progress().iteration();
+    }
     const long during = server.residentKb();
-    const uint64_t iterations = sessionInfo(server, demo.sessionId).progress().iteration();
     for (auto& c : contexts) {
         c->TryCancel();
     }
     readers.clear();
     // Each stalled stream holds at most the one event in flight plus gRPC's flow-control window
     // (~1 MB here: a 256^2 half frame is 384 KiB), so 8 of them stay far below 64 MB.
-    EXPECT_LT(during - before, 64 * 1024)
-        << "RSS " << before << " kB -> " << during << " kB over " << iterations << " iterations";
-    EXPECT_GT(iterations, 10u);
+    EXPECT_LT(during - before, 64 * 1024) << "RSS " << before << " kB -> " << during << " kB over "
+                                          << iterations - first << " iterations";
+    EXPECT_GE(iterations, first + 10);
     // Exit status 0 also means no leak when the server runs under LeakSanitizer.
     EXPECT_EQ(server.stop(), 0) << server.output();
 }
