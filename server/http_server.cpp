@@ -1,6 +1,7 @@
 // The HTTP port's routes and lifecycle; see http_server.h.
 #include "server/http_server.h"
 
+#include "core/thread_name.h"
 #include "server/static_files.h"
 
 #include <stdexcept>
@@ -43,7 +44,10 @@ HttpServer::HttpServer(HttpServerOptions options, Metrics metrics,
     if (port_ <= 0 || (port != 0 && !server_.bind_to_port(host, port))) {
         throw std::runtime_error("--http " + address + ": cannot listen there (in use?)");
     }
-    thread_ = std::thread([this] { server_.listen_after_bind(); });
+    thread_ = std::thread([this] {
+        nameThisThread("ls-http"); // and httplib's workers, which this thread starts
+        server_.listen_after_bind();
+    });
     while (!server_.is_running()) { // so that a stop() right away is not lost
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }

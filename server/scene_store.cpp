@@ -2,6 +2,7 @@
 #include "server/scene_store.h"
 
 #include "core/sha256.h"
+#include "core/thread_name.h"
 #include "scene/gltf_loader.h"
 #include "server/api_error.h"
 #include "server/convert.h"
@@ -141,7 +142,10 @@ SceneStore::SceneStore(fs::path dataDir, const Limits& limits, Metrics& metrics)
     }
     spdlog::info("scene store {}: {} scene(s), {} bytes", root_.string(), scenes_.size(),
                  storedBytes_);
-    janitor_ = std::thread([this] { janitorLoop(); });
+    janitor_ = std::thread([this] {
+        nameThisThread("ls-janitor");
+        janitorLoop();
+    });
 }
 
 SceneStore::~SceneStore() {

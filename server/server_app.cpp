@@ -78,6 +78,7 @@ int ServerApp::run() {
     restoreSessions(*s.store, *s.sessions, o.limits); // before any client can call
     s.admissions = std::make_unique<CallAdmissions>(s.auth);
     s.workers = std::make_unique<WorkerPool>(
+        "ls-calls",
         o.callThreads > 0 ? o.callThreads : std::max(2u, std::thread::hardware_concurrency() / 2),
         kMaxQueuedCalls);
     const CallEnvironment env{*s.admissions, s.metrics, *s.workers};

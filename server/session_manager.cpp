@@ -1,6 +1,7 @@
 // Sessions, the fair-share scheduler and the ticker; see session_manager.h.
 #include "server/session_manager.h"
 
+#include "core/thread_name.h"
 #include "server/api_error.h"
 
 #include <algorithm>
@@ -28,10 +29,16 @@ std::string newSessionId(uint64_t n) {
 SessionManager::SessionManager(const ServerOptions& options, Metrics& metrics)
     : options_(options), devices_(parseDeviceSpec(options.devices)), metrics_(metrics),
       records_(std::filesystem::path(options.dataDir) / "sessions"), pool_(options.threads),
-      encoders_(kEncoderThreads, kMaxQueuedWakes) {
+      encoders_("ls-encode", kEncoderThreads, kMaxQueuedWakes) {
     std::filesystem::create_directories(records_);
-    scheduler_ = std::thread([this] { schedulerLoop(); });
-    ticker_ = std::thread([this] { tickerLoop(); });
+    scheduler_ = std::thread([this] {
+        nameThisThread("ls-scheduler"); // runs the passes, with the pool's workers
+        schedulerLoop();
+    });
+    ticker_ = std::thread([this] {
+        nameThisThread("ls-ticker");
+        tickerLoop();
+    });
 }
 
 SessionManager::~SessionManager() {

@@ -1,11 +1,17 @@
 // Worker threads with a bounded queue; see worker_pool.h.
 #include "server/worker_pool.h"
 
+#include "core/thread_name.h"
+
 namespace ls::server {
 
-WorkerPool::WorkerPool(unsigned threads, size_t maxQueued) : maxQueued_(maxQueued) {
+WorkerPool::WorkerPool(const std::string& name, unsigned threads, size_t maxQueued)
+    : maxQueued_(maxQueued) {
     for (unsigned i = 0; i < threads; ++i) {
-        threads_.emplace_back([this] { loop(); });
+        threads_.emplace_back([this, name, i] {
+            nameThisThread(name + "-" + std::to_string(i));
+            loop();
+        });
     }
 }
 

@@ -17,7 +17,8 @@ namespace ls::server {
 
 class WorkerPool {
 public:
-    WorkerPool(unsigned threads, size_t maxQueued);
+    // `name` names the threads (top -H, perf), with their index appended.
+    WorkerPool(const std::string& name, unsigned threads, size_t maxQueued);
     ~WorkerPool(); // stop()
 
     // Queues `task`; false when maxQueued tasks wait already or the workers have stopped.

@@ -1,6 +1,8 @@
 // Pinned worker pool; see thread_pool.h.
 #include "core/thread_pool.h"
 
+#include "core/thread_name.h"
+
 #include <pthread.h>
 #include <sched.h>
 #include <string>
@@ -88,8 +90,7 @@ void ThreadPool::runItems(unsigned threadIndex) {
 
 void ThreadPool::workerLoop(unsigned index) {
     pinCurrentThread(index);
-    const std::string name = "ls-pool-" + std::to_string(index);
-    pthread_setname_np(pthread_self(), name.substr(0, 15).c_str());
+    nameThisThread("ls-pool-" + std::to_string(index));
     unsigned long seen = 0;
     std::unique_lock lock(mutex_);
     for (;;) {
