@@ -32,8 +32,9 @@ BLOCK = 16          # block edge (pixels)
 # The SPPM gather weighs each photon by f(wo, wi) alone, so its cosine is the geometric normal's
 # |wi . ng| (the photon density) where the shading normal's |wi . ns| belongs: the factor
 # |wi . ns| / |wi . ng| is missing. A Lambertian surface shows no normal map at all.
-NORMAL_MAP_BUG = ("the SPPM gather lacks the factor |wi.ns|/|wi.ng| for shading normals: "
-                  "normal maps do not shade Lambertian surfaces and misweigh glossy ones")
+NORMAL_MAP_BUG = ("a normal-mapped Lambertian ball is off Cycles by up to 30 % per block (p90 "
+                  "0.136 with the gather's |wi.ns|/|wi.ng| factor, 0.17-0.19 without it); the "
+                  "glossy ball passes since that factor: cause of the rest not found yet")
 
 
 @dataclass(frozen=True)
@@ -68,7 +69,7 @@ REFERENCES = [
     # bends a mapped normal whose mirror direction would go below the geometric surface, near the
     # silhouette. Tolerances as measured without the normal map: glossy gathers are noisier.
     Reference("normal_map_glossy", environment=1000.0, cycles_samples=4096, iterations=64,
-              photons=400000, median=0.04, p90=0.08, known_bug=NORMAL_MAP_BUG),
+              photons=400000, median=0.04, p90=0.08),
     # Alpha mask: Cycles cuts the base colour texture's alpha at the cut-off (Math less-than, to
     # a Transparent BSDF) as Lightscope's intersection filter does; both sample it bilinearly and
     # decode the sRGB colour. The sun has no angular size in either (the importer's 0.53 degrees
