@@ -116,16 +116,20 @@ SppmRenderer::Gathered SppmRenderer::gather(const VisiblePoint& vp, float radius
     const bool woFront = dot(vp.wo, n) > 0;
     const bool constant = isConstantLobe(vp.choice.lobe, vp.params);
     // A photon's flux per unit area is an integral of L_i |wi.ng|, the light the geometric
-    // surface receives; the reflection integral wants |wi.ns| (Veach 1997, section 5.3). With a
+    // surface receives; the reflection integral wants wi.ns (Veach 1997, section 5.3). With a
     // shading normal that is not the geometric one (interpolated or normal-mapped), each photon's
-    // reflected share is scaled by |wi.ns| / |wi.ng|; the incident flux (irradiance) is not.
+    // reflected share is scaled by (wi.ns) / |wi.ng|, and light from below the shading hemisphere
+    // of the side seen reflects nothing (as in pbrt-v4 and Cycles); the incident flux
+    // (irradiance) is not scaled.
     const bool bent = dot(n, ns) < 1.0f - 1e-6f;
-    const Lanes nsx = Lanes{} + ns.x, nsy = Lanes{} + ns.y, nsz = Lanes{} + ns.z;
+    const float side = dot(vp.wo, ns) > 0 ? 1.0f : -1.0f;
+    const Lanes nsx = Lanes{} + side * ns.x, nsy = Lanes{} + side * ns.y;
+    const Lanes nsz = Lanes{} + side * ns.z;
     const Lanes ngx = Lanes{} + n.x, ngy = Lanes{} + n.y, ngz = Lanes{} + n.z;
     const auto cosineRatio = [&](Lanes wx, Lanes wy, Lanes wz) {
-        const Lanes cs = lanes::abs(wx * nsx + wy * nsy + wz * nsz);
+        const Lanes cs = wx * nsx + wy * nsy + wz * nsz;
         const Lanes cg = lanes::abs(wx * ngx + wy * ngy + wz * ngz);
-        return cs / (cg > 1e-6f ? cg : Lanes{} + 1e-6f);
+        return cs > 0 ? cs / (cg > 1e-6f ? cg : Lanes{} + 1e-6f) : Lanes{};
     };
     Lanes r{}, g{}, b{}, rs{}, gs{}, bs{};
     Gathered gathered;
