@@ -1,5 +1,6 @@
 // Owns starting and stopping a real lightscope-server process for the Node tests: loopback
-// ports the server picks itself, a scratch data folder, readiness on its "ready" line, SIGTERM at the end, its log.
+// ports the server picks itself, a scratch data folder, readiness on its "ready" line, SIGTERM
+// at the end (SIGKILL if this process ends first), its log.
 import { spawn } from 'node:child_process';
 import path from 'node:path';
 
@@ -7,6 +8,11 @@ export function requiredEnv(name) {
   const v = process.env[name];
   if (!v) throw new Error(`set ${name} (see the comment at the top of the test file)`);
   return path.resolve(v);
+}
+
+// Ctrl-C and SIGTERM end the process through process.exit, so that 'exit' stops the servers.
+for (const signal of ['SIGINT', 'SIGTERM']) {
+  process.once(signal, () => process.exit(128 + (signal === 'SIGINT' ? 2 : 15)));
 }
 
 // The port the server printed after `prefix` (it prints the ports it bound).
@@ -24,6 +30,11 @@ export async function startServer(binary, dataDir, { http = false, args = [] } =
   const proc = spawn(binary, ['--data-dir', dataDir, '--listen', '127.0.0.1:0',
                               '--http', http ? '127.0.0.1:0' : '', ...args],
                      { stdio: ['ignore', 'pipe', 'pipe'] });
+  // A test or benchmark that ends early (an uncaught error, process.exit, Ctrl-C, a timeout's
+  // SIGTERM) must not leave its server rendering on.
+  const orphaned = () => proc.kill('SIGKILL');
+  process.once('exit', orphaned);
+  proc.once('exit', () => process.removeListener('exit', orphaned));
   let log = '';
   proc.stdout.on('data', (d) => { log += d; });
   proc.stderr.on('data', (d) => { log += d; });
