@@ -128,6 +128,7 @@ constexpr EnumPair<pb::LightType, LightType> kLightTypes[] = {
 constexpr EnumPair<pb::EnvironmentKind, EnvironmentSetting::Kind> kEnvironmentKinds[] = {
     {pb::ENVIRONMENT_KIND_NONE, EnvironmentSetting::Kind::None},
     {pb::ENVIRONMENT_KIND_COLOUR, EnvironmentSetting::Kind::Colour},
+    {pb::ENVIRONMENT_KIND_MAP, EnvironmentSetting::Kind::File},
 };
 
 constexpr EnumPair<pb::InteractionEvent, Event> kEvents[] = {
@@ -191,10 +192,20 @@ void toProto(const Camera& camera, pb::Camera& out) {
 
 namespace {
 
-EnvironmentSetting environmentFromProto(const pb::EnvironmentSettings& e) {
+EnvironmentSetting environmentFromProto(const pb::EnvironmentSettings& e,
+                                        const SceneFileLookup& sceneFile) {
     EnvironmentSetting out;
     out.kind = fromProto(kEnvironmentKinds, e.kind(), EnvironmentSetting::Kind::Automatic,
                          "settings.environment.kind");
+    if (out.kind == EnvironmentSetting::Kind::File) {
+        if (e.map_file().empty()) {
+            throw invalidArgument("settings.environment.map_file", "is required for kind MAP");
+        }
+        out.file = sceneFile(e.map_file());
+        out.fileName = e.map_file(); // messages name the file as uploaded, not where it is kept
+    } else if (!e.map_file().empty()) {
+        throw invalidArgument("settings.environment.map_file", "is for kind MAP only");
+    }
     if (e.has_colour()) {
         out.colour = server::fromProto(e.colour(), "settings.environment.colour");
         if (std::min({out.colour.x, out.colour.y, out.colour.z}) < 0) {
@@ -211,8 +222,16 @@ EnvironmentSetting environmentFromProto(const pb::EnvironmentSettings& e) {
 
 } // namespace
 
-std::pair<RenderSettings, pb::RenderSettings>
-settingsFromProto(const pb::RenderSettings& s, const Scene& scene, const Limits& limits) {
+SceneFileLookup mapLookup(const SceneStore& store, const std::string& sceneId) {
+    return [&store, sceneId](const std::string& path) {
+        return store.sceneFile(sceneId, path, "settings.environment.map_file").string();
+    };
+}
+
+std::pair<RenderSettings, pb::RenderSettings> settingsFromProto(const pb::RenderSettings& s,
+                                                                const Scene& scene,
+                                                                const Limits& limits,
+                                                                const SceneFileLookup& sceneFile) {
     pb::RenderSettings filled = s;
     filled.set_width(defaulted<uint32_t>(s.width(), 512, 16, 4096, "settings.width"));
     filled.set_height(defaulted<uint32_t>(s.height(), 512, 16, 4096, "settings.height"));
@@ -236,7 +255,7 @@ settingsFromProto(const pb::RenderSettings& s, const Scene& scene, const Limits&
     engine.trace.seed = filled.seed();
     engine.trace.maxDepth = int(filled.max_depth());
     engine.photonsPerIteration = filled.photons_per_iteration();
-    engine.environment = environmentFromProto(s.environment());
+    engine.environment = environmentFromProto(s.environment(), sceneFile);
     pb::EnvironmentSettings& environment = *filled.mutable_environment();
     environment.set_strength(engine.environment.strength);
     toProto(engine.environment.colour, *environment.mutable_colour());

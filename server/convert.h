@@ -14,6 +14,8 @@
 #include "server/session.h"
 #include "session/live_session.h"
 
+#include <functional>
+
 namespace ls::server {
 
 Vec3 fromProto(const pb::Vec3& v, const std::string& field); // throws unless finite
@@ -24,9 +26,18 @@ void toProto(Rgb v, pb::Rgb& out);
 Camera cameraFromProto(const pb::Camera& camera, const std::string& field);
 void toProto(const Camera& camera, pb::Camera& out);
 
+// Where the file a session's settings name (an environment map) is stored: the path of one of
+// the session's scene's files from the path it was uploaded with (SceneStore::sceneFile).
+using SceneFileLookup = std::function<std::string(const std::string& uploadedPath)>;
+
+// The lookup for the environment map of a session of the stored scene `sceneId`.
+SceneFileLookup mapLookup(const SceneStore& store, const std::string& sceneId);
+
 // The engine settings and the request with its defaults filled in.
-std::pair<RenderSettings, pb::RenderSettings>
-settingsFromProto(const pb::RenderSettings& settings, const Scene& scene, const Limits& limits);
+std::pair<RenderSettings, pb::RenderSettings> settingsFromProto(const pb::RenderSettings& settings,
+                                                                const Scene& scene,
+                                                                const Limits& limits,
+                                                                const SceneFileLookup& sceneFile);
 
 Selection selectionFromProto(const pb::Selection& selection, const Scene& scene,
                              const std::string& field);

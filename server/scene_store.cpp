@@ -531,6 +531,18 @@ fs::path SceneStore::sceneFolder(const std::string& sceneId) const {
     return root_ / "scenes" / sceneId / "files";
 }
 
+fs::path SceneStore::sceneFile(const std::string& sceneId, const std::string& path,
+                               const std::string& field) const {
+    const StoredScene scene = get(sceneId);
+    for (const StoredFile& f : scene.files) {
+        if (f.path == path) {
+            return sceneFolder(sceneId) / f.path; // stored paths were checked at upload
+        }
+    }
+    throw invalidArgument(field, "'" + path + "' is not one of the scene's files (upload it " +
+                                     "with the scene)");
+}
+
 void SceneStore::discardUploads() {
     std::vector<fs::path> folders;
     {

@@ -87,6 +87,10 @@ public:
     void remove(const std::string& sceneId);
     // The folder holding a stored scene's files.
     std::filesystem::path sceneFolder(const std::string& sceneId) const;
+    // Where the scene's file uploaded as `path` is kept (NOT_FOUND for an unknown scene;
+    // INVALID_ARGUMENT naming `field` when the scene has no such file).
+    std::filesystem::path sceneFile(const std::string& sceneId, const std::string& path,
+                                    const std::string& field) const;
     // Discards every upload in progress (shutdown).
     void discardUploads();
 

@@ -147,7 +147,8 @@ int ServerApp::run() {
             "cornell_area.glb",
             std::string_view(reinterpret_cast<const char*>(glb.data()), glb.size()));
         const auto scene = s.store->scene(demo.id);
-        auto [engine, filled] = settingsFromProto({}, *scene, o.limits);
+        auto [engine, filled] =
+            settingsFromProto({}, *scene, o.limits, mapLookup(*s.store, demo.id));
         const auto session = s.sessions->create(demo.id, *scene, engine, filled, {}, false);
         std::printf("lightscope-server: demo scene %s, session %s rendering\n", demo.id.c_str(),
                     session->id().c_str());

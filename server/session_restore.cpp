@@ -15,7 +15,8 @@ namespace {
 void restore(const SessionRecord& r, SceneStore& store, SessionManager& sessions,
              const Limits& limits) {
     const std::shared_ptr<const Scene> scene = store.scene(r.sceneId);
-    auto [engine, filled] = settingsFromProto(r.settings, *scene, limits);
+    auto [engine, filled] =
+        settingsFromProto(r.settings, *scene, limits, mapLookup(store, r.sceneId));
     auto session = sessions.create(sessions.reserve(r.sceneId), *scene, engine, std::move(filled),
                                    cameraFromProto(r.camera, "camera"), true, r.id);
     try {

@@ -48,7 +48,8 @@ grpc::ServerUnaryReactor* SessionServiceImpl::CreateSession(grpc::CallbackServer
         // remove the scene between the look-up below and the session's start.
         auto place = sessions_.reserve(r->scene_id());
         const std::shared_ptr<const Scene> scene = store_.scene(r->scene_id());
-        auto [engine, filled] = settingsFromProto(r->settings(), *scene, limits_);
+        auto [engine, filled] =
+            settingsFromProto(r->settings(), *scene, limits_, mapLookup(store_, r->scene_id()));
         std::optional<Camera> camera;
         if (r->has_camera()) {
             camera = cameraFromProto(r->camera(), "camera");
@@ -134,7 +135,8 @@ SessionServiceImpl::SetRenderSettings(grpc::CallbackServerContext* c,
     return guardUnary(env_, "SetRenderSettings", c, [&] {
         auto session = sessionOf(sessions_, *r);
         auto [engine, filled] = session->read([&](const LiveSession& live) {
-            return settingsFromProto(r->settings(), live.scene(), limits_);
+            return settingsFromProto(r->settings(), live.scene(), limits_,
+                                     mapLookup(store_, session->sceneId()));
         });
         session->setSettings(engine, std::move(filled));
         sessions_.notify();

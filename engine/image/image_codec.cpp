@@ -35,6 +35,16 @@ std::string encodeHalf(std::span<const float> values) {
     return out;
 }
 
+std::vector<float> decodeHalf(std::string_view bytes) {
+    std::vector<float> out(bytes.size() / 2);
+    for (size_t i = 0; i < out.size(); ++i) {
+        Imath::half h;
+        h.setBits(uint16_t(uint8_t(bytes[2 * i]) | (uint8_t(bytes[2 * i + 1]) << 8)));
+        out[i] = float(h);
+    }
+    return out;
+}
+
 std::string encodeImage(const Image& image, ImageEncoding encoding, const ToneMap& toneMap) {
     if (encoding == ImageEncoding::Half) {
         return encodeHalf(image.data);

@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ls {
 
@@ -22,6 +23,8 @@ std::string encodeImage(const Image& image, ImageEncoding encoding, const ToneMa
 
 // Little-endian binary16 of each value (round to nearest even; overflow gives infinity).
 std::string encodeHalf(std::span<const float> values);
+// The values of encodeHalf's bytes (a trailing odd byte is ignored).
+std::vector<float> decodeHalf(std::string_view bytes);
 
 // The image box-filtered down (area-weighted) so it fits in maxWidth x maxHeight with its aspect
 // ratio kept; returned unchanged when it already fits or a limit is 0.

@@ -56,12 +56,18 @@ std::string encode(const Image& pixels, bool jpeg) {
     return std::string(bytes.begin(), bytes.end());
 }
 
-Image read(const std::string& path) {
+Image read(const std::string& path, uint64_t maxPixels) {
     auto in = OIIO::ImageInput::open(path);
     if (!in) {
         throw std::runtime_error(path + ": " + OIIO::geterror());
     }
     const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 ||
+        uint64_t(spec.width) * uint64_t(spec.height) > maxPixels) {
+        throw ImageTooLarge(std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                            " pixels, more than the " + std::to_string(maxPixels) +
+                            " pixels allowed (or none)");
+    }
     Image image(spec.width, spec.height);
     std::vector<float> all(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data())) {

@@ -6,6 +6,7 @@
 
 #include "image/image_io.h"
 
+#include <cstdint>
 #include <string>
 
 namespace ls {
@@ -21,14 +22,15 @@ struct ImageFilesModule {
     // PNG (or JPEG) bytes of display-encoded pixels in [0, 1].
     std::string (*encode)(const Image& pixels, bool jpeg);
     // Any file OpenImageIO reads, as RGB floats (one channel repeated, extra channels dropped).
-    Image (*read)(const std::string& path);
+    // An image of more than maxPixels pixels is refused from its header, before any is read.
+    Image (*read)(const std::string& path, uint64_t maxPixels);
     // Draws `text` with the TrueType font `fontFile`, `size` pixels high, its baseline at y and
     // aligned at x as `align` says.
     void (*drawText)(Image& image, int x, int y, const std::string& text, int size,
                      const std::string& fontFile, Rgb colour, TextAlign align);
 };
 
-inline constexpr int kImageFilesAbi = 1;
+inline constexpr int kImageFilesAbi = 2;
 inline constexpr const char* kImageFilesEntry = "lightscope_image_files_module";
 
 // The module, loaded on first call; throws std::runtime_error when it cannot be loaded.

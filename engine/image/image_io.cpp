@@ -78,8 +78,8 @@ void writeImage(const std::string& path, const Image& image, const ToneMap& tone
     imageFiles().write(path, display, true, attributes);
 }
 
-Image readImage(const std::string& path) {
-    return imageFiles().read(path);
+Image readImage(const std::string& path, uint64_t maxPixels) {
+    return imageFiles().read(path, maxPixels);
 }
 
 } // namespace ls

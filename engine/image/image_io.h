@@ -3,6 +3,8 @@
 
 #include "image/image.h"
 
+#include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,7 +28,15 @@ float automaticExposure(const Image& image);
 void writeImage(const std::string& path, const Image& image, const ToneMap& toneMap,
                 const ImageMetadata& metadata = {});
 
+// An image whose header gives more pixels than a reader allows (or none); what() says how many.
+class ImageTooLarge : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 // Reads an image written by writeImage (any format OpenImageIO reads) as linear RGB floats.
-Image readImage(const std::string& path);
+// Throws ImageTooLarge, from the file's header, for more than maxPixels pixels, and
+// std::runtime_error naming the file when it cannot be read.
+Image readImage(const std::string& path, uint64_t maxPixels = UINT64_MAX);
 
 } // namespace ls

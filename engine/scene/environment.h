@@ -50,7 +50,8 @@ struct EnvironmentSetting {
     Kind kind = Kind::Automatic;
     Rgb colour{1, 1, 1};
     std::string file;
-    float strength = 1.0f;        // multiplies the colour or the image's values (nits)
+    std::string fileName;  // what messages call the file (the server: as uploaded); empty = file
+    float strength = 1.0f; // multiplies the colour or the image's values (nits)
     float rotationDegrees = 0.0f; // about +Y, right-handed
 };
 

@@ -37,15 +37,23 @@ std::string lowerExtension(const std::string& path) {
     return ext;
 }
 
-std::shared_ptr<const EnvironmentMap> readEnvironmentMap(const std::string& path) {
+// The map of `path`, called `name` in messages. A map that is no image, too large or holds a
+// value that is not finite is bad input: std::invalid_argument.
+std::shared_ptr<const EnvironmentMap> readEnvironmentMap(const std::string& path,
+                                                         const std::string& name) {
     const std::string ext = lowerExtension(path);
     if (ext != ".hdr" && ext != ".exr") {
-        throw std::invalid_argument("environment map " + path +
+        throw std::invalid_argument("environment map " + name +
                                     ": expected a linear .hdr or .exr image");
     }
-    const Image image = readImage(path);
-    if (image.width < 1 || image.height < 1) {
-        throw std::runtime_error("environment map " + path + " is empty");
+    Image image;
+    try {
+        image = readImage(path, kMaxEnvironmentTexels);
+    } catch (const ImageTooLarge& e) {
+        throw std::invalid_argument("environment map " + name + ": " + e.what());
+    } catch (const std::runtime_error&) {
+        throw std::invalid_argument("environment map " + name +
+                                    " cannot be read (missing, damaged or not .hdr/.exr)");
     }
     auto map = std::make_shared<EnvironmentMap>();
     map->width = image.width;
@@ -54,7 +62,7 @@ std::shared_ptr<const EnvironmentMap> readEnvironmentMap(const std::string& path
     for (size_t i = 0; i < map->radiance.size(); ++i) {
         const Rgb value{image.data[3 * i], image.data[3 * i + 1], image.data[3 * i + 2]};
         if (!isFinite(value)) {
-            throw std::invalid_argument("environment map " + path +
+            throw std::invalid_argument("environment map " + name +
                                         " holds a value that is not finite");
         }
         // Negative values (ringing in some filtered maps) emit nothing.
@@ -127,13 +135,15 @@ std::string applyEnvironment(Scene& scene, const EnvironmentSetting& setting) {
         environment.source = "colour";
         break;
     }
-    case Kind::File:
+    case Kind::File: {
+        const std::string& name = setting.fileName.empty() ? setting.file : setting.fileName;
         // A pipeline rebuild (an edit, new settings) keeps the map the scene already holds.
-        environment.map = scene.environment.map && scene.environment.source == setting.file
+        environment.map = scene.environment.map && scene.environment.source == name
                               ? scene.environment.map
-                              : readEnvironmentMap(setting.file);
-        environment.source = setting.file;
+                              : readEnvironmentMap(setting.file, name);
+        environment.source = name;
         break;
+    }
     }
     setEnvironment(scene, std::move(environment));
     return note;

@@ -10,8 +10,8 @@
 #include "server/watch_reactor.h"
 
 #include <cstdio>
-#include <google/protobuf/stubs/logging.h>
 #include <cstdlib>
+#include <google/protobuf/stubs/logging.h>
 
 namespace {
 
@@ -49,7 +49,10 @@ void handle(uint8_t kind, const uint8_t* data, size_t size) {
     case 0: {
         pb::RenderSettings m;
         if (parse(m, data, size)) {
-            settingsFromProto(m, demo(), limits);
+            // The demo scene has no files but its own: every map_file is refused.
+            settingsFromProto(m, demo(), limits, [](const std::string& path) -> std::string {
+                throw invalidArgument("settings.environment.map_file", "no file '" + path + "'");
+            });
         }
         break;
     }
@@ -113,8 +116,8 @@ void handle(uint8_t kind, const uint8_t* data, size_t size) {
 
 // Malformed strings are part of the game; protobuf's log line about each one is only noise.
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-    google::protobuf::SetLogHandler([](google::protobuf::LogLevel, const char*, int,
-                                       const std::string&) {});
+    google::protobuf::SetLogHandler(
+        [](google::protobuf::LogLevel, const char*, int, const std::string&) {});
     return 0;
 }
 

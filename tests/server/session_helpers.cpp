@@ -114,4 +114,32 @@ bool watchUntil(const ServerProcess& server, const pb::WatchRequest& request,
     return false;
 }
 
+pb::RenderSettings fixedSettings(uint32_t size, uint64_t photons, uint64_t seed,
+                                 uint32_t iterations) {
+    pb::RenderSettings s;
+    s.set_width(size);
+    s.set_height(size);
+    s.set_photons_per_iteration(photons);
+    s.set_seed(seed);
+    s.set_max_iterations(iterations);
+    return s;
+}
+
+pb::Frame halfFrameAt(const ServerProcess& server, const std::string& sessionId,
+                      uint32_t iteration) {
+    pb::WatchRequest w;
+    w.set_session_id(sessionId);
+    w.mutable_frames()->set_encoding(pb::FRAME_ENCODING_HALF);
+    pb::Frame last;
+    EXPECT_TRUE(watchUntil(server, w,
+                           [&](const pb::Event& e) {
+                               if (e.has_frame()) {
+                                   last = e.frame();
+                               }
+                               return e.has_frame() && e.frame().iteration() == iteration;
+                           }))
+        << "no frame of pass " << iteration;
+    return last;
+}
+
 } // namespace ls::test

@@ -32,6 +32,15 @@ void setCamera(const ServerProcess& server, const pb::SetCameraRequest& request)
 uint32_t addSphereProbe(const ServerProcess& server, const std::string& sessionId, float x, float y,
                         float z, float radius, int resolution = 32);
 
+// Settings of a short, reproducible session: size x size pixels, `photons` per pass, `seed`,
+// finished after `iterations` passes.
+pb::RenderSettings fixedSettings(uint32_t size, uint64_t photons, uint64_t seed,
+                                 uint32_t iterations);
+
+// The session's HALF (linear binary16) frame of pass `iteration` (fails the test after 60 s).
+pb::Frame halfFrameAt(const ServerProcess& server, const std::string& sessionId,
+                      uint32_t iteration);
+
 // Reads events until `done` returns true or `seconds` pass; returns whether it was done.
 bool watchUntil(const ServerProcess& server, const pb::WatchRequest& request,
                 const std::function<bool(const pb::Event&)>& done, double seconds = 60);

@@ -18,13 +18,7 @@ constexpr uint64_t kSeed = 7;
 constexpr uint32_t kIterations = 3;
 
 pb::RenderSettings smallSettings() {
-    pb::RenderSettings s;
-    s.set_width(kSize);
-    s.set_height(kSize);
-    s.set_photons_per_iteration(kPhotons);
-    s.set_seed(kSeed);
-    s.set_max_iterations(kIterations);
-    return s;
+    return fixedSettings(kSize, kPhotons, kSeed, kIterations);
 }
 
 Scene demoScene() {
@@ -36,16 +30,7 @@ Scene demoScene() {
 TEST(SessionParity, HalfFloatFrameEqualsTheEngineRunDirectly) {
     ServerProcess server;
     const DemoSession demo = openDemoSession(server, smallSettings());
-    pb::WatchRequest w;
-    w.set_session_id(demo.sessionId);
-    w.mutable_frames()->set_encoding(pb::FRAME_ENCODING_HALF);
-    pb::Frame last;
-    ASSERT_TRUE(watchUntil(server, w, [&](const pb::Event& e) {
-        if (e.has_frame()) {
-            last = e.frame();
-        }
-        return e.has_frame() && e.frame().iteration() == kIterations;
-    }));
+    const pb::Frame last = halfFrameAt(server, demo.sessionId, kIterations);
 
     const Scene scene = demoScene();
     ThreadPool pool(2);

@@ -1,13 +1,20 @@
 // The live session's lighting settings and edits: a scene without lights gets the automatic white
 // environment (and renders), `none` leaves it dark, the environment keeps its light id when it
 // is switched off, and a material edit that gives an object emission makes it a light that
-// emits photons, with the irradiance of a Lambertian square emitter in closed form.
+// emits photons, with the irradiance of a Lambertian square emitter in closed form. Map files
+// that cannot be read are bad input named as the user gave them; an image over a reader's pixel
+// limit is refused from its header.
+#include "image/image_io.h"
 #include "scene/scene_environment.h"
+#include "session/environment_setting.h"
 #include "session/live_session.h"
 #include "support/trace_fixture.h"
 #include "trace/light_sampler.h"
 
+#include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 namespace ls {
 namespace {
@@ -114,6 +121,40 @@ TEST(SessionEdits, EmissionGivenByAnEditEmitsPhotons) {
     const double x = 0.5 / 0.1, s = x / std::sqrt(1 + x * x);
     const double expected = 4 * kNits / kLumensPerWatt * s * std::atan(s);
     EXPECT_NEAR(live.probe(probe)->irradiance().y / expected, 1.0, 0.03);
+}
+
+// A path in this test process's scratch folder.
+std::string scratch(const std::string& name) {
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("lightscope-environment-test-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    return (dir / name).string();
+}
+
+TEST(SessionEnvironment, UnreadableMapsAreBadInputNamedAsGiven) {
+    const std::string junk = scratch("junk.exr");
+    std::ofstream(junk) << "not an image";
+    EnvironmentSetting setting;
+    setting.kind = EnvironmentSetting::Kind::File;
+    setting.file = junk;
+    setting.fileName = "uploads/sky.exr";
+    Scene scene = plateScene(false);
+    try {
+        applyEnvironment(scene, setting);
+        ADD_FAILURE() << "a junk map was accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "environment map uploads/sky.exr cannot be read (missing, "
+                               "damaged or not .hdr/.exr)");
+    }
+    setting.file = scratch("missing.exr");
+    EXPECT_THROW(applyEnvironment(scene, setting), std::invalid_argument);
+}
+
+TEST(ImageRead, MoreThanTheAllowedPixelsIsRefusedFromTheHeader) {
+    const std::string path = scratch("eight_by_four.exr");
+    writeImage(path, Image(8, 4), ToneMap{});
+    EXPECT_EQ(readImage(path, 32).width, 8);
+    EXPECT_THROW(readImage(path, 31), ImageTooLarge);
 }
 
 } // namespace
