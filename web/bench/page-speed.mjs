@@ -4,7 +4,10 @@
 //     for OPENS fresh pages (default 5);
 //   - camera drag to frame: from the last pointer move of a drag to the first image of that view
 //     drawn (data-shown-version reaching the version the last SetCamera answered; the page
-//     throttles SetCamera to 15 per second), DRAGS drags (default 20);
+//     throttles SetCamera to 15 per second), DRAGS drags (default 20), as first measured: from
+//     the benchmark's mark once the move is through; also from the move's own timestamp, which
+//     counts the wait for the page to take the move in; and each step's median over the drags
+//     (the steps' medians need not add up to the total's; see camera-drags.mjs);
 //   - bytes per second the page receives (Chromium's network events, all responses) with a
 //     sphere probe, a 64³ volume and an emitter of 1,000 particles on, for SECONDS (default 20);
 //   - the server's photons/s (lightscope_photons_total from /metrics) with 10 pages watching
@@ -22,6 +25,7 @@ import { parseArgs } from 'node:util';
 import {
   grpcService, launchBrowser, openPage, startPageServer, stopPageServer, waitFor,
 } from '../test/e2e/harness.mjs';
+import { measureDrags } from './camera-drags.mjs';
 import { addReviewTools } from './review-tools.mjs';
 
 const { values: opts } = parseArgs({ options: {
@@ -75,41 +79,9 @@ for (let i = 0; i < opens; ++i) {
   await page.context().close();
 }
 
-// Camera drags on one page: each a horizontal drag of 5 moves across the viewport's middle. The
-// page logs each image drawn (scene version, time) as it happens.
+// Camera drags on one page.
 const page = await openLive();
-await page.evaluate(() => {
-  const image = document.getElementById('image');
-  window.benchFrames = [];
-  new MutationObserver(() => window.benchFrames.push({
-    version: image.dataset.shownVersion, at: performance.now() })).observe(image, { attributes: true,
-    attributeFilter: ['data-shown-version', 'data-first-frame-ms'] });
-});
-const box = await page.locator('#viewport').boundingBox();
-const viewport = () => page.evaluate(() => ({ ...document.getElementById('viewport').dataset }));
-const dragMs = [];
-for (let i = 0; i < drags; ++i) {
-  const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
-  const step = (i % 2 ? -1 : 1) * box.width * 0.02;
-  await page.mouse.move(x, y);
-  await page.mouse.down();
-  for (let k = 1; k <= 5; ++k) await page.mouse.move(x + k * step, y);
-  const lastMove = await page.evaluate(() => performance.now());
-  await page.mouse.up();
-  // The last SetCamera (the throttle's trailing call, at most 67 ms after the move) answered:
-  // its scene version is the view to wait for.
-  await sleep(150);
-  const { camerasSent, camerasAnswered } = await waitFor('the camera calls answered', async () => {
-    const v = await viewport();
-    return v.camerasSent === v.camerasAnswered ? v : null;
-  });
-  const version = BigInt((await imageData(page)).expectedVersion);
-  const drawn = await waitFor(`a frame of scene version ${version} (camera call ${camerasSent}/${camerasAnswered})`,
-    () => page.evaluate(([v, after]) => window.benchFrames.find(
-      (f) => f.at > after && BigInt(f.version) >= BigInt(v)), [String(version), lastMove]), 30000);
-  dragMs.push(drawn.at - lastMove);
-  await sleep(800); // past the page's settle time (300 ms), so that each drag starts from rest
-}
+const drag = await measureDrags(page, drags);
 
 // Bytes the page receives with a probe, a volume and 1,000 particles.
 const id = await addReviewTools(sessions);
@@ -147,7 +119,11 @@ await stopPageServer(server);
 console.log(JSON.stringify({
   benchmark: 'page_speed', cpus, server_on_own_cpu: pinned,
   open_to_first_frame_ms: { median: round(median(openMs)), samples: openMs.map((x) => round(x)) },
-  camera_drag_to_frame_ms: { median: round(median(dragMs)), max: round(Math.max(...dragMs)), drags, goal: 100 },
+  camera_drag_to_frame_ms: { median: round(median(drag.totals.from_moved)),
+                             max: round(Math.max(...drag.totals.from_moved)), drags, goal: 100 },
+  camera_drag_from_input_ms: { median: round(median(drag.totals.from_input)),
+                               max: round(Math.max(...drag.totals.from_input)) },
+  camera_drag_steps_median_ms: Object.fromEntries(Object.entries(drag.steps).map(([k, v]) => [k, round(median(v))])),
   page_bytes_per_second_probe_volume_particles: Math.round(bytesPerSecond),
   photons_per_second: { idle: Math.round(idle), idle_before: Math.round(idleBefore), idle_after: Math.round(idleAfter),
                         watched: Math.round(watched), watchers, ratio: round(watched / idle, 3), goal_ratio: 0.95 },

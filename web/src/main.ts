@@ -276,19 +276,21 @@ async function start(): Promise<void> {
   }
 
   // Camera moves: throttled SetCamera (at most 15 per second), previews while moving. The
-  // viewport's data-cameras-sent and data-cameras-answered count the calls (for the benchmark).
+  // viewport's data-cameras-sent and data-cameras-answered count the calls, data-camera-sent-ms
+  // and data-camera-answered-ms time the latest (performance.now(), for the benchmark).
   const ownVersions = new Set<bigint>();
-  const count = (key: 'camerasSent' | 'camerasAnswered') => {
-    viewport.dataset[key] = String(Number(viewport.dataset[key] ?? 0) + 1);
+  const count = (what: 'Sent' | 'Answered') => {
+    viewport.dataset[`cameras${what}`] = String(Number(viewport.dataset[`cameras${what}`] ?? 0) + 1);
+    viewport.dataset[`camera${what}Ms`] = performance.now().toFixed(1);
   };
   const sendCamera = throttle(() => {
     const camera = readCamera(viewer.camera);
-    count('camerasSent');
+    count('Sent');
     void call('SetCamera', async () => {
       const answer = await api.sessions.setCamera({ sessionId, camera: cameraMessage(camera) });
       ownVersions.add(answer.sceneVersion);
       image.expectVersion(answer.sceneVersion);
-    }).finally(() => count('camerasAnswered'));
+    }).finally(() => count('Answered'));
   }, 1000 / 15);
   let settle: ReturnType<typeof setTimeout> | null = null;
   let userMoving = false;

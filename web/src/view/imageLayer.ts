@@ -1,14 +1,16 @@
 // Owns the server's image on the page: decodes Watch frames (PNG/JPEG) onto the image canvas
 // in arrival order, drops frames rendered before the page's latest camera or edit, keeps the
 // false-colour legend of the frame shown, and reads the pixel under the cursor. The canvas's
-// data-shown-version, data-expected-version and data-first-frame-ms say what it shows.
+// data-shown-version, data-expected-version and data-first-frame-ms say what it shows, and
+// data-shown-received-ms and data-shown-decoded-ms when the frame shown arrived and was
+// decoded (performance.now(); it was drawn when data-shown-version changed).
 import { FrameEncoding, FrameKind, type Frame } from '../gen/lightscope/v1/events_pb';
 import type { Legend } from '../falseColourValue';
 
 export class ImageLayer {
   private context: CanvasRenderingContext2D;
   private decoding = false;
-  private next: Frame | null = null;
+  private next: { frame: Frame; receivedMs: number } | null = null;
   private minVersion = 0n;
   legend: Legend | null = null;
   logScale = false;  // as subscribed: frames do not say whether their legend is logarithmic
@@ -28,7 +30,7 @@ export class ImageLayer {
 
   show(frame: Frame): void {
     if (frame.sceneVersion < this.minVersion) return;
-    this.next = frame;
+    this.next = { frame, receivedMs: performance.now() };
     if (!this.decoding) void this.drain();
   }
 
@@ -43,11 +45,12 @@ export class ImageLayer {
   private async drain(): Promise<void> {
     this.decoding = true;
     while (this.next) {
-      const frame = this.next;
+      const { frame, receivedMs } = this.next;
       this.next = null;
       try {
         const type = frame.encoding === FrameEncoding.JPEG ? 'image/jpeg' : 'image/png';
         const bitmap = await createImageBitmap(new Blob([frame.data as Uint8Array<ArrayBuffer>], { type }));
+        const decodedMs = performance.now();
         if (frame.sceneVersion < this.minVersion) { bitmap.close(); continue; }
         if (this.canvas.width !== bitmap.width || this.canvas.height !== bitmap.height) {
           this.canvas.width = bitmap.width;
@@ -62,6 +65,8 @@ export class ImageLayer {
         this.ticks = frame.ticks;
         this.shownVersion = frame.sceneVersion;
         // For the page benchmark (bench/page-speed.mjs): what is on screen, and since when.
+        this.canvas.dataset.shownReceivedMs = receivedMs.toFixed(1);
+        this.canvas.dataset.shownDecodedMs = decodedMs.toFixed(1);
         this.canvas.dataset.shownVersion = String(frame.sceneVersion);
         this.canvas.dataset.firstFrameMs ??= performance.now().toFixed(1);
         this.onShown(frame);
