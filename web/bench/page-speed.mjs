@@ -4,10 +4,11 @@
 //     for OPENS fresh pages (default 5);
 //   - camera drag to frame: from the last pointer move of a drag to the first image of that view
 //     drawn (data-shown-version reaching the version the last SetCamera answered; the page
-//     throttles SetCamera to 15 per second), DRAGS drags (default 20), as first measured: from
-//     the benchmark's mark once the move is through; also from the move's own timestamp, which
-//     counts the wait for the page to take the move in; and each step's median over the drags
-//     (the steps' medians need not add up to the total's; see camera-drags.mjs);
+//     throttles SetCamera to 15 per second and sends the last at the drag's end), DRAGS drags
+//     (default 20), as first measured: from the benchmark's mark once the move is through;
+//     also from the move's own timestamp, which counts the wait for the page to take the move
+//     in; and each step's median over the drags (the steps' medians need not add up to the
+//     total's; see camera-drags.mjs);
 //   - bytes per second the page receives (Chromium's network events, all responses) with a
 //     sphere probe, a 64³ volume and an emitter of 1,000 particles on, for SECONDS (default 20);
 //   - the server's photons/s (lightscope_photons_total from /metrics) with 10 pages watching

@@ -148,9 +148,12 @@ async function start(): Promise<void> {
     if (s.kind === 'error' && s.unauthenticated) login.open(s.error);
   });
   let streamTimer: ReturnType<typeof setTimeout> | null = null;
-  const subscribe = () => {
+  // The changes of one moment (a panel's several fields) open one new stream; `now` opens it at
+  // once (a drag's previews, wanted before its first camera change reaches the server).
+  const subscribe = (now = false) => {
     if (streamTimer) clearTimeout(streamTimer);
-    streamTimer = setTimeout(() => {
+    const watch = () => {
+      streamTimer = null;
       const s = store.get();
       image.logScale = s.falseColour.log;
       const request: WatchInit = {
@@ -163,7 +166,8 @@ async function start(): Promise<void> {
         particles: { maxRateHz: 10 },
       };
       stream.watch(request);
-    }, 30);
+    };
+    if (now) watch(); else streamTimer = setTimeout(watch, 30);
   };
   viewer.onResize((side) => { if (Math.abs(side - size) > 16) { size = side; subscribe(); } });
   store.subscribe((s, p) => {
@@ -275,9 +279,11 @@ async function start(): Promise<void> {
     }
   }
 
-  // Camera moves: throttled SetCamera (at most 15 per second), previews while moving. The
-  // viewport's data-cameras-sent and data-cameras-answered count the calls, data-camera-sent-ms
-  // and data-camera-answered-ms time the latest (performance.now(), for the benchmark).
+  // Camera moves: SetCamera at most 15 times a second while a drag lasts, and the one waiting
+  // sent at once when it ends (its view is the one the user waits for); previews while moving.
+  // The viewport's data-cameras-sent and data-cameras-answered count the calls,
+  // data-camera-sent-ms and data-camera-answered-ms time the latest (performance.now(), for
+  // the benchmark).
   const ownVersions = new Set<bigint>();
   const count = (what: 'Sent' | 'Answered') => {
     viewport.dataset[`cameras${what}`] = String(Number(viewport.dataset[`cameras${what}`] ?? 0) + 1);
@@ -297,11 +303,12 @@ async function start(): Promise<void> {
   viewer.controls.addEventListener('start', () => {
     userMoving = true;
     if (settle) clearTimeout(settle);
-    if (!moving) { moving = true; subscribe(); }
+    if (!moving) { moving = true; subscribe(true); }
   });
   viewer.controls.addEventListener('change', () => { if (userMoving) sendCamera(); });
   viewer.controls.addEventListener('end', () => {
     userMoving = false;
+    sendCamera.flush();
     if (settle) clearTimeout(settle);
     settle = setTimeout(() => {
       moving = false;
@@ -334,6 +341,9 @@ async function start(): Promise<void> {
   store.subscribe((s, p) => { if (s.falseColour !== p.falseColour && !exactQuantity()) exact.want(false, 0); });
   canvas.addEventListener('pointerleave', () => { hover.hidden = true; exact.want(false, 0); });
   canvas.addEventListener('pointermove', (e) => {
+    // While a button is held (orbiting, or moving a gizmo) the image under the cursor is passing:
+    // no readout, and none of its cost (a pick, a pixel read) in the way of the drag.
+    if (e.buttons) { hover.hidden = true; exact.want(false, 0); return; }
     const r = viewport.getBoundingClientRect();
     const u = (e.clientX - r.left) / r.width, v = (e.clientY - r.top) / r.height;
     const parts: string[] = [];

@@ -83,6 +83,28 @@ describe('rates', () => {
     expect(calls).toEqual([0, 9]);
     vi.useRealTimers();
   });
+  it('flushes the waiting call at once, and only that call', () => {
+    vi.useFakeTimers();
+    const calls: number[] = [];
+    const t = throttle((n: number) => calls.push(n), 100, () => Date.now());
+    t(1); t(2);
+    vi.advanceTimersByTime(10);
+    t.flush();
+    expect(calls).toEqual([1, 2]);
+    vi.advanceTimersByTime(500);
+    expect(calls).toEqual([1, 2]);  // the interval's end sends nothing more
+    t.flush();
+    expect(calls).toEqual([1, 2]);  // nothing waiting: nothing sent
+    t(3); t(4);
+    t.flush();
+    expect(calls).toEqual([1, 2, 3, 4]);
+    t(5);  // just after a flushed call: waits out the interval
+    vi.advanceTimersByTime(99);
+    expect(calls).toEqual([1, 2, 3, 4]);
+    vi.advanceTimersByTime(1);
+    expect(calls).toEqual([1, 2, 3, 4, 5]);
+    vi.useRealTimers();
+  });
   it('backs off exponentially up to 10 s', () => {
     expect([1, 2, 3, 4, 5, 6, 7].map(backoffSeconds)).toEqual([0.5, 1, 2, 4, 8, 10, 10]);
   });
