@@ -1,18 +1,18 @@
 // Owns putting the page together: the token login, picks the session (?session=ID or the first
 // running one), loads its scene, wires the Watch stream to the image, status, panels and
-// overlays (probes, volumes, emitters), sends camera moves (throttled) and tool edits, and keeps
-// the URL in step with the UI state.
+// overlays (probes, volumes, emitters; the session's tools from ToolSync), sends camera moves
+// (throttled) and tool edits, and keeps the URL in step with the UI state.
 import './style.css';
 import * as THREE from 'three';
 import { connectApi, errorText, isUnauthenticated } from './api/client';
 import {
-  cameraMessage, cameraState, frameSubscription, probeDefinition, selectionMessage,
+  cameraMessage, cameraState, frameSubscription, probeDefinition, selectionMessage, selectionState,
 } from './api/convert';
 import { ExactValues } from './api/exactValues';
 import { SessionStream, type WatchInit } from './api/sessionStream';
 import { keepToken, takeToken } from './api/token';
+import type { SceneBounds } from './api/toolDefinitions';
 import { setupEmitters } from './emitterTool';
-import { SelectionPreset, type Selection } from './gen/lightscope/v1/common_pb';
 import { ClusterBy, type Event } from './gen/lightscope/v1/events_pb';
 import type { SceneInfo } from './gen/lightscope/v1/scenes_pb';
 import { SessionState, ToolKind, type SessionInfo } from './gen/lightscope/v1/sessions_pb';
@@ -27,10 +27,11 @@ import type { SelectionContext } from './panels/selectionEditor';
 import { StatusBar } from './panels/statusBar';
 import { TokenLogin } from './panels/tokenLogin';
 import { Store } from './state/store';
-import { presetNames, type ProbeDef, type SelectionState } from './state/uiState';
+import type { ProbeDef, SelectionState } from './state/uiState';
 import { decodeState, encodeState } from './state/url';
 import { throttle } from './throttle';
 import { addTool, knownDefs, removeTool, setToolDef, type ToolContext } from './toolContext';
+import { ToolSync } from './toolSync';
 import { applyCamera, readCamera } from './view/cameraSync';
 import { ImageLayer } from './view/imageLayer';
 import { ProbeOverlay } from './view/probeOverlay';
@@ -78,11 +79,6 @@ async function pickSession(wanted: string): Promise<SessionInfo> {
   const running = sessions.find((s) => s.state === SessionState.RUNNING) ?? sessions[0];
   if (!running) throw new Error('the server has no session; start it with --demo or create one (lightscope CLI)');
   return running;
-}
-
-function selectionState(s: Selection | undefined): SelectionState {
-  const preset = presetNames[Math.max(0, (s?.preset ?? SelectionPreset.ALL) - 1)] ?? 'all';
-  return { preset, light: '', object: '', expression: s?.expression ?? '' };
 }
 
 // A new session on a stored scene, and the page moved to it.
@@ -196,10 +192,11 @@ async function start(): Promise<void> {
     emitters.panel.setPlacing(placing === 'emitter');
   };
   let probeIds: number[] = [];
+  const bounds: SceneBounds = { min: [bmin.x, bmin.y, bmin.z], max: [bmax.x, bmax.y, bmax.z] };
+  const sync = new ToolSync(api, sessionId, store, bounds, (current) => showTools(current));
   const tools: ToolContext = {
-    api, sessionId, store, viewer, selection: selectionContext, diagonal, call,
-    bounds: { min: [bmin.x, bmin.y, bmin.z], max: [bmax.x, bmax.y, bmax.z] },
-    refreshTools: () => refreshTools(),
+    api, sessionId, store, viewer, selection: selectionContext, diagonal, call, bounds,
+    refreshTools: () => sync.refresh(),
   };
   const updateProbe = (id: number, def: ProbeDef) => void call('UpdateProbe', async () => {
     await api.sessions.updateProbe({ sessionId, toolId: id, probe: probeDefinition(def) });
@@ -221,8 +218,8 @@ async function start(): Promise<void> {
   const showProbes = () => overlay.setTools(knownDefs(store, probeIds, ['sphere', 'disc']), store.get().selected);
   store.subscribe((s, p) => { if (s.tools !== p.tools || s.selected !== p.selected) showProbes(); });
 
-  async function refreshTools(): Promise<void> {
-    const current = await api.sessions.getSession({ sessionId });
+  // The session's tools (every viewer's), from ToolSync.
+  function showTools(current: SessionInfo): void {
     const ofKind = (kind: ToolKind) => current.tools.filter((t) => t.kind === kind).map((t) => t.toolId);
     probeIds = ofKind(ToolKind.PROBE);
     probePanel.setTools(probeIds);
@@ -232,8 +229,8 @@ async function start(): Promise<void> {
     const selected = store.get().selected;
     if (selected && !current.tools.some((t) => t.toolId === selected)) store.set({ selected: 0 });
   }
-  setInterval(() => void refreshTools().catch(() => {}), 5000);
-  await call('GetSession', refreshTools);
+  sync.poll();
+  await call('GetSession', () => sync.refresh());
 
   // Another viewer moved the camera: follow it, or offer to.
   async function sessionCameraChanged(): Promise<void> {
@@ -256,7 +253,7 @@ async function start(): Promise<void> {
       case 'progress': status.setProgress(event.value); break;
       case 'frame': image.show(event.value); break;
       case 'probe':
-        if (!probeIds.includes(event.value.toolId)) void refreshTools();
+        sync.noticed(event.value.toolId);
         probePanel.setReading(event.value.toolId, event.value);
         overlay.setPlot(event.value.toolId, event.value.plot);
         break;
@@ -265,9 +262,13 @@ async function start(): Promise<void> {
         if (event.value.toolId === store.get().selected) overlay.setPaths(event.value.toolId, event.value, names);
         break;
       case 'volume':
+        sync.noticed(event.value.toolId);
         volumes.show(event.value).catch((e) => notice(errorText('volume', e)));
         break;
-      case 'particles': emitters.show(event.value); break;
+      case 'particles':
+        sync.noticed(event.value.toolId);
+        emitters.show(event.value);
+        break;
       case 'sceneChanged':
         if (event.value.sceneVersion > sessionVersion) {
           sessionVersion = event.value.sceneVersion;

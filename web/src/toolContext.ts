@@ -1,12 +1,14 @@
 // Owns what every tool's wiring shares: the session, the page's calls and messages, and the
-// tool definitions kept in the UI state (and so in the URL): set, remove, and replace, which is
-// how volumes and emitters change (the API has UpdateProbe only: the new tool is added first,
-// then the old one removed, and the new id takes over the selection).
+// tool definitions kept in the UI state (and so in the URL; ToolSync adds the session's): set,
+// remove, and replace, which is how volumes and emitters change (the API has UpdateProbe only:
+// the new tool is added first, then the old one removed, and the new id takes over the
+// selection).
 import type { Api } from './api/client';
+import type { SceneBounds } from './api/toolDefinitions';
 import type { ToolInfo } from './gen/lightscope/v1/sessions_pb';
 import type { SelectionContext } from './panels/selectionEditor';
 import type { Store } from './state/store';
-import type { ToolDef, Vec3Tuple } from './state/uiState';
+import type { ToolDef } from './state/uiState';
 import type { Viewer } from './view/viewer';
 
 export interface ToolContext {
@@ -15,8 +17,8 @@ export interface ToolContext {
   store: Store;
   viewer: Viewer;
   selection: SelectionContext;
-  bounds: { min: Vec3Tuple; max: Vec3Tuple };  // the scene's, m
-  diagonal: number;                            // of the scene bounds, m
+  bounds: SceneBounds;  // the scene's
+  diagonal: number;     // of the scene bounds, m
   call<T>(what: string, run: () => Promise<T>): Promise<T | null>;
   refreshTools(): Promise<void>;
 }

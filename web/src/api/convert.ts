@@ -1,6 +1,7 @@
 // Owns the translation between the page's UI state and the API's messages: cameras, selections
-// (presets with light and object filters become light-path expressions), probe, volume and
-// emitter definitions, and the frame subscription.
+// (presets with light and object filters become light-path expressions, and come back as
+// those), probe, volume and emitter definitions (read back in toolDefinitions.ts), and the
+// frame subscription.
 import { create } from '@bufbuild/protobuf';
 import {
   CameraSchema, SelectionPreset, SelectionSchema, type Camera, type Selection, type Vec3,
@@ -13,12 +14,12 @@ import {
   DiscSide, EmitterDefinitionSchema, ProbeDefinitionSchema, VolumeDefinitionSchema,
   type EmitterDefinition, type ProbeDefinition, type VolumeDefinition,
 } from '../gen/lightscope/v1/sessions_pb';
-import type {
-  CameraState, EmitterDef, FalseColourState, PresetName, ProbeDef, SelectionState, Vec3Tuple,
-  VolumeDef,
+import {
+  presetNames, type CameraState, type EmitterDef, type FalseColourState, type PresetName,
+  type ProbeDef, type SelectionState, type Vec3Tuple, type VolumeDef,
 } from '../state/uiState';
 
-const tuple = (v: Vec3 | undefined): Vec3Tuple => [v?.x ?? 0, v?.y ?? 0, v?.z ?? 0];
+export const tuple = (v: Vec3 | undefined): Vec3Tuple => [v?.x ?? 0, v?.y ?? 0, v?.z ?? 0];
 const vec = ([x, y, z]: Vec3Tuple) => ({ x, y, z });
 
 export function cameraState(c: Camera): CameraState {
@@ -64,6 +65,13 @@ export function selectionMessage(s: SelectionState): Selection {
   const expression = s.expression.trim() || filterExpression(s);
   return create(SelectionSchema, expression ? { expression }
                                             : { preset: presetValue[s.preset] });
+}
+
+// A selection from the API as the page edits it: its preset, or its expression (where light
+// and object filters were, they are part of it).
+export function selectionState(s: Selection | undefined): SelectionState {
+  const preset = presetNames[Math.max(0, (s?.preset ?? SelectionPreset.ALL) - 1)] ?? 'all';
+  return { preset, light: '', object: '', expression: s?.expression ?? '' };
 }
 
 // The text a selection shows in a list: "caustic", "L<lamp> .* D".

@@ -40,7 +40,7 @@ export class EmitterPanel extends ToolPanel<EmitterReading> {
     const def = this.store.get().tools[id];
     const r = this.latest.get(id);
     return { id, label: def?.kind === 'emitter' ? `emitter, ${selectionLabel(def.selection)}`
-                                                 : 'emitter (placed by another viewer)',
+                                                 : 'emitter (set up elsewhere, not drawn here)',
              reading: r ? `${r.alive} particles` : '' };
   }
 
@@ -62,7 +62,8 @@ export class EmitterPanel extends ToolPanel<EmitterReading> {
   protected detailRows(id: number): HTMLElement[] {
     const def = this.store.get().tools[id];
     if (def?.kind !== 'emitter') {
-      return [this.readings, h('div', { class: 'muted' }, 'placed by another viewer: its settings are not known to this page')];
+      return [this.readings, h('div', { class: 'muted' },
+        'set up elsewhere with a particle size or count this page does not edit: listed, not drawn')];
     }
     const edit = (patch: Partial<EmitterDef>) => {
       const current = this.store.get().tools[id];

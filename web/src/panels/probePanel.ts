@@ -66,7 +66,7 @@ export class ProbePanel extends ToolPanel<ProbeUpdate> {
     const def = this.store.get().tools[id];
     const lux = this.latest.get(id)?.illuminanceLux;
     return { id, label: isProbe(def) ? `${def.kind}, ${selectionLabel(def.selection)}`
-                                     : 'probe (placed by another viewer)',
+                                     : 'probe (set up elsewhere, not drawn here)',
              reading: lux === undefined ? '' : withUnit(lux, 'lx') };
   }
 
@@ -103,7 +103,8 @@ export class ProbePanel extends ToolPanel<ProbeUpdate> {
       if (isProbe(current)) this.actions.update(id, { ...current, ...patch } as ProbeDef);
     };
     const shape = isProbe(def) ? this.shapeRows(def, edit)
-      : [h('div', { class: 'muted' }, 'placed by another viewer: its shape is not known to this page')];
+      : [h('div', { class: 'muted' },
+           'set up elsewhere with a cube-map resolution this page does not edit: listed, not drawn')];
     const epsilon = h('input', { type: 'range', min: 0, max: 0.5, step: 0.01, value: state.epsilon,
                                  'data-testid': 'epsilon',
                                  oninput: () => { epsilonText.textContent = formatPercent(Number(epsilon.value)); },

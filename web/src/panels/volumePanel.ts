@@ -48,7 +48,7 @@ export class VolumePanel extends ToolPanel<VolumeReading> {
     const def = this.store.get().tools[id];
     const r = this.latest.get(id);
     return { id, label: def?.kind === 'volume' ? `${def.resolution}³, ${selectionLabel(def.selection)}`
-                                                : 'volume (added by another viewer)',
+                                                : 'volume (set up elsewhere, not drawn here)',
              reading: r ? withUnit(r.totals.scatteredLuminance, 'W') : '' };
   }
 
@@ -88,7 +88,8 @@ export class VolumePanel extends ToolPanel<VolumeReading> {
       h('div', { class: 'row muted' }, `box ${def.halfExtent.map((e) => formatNumber(2 * e)).join(' × ')} m`),
       new SelectionEditor(this.selection, def.selection, (selection) => edit({ selection }),
                           'volume-selection').element,
-    ] : [h('div', { class: 'muted' }, 'added by another viewer: its box is not known to this page')];
+    ] : [h('div', { class: 'muted' },
+           'set up elsewhere as a turned box, which this page does not edit: listed, not drawn')];
     return [...shape, this.legend.element,
       numberRow('range', this.stops, 'stops below the peak', (s) => {
         this.stops = Math.round(s);

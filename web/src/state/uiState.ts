@@ -1,7 +1,7 @@
 // Owns the shape of the page's UI state and its defaults: everything a reviewer's link carries.
 // Tools themselves belong to the session; the state keeps which one is selected, how its light
-// paths are listed, and the definitions this page knows (the API lists tools without them):
-// probes, volume boxes and particle emitters.
+// paths are listed, and the definitions this page knows (its own, and the session's that it can
+// draw and edit, from SessionInfo.tools): probes, volume boxes and particle emitters.
 
 export type Vec3Tuple = [number, number, number];
 

@@ -22,6 +22,7 @@ interface EmitterObjects {
 }
 
 export class ParticleOverlay extends ToolOverlay<EmitterDef, EmitterObjects> {
+  protected readonly drawnKey = 'drawnEmitters';
   private animating = false;
 
   setStates(id: number, update: ParticleStates): void {

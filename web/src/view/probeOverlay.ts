@@ -33,6 +33,7 @@ function disposeTree(o: THREE.Object3D): void {
 }
 
 export class ProbeOverlay extends ToolOverlay<ProbeDef, ProbeObjects> {
+  protected readonly drawnKey = 'drawnProbes';
   private diagonal = 1;
 
   setSceneDiagonal(d: number): void { this.diagonal = d; }

@@ -1,6 +1,8 @@
 // Owns what every tool overlay shares: the tools drawn (one handle object each, at the tool's
 // place; what the gizmo moves), keeping them in step with the definitions the page knows, the
-// gizmo on the selected one, and its release read back into a new definition.
+// gizmo on the selected one, and its release read back into a new definition. The viewport's
+// data-drawn-probes (-volumes, -emitters) say where each tool's handle is drawn: its centre and
+// scale (the radius, or the box's edges), by tool id (for the tests).
 import type * as THREE from 'three';
 import type { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { createGizmo, gizmoActive, type GizmoMode } from './toolGizmo';
@@ -10,6 +12,8 @@ export abstract class ToolOverlay<Def, Objects extends { def: Def; handle: THREE
   protected items = new Map<number, Objects>();
   protected gizmo: TransformControls;
   protected selected = 0;
+  // The viewport's data-drawn-* key ('drawnProbes').
+  protected abstract readonly drawnKey: string;
   // A tool changed by the gizmo (on release).
   onEdit: (id: number, def: Def) => void = () => {};
 
@@ -18,6 +22,7 @@ export abstract class ToolOverlay<Def, Objects extends { def: Def; handle: THREE
       const o = this.items.get(this.selected);
       if (!o) return;
       o.def = this.edited(o);
+      this.recordDrawn();
       this.onEdit(this.selected, o.def);
     });
   }
@@ -45,6 +50,7 @@ export abstract class ToolOverlay<Def, Objects extends { def: Def; handle: THREE
     if (target && !this.gizmo.dragging) this.gizmo.attach(target.handle);
     else if (!target) this.gizmo.detach();
     this.selectionChanged();
+    this.recordDrawn();
     this.viewer.redraw();
   }
 
@@ -57,6 +63,12 @@ export abstract class ToolOverlay<Def, Objects extends { def: Def; handle: THREE
   // The definition the handle shows after a drag.
   protected abstract edited(o: Objects): Def;
   protected selectionChanged(): void {}
+
+  private recordDrawn(): void {
+    const drawn = Object.fromEntries([...this.items].map(([id, o]) => [id, {
+      centre: o.handle.position.toArray(), scale: o.handle.scale.toArray() }]));
+    this.viewer.element.dataset[this.drawnKey] = JSON.stringify(drawn);
+  }
 
   private drop(id: number): void {
     const o = this.items.get(id)!;

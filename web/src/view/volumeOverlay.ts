@@ -84,6 +84,7 @@ interface VolumeObjects {
 }
 
 export class VolumeOverlay extends ToolOverlay<VolumeDef, VolumeObjects> {
+  protected readonly drawnKey = 'drawnVolumes';
   private palette = paletteTexture();
 
   // A grid of n^3 legend positions (logBytes), x fastest.

@@ -4,7 +4,9 @@
 // refines, the iteration counter rises, a bad light-path expression shows the server's message
 // at its position, a placed probe lists light paths with shares in (0, 100] % and shows a lit
 // cube map, the URL carries the state and a reload restores it, and a second page on the
-// session sees the probe.
+// session sees the probe; a page opened on the session id alone draws the probe and volume box
+// another page added, where that page drew them (the overlays' data-drawn-*), and follows the
+// tools another client (gRPC) removes, adds and moves later.
 //
 //   npm --prefix web run build
 //   LIGHTSCOPE_SERVER=build-test/server/lightscope-server node --test web/test/e2e/page.test.mjs
@@ -15,7 +17,8 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import {
-  imageStats, launchBrowser, openPage as open, shots, startPageServer, stopPageServer, waitFor,
+  drawnFraction, grpcService, imageStats, launchBrowser, openPage as open, overlayPixels, shots,
+  startPageServer, stopPageServer, waitFor,
 } from './harness.mjs';
 
 let pageServer, browser, base;
@@ -138,4 +141,76 @@ test('a probe placed on the floor lists light paths; the URL restores it; a seco
   assert.deepEqual(second.errors, []);
   await second.close();
   await page.close();
+});
+
+// Where a page's overlays draw its tools: {probes, volumes} by id, each {centre, scale}.
+const drawn = (page) => page.evaluate(() => {
+  const d = document.getElementById('viewport').dataset;
+  return { probes: JSON.parse(d.drawnProbes ?? '{}'), volumes: JSON.parse(d.drawnVolumes ?? '{}') };
+});
+// The same place and size within float32 rounding (the server keeps definitions as float32).
+const near = (a, b) => a && b && [...a.centre, ...a.scale]
+  .every((v, i) => Math.abs(v - [...b.centre, ...b.scale][i]) < 1e-5);
+
+test('a page opened on the session id alone draws the tools of others where they are, and follows them',
+     async () => {
+  const sessionId = new URL(sessionUrl).searchParams.get('session');
+  const a = await openPage(`${base}/?session=${sessionId}`);
+  await a.locator('#viewport[data-scene="loaded"]').waitFor({ timeout: 30000 });
+  // Page A places a sphere probe on the floor and adds a volume box (each is selected once added).
+  await a.getByTestId('place-sphere').click();
+  const box = await a.locator('#viewport').boundingBox();
+  await a.mouse.click(box.x + box.width * 0.3, box.y + box.height * 0.85);
+  const selected = async () => Number(new URL(a.url()).searchParams.get('tool'));
+  const probeId = await waitFor('the placed probe selected', async () => {
+    const id = await selected();
+    return id && (await drawn(a)).probes[id] ? id : 0;
+  });
+  await a.getByTestId('add-volume').click();
+  const volumeId = await waitFor('the volume selected', async () => {
+    const id = await selected();
+    return id !== probeId && (await drawn(a)).volumes[id] ? id : 0;
+  });
+  const seen = await drawn(a);
+  assert.deepEqual(a.errors, []);
+  await a.close();  // two pages of software WebGL (one ray-marching a box) are slow on a loaded machine
+
+  // Page B: the session id alone, no tool state in its URL.
+  const b = await openPage(`${base}/?session=${sessionId}`);
+  await waitFor('page B drawing A\'s probe and box where A drew them', async () => {
+    const d = await drawn(b);
+    return near(d.probes[probeId], seen.probes[probeId]) && near(d.volumes[volumeId], seen.volumes[volumeId]);
+  }, 60000);
+  await b.locator(`[data-testid="volume-list"] li[data-tool="${volumeId}"]`).filter({ hasText: '64³' })
+    .waitFor({ timeout: 60000 });
+  await b.locator(`[data-testid="probe-list"] li[data-tool="${probeId}"]`).filter({ hasText: 'sphere' })
+    .waitFor({ timeout: 60000 });
+  const inside = [0.35, 0.35, 0.65, 0.65];  // the box is the scene's bounds: it covers the middle
+  await waitFor('page B drawing the box\'s grid',
+                async () => drawnFraction(await overlayPixels(b, inside)) > 0.5, 60000);
+  await b.screenshot({ path: path.join(shots, 'shared-tools.png') });
+
+  // Another client removes the box, adds a disc probe and moves A's sphere: B follows.
+  const sessions = grpcService(pageServer.server.address);
+  try {
+    await sessions.call('RemoveTool', { session_id: sessionId, tool_id: volumeId });
+    const [x, y, z] = seen.probes[probeId].centre;
+    const radius = seen.probes[probeId].scale[0];
+    const disc = await sessions.call('AddProbe', { session_id: sessionId, probe: { disc: {
+      centre: { x: x + 0.2, y, z }, normal: { x: 0, y: 1, z: 0 }, radius } } });
+    const moved = { x, y: y + 0.1, z };
+    await sessions.call('UpdateProbe', { session_id: sessionId, tool_id: probeId,
+                                         probe: { sphere: { centre: moved, radius } } });
+    const scale = [radius, radius, radius];
+    await waitFor('page B drawing the added disc and the moved sphere, and no box', async () => {
+      const d = await drawn(b);
+      return near(d.probes[disc.tool_id], { centre: [x + 0.2, y, z], scale }) &&
+             near(d.probes[probeId], { centre: [moved.x, moved.y, moved.z], scale }) && !d.volumes[volumeId];
+    }, 60000);
+    await sessions.call('RemoveTool', { session_id: sessionId, tool_id: disc.tool_id });
+  } finally {
+    sessions.close();
+  }
+  assert.deepEqual(b.errors, []);
+  await b.close();
 });
