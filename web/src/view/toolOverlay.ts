@@ -32,19 +32,25 @@ export abstract class ToolOverlay<Def, Objects extends { def: Def; handle: THREE
   // Boxes and emitters do not turn.
   setMode(mode: GizmoMode): void { this.gizmo.setMode(mode === 'rotate' ? 'translate' : mode); }
 
-  // The tools to draw (definitions known to the page) and the one with the gizmo.
+  // The tools to draw (definitions known to the page) and the one with the gizmo; drawn again
+  // only when that changes (the session's list comes every 2 s, mostly the same).
   setTools(defs: Map<number, Def>, selected: number): void {
+    let changed = selected !== this.selected;
     for (const [id, o] of this.items) {
       const def = defs.get(id);
       if (!def) this.drop(id);
       else if (JSON.stringify(o.def) !== JSON.stringify(def)) { o.def = def; this.place(o); }
+      else continue;
+      changed = true;
     }
     for (const [id, def] of defs) {
       if (this.items.has(id)) continue;
       const o = this.create(id, def);
       this.items.set(id, o);
       this.place(o);
+      changed = true;
     }
+    if (!changed) return;
     this.selected = selected;
     const target = this.items.get(selected);
     if (target && !this.gizmo.dragging) this.gizmo.attach(target.handle);
