@@ -10,12 +10,11 @@
 #include "server/session_helpers.h"
 #include "session/environment_setting.h"
 #include "sppm/render_job.h"
+#include "support/test_scenes.h"
 
-#include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sstream>
-#include <unistd.h>
 
 namespace ls::test {
 namespace {
@@ -37,14 +36,6 @@ std::string floorGlb() {
     return {glb.begin(), glb.end()};
 }
 
-// A file of this test process's scratch folder.
-std::string scratch(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("lightscope-envmap-test-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    return (dir / name).string();
-}
-
 // An EXR of w x h pixels, `value(x, y)` cd/m^2 each, as file bytes.
 std::string exrBytes(const std::string& name, int w, int h, float (*value)(int, int)) {
     Image image(w, h);
@@ -55,7 +46,7 @@ std::string exrBytes(const std::string& name, int w, int h, float (*value)(int, 
             }
         }
     }
-    const std::string path = scratch(name);
+    const std::string path = test::tempPath(name);
     writeImage(path, image, ToneMap{});
     std::ifstream in(path, std::ios::binary);
     std::stringstream bytes;
@@ -124,7 +115,7 @@ TEST(EnvironmentMap, ASessionUnderAnUploadedMapEqualsTheEngineRunDirectly) {
     settings.sppm.seed = settings.trace.seed = kSeed;
     settings.photonsPerIteration = kPhotons;
     settings.environment.kind = EnvironmentSetting::Kind::File;
-    settings.environment.file = scratch("sky.exr");
+    settings.environment.file = test::tempPath("sky.exr");
     settings.environment.rotationDegrees = 30;
     applyEnvironment(direct, settings.environment);
     ThreadPool pool(2);

@@ -8,13 +8,12 @@
 #include "scene/scene_environment.h"
 #include "session/environment_setting.h"
 #include "session/live_session.h"
+#include "support/test_scenes.h"
 #include "support/trace_fixture.h"
 #include "trace/light_sampler.h"
 
-#include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 namespace ls {
 namespace {
@@ -123,16 +122,8 @@ TEST(SessionEdits, EmissionGivenByAnEditEmitsPhotons) {
     EXPECT_NEAR(live.probe(probe)->irradiance().y / expected, 1.0, 0.03);
 }
 
-// A path in this test process's scratch folder.
-std::string scratch(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("lightscope-environment-test-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    return (dir / name).string();
-}
-
 TEST(SessionEnvironment, UnreadableMapsAreBadInputNamedAsGiven) {
-    const std::string junk = scratch("junk.exr");
+    const std::string junk = test::tempPath("junk.exr");
     std::ofstream(junk) << "not an image";
     EnvironmentSetting setting;
     setting.kind = EnvironmentSetting::Kind::File;
@@ -146,12 +137,12 @@ TEST(SessionEnvironment, UnreadableMapsAreBadInputNamedAsGiven) {
         EXPECT_STREQ(e.what(), "environment map uploads/sky.exr cannot be read (missing, "
                                "damaged or not .hdr/.exr)");
     }
-    setting.file = scratch("missing.exr");
+    setting.file = test::tempPath("missing.exr");
     EXPECT_THROW(applyEnvironment(scene, setting), std::invalid_argument);
 }
 
 TEST(ImageRead, MoreThanTheAllowedPixelsIsRefusedFromTheHeader) {
-    const std::string path = scratch("eight_by_four.exr");
+    const std::string path = test::tempPath("eight_by_four.exr");
     writeImage(path, Image(8, 4), ToneMap{});
     EXPECT_EQ(readImage(path, 32).width, 8);
     EXPECT_THROW(readImage(path, 31), ImageTooLarge);

@@ -114,11 +114,15 @@ GltfBuilder largeTriangleScene(size_t targetTriangles) {
     return b;
 }
 
-std::filesystem::path writeTemp(const GltfBuilder& builder, const std::string& fileName) {
+std::filesystem::path tempPath(const std::string& fileName) {
     const auto dir =
         std::filesystem::temp_directory_path() / ("lightscope-tests-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
-    const auto path = dir / fileName;
+    return dir / fileName;
+}
+
+std::filesystem::path writeTemp(const GltfBuilder& builder, const std::string& fileName) {
+    const auto path = tempPath(fileName);
     builder.writeFile(path);
     return path;
 }

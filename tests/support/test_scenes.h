@@ -58,8 +58,11 @@ GltfBuilder glassSphereOverFloor();
 // 10) and "point_light" (50 cd at (3, 4, 3)); camera "camera". Deterministic.
 GltfBuilder largeTriangleScene(size_t targetTriangles);
 
-// Writes `builder` (GLB or .gltf by the extension of `fileName`) into a per-process temporary
-// directory and returns the file's path.
+// The path of `fileName` in a per-process temporary directory (made if missing).
+std::filesystem::path tempPath(const std::string& fileName);
+
+// Writes `builder` (GLB or .gltf by the extension of `fileName`) at tempPath(fileName) and
+// returns that path.
 std::filesystem::path writeTemp(const GltfBuilder& builder, const std::string& fileName);
 
 } // namespace ls::test
