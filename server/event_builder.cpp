@@ -79,7 +79,7 @@ FrameSource frameSource(const LiveSession& live, const pb::FrameSubscription& f)
             uint64_t(live.renderer().iterations())};
 }
 
-pb::Frame buildFrame(const FrameSource& source, const pb::FrameSubscription& f) {
+pb::Frame buildFrame(FrameSource source, const pb::FrameSubscription& f) {
     const FrameChoice choice = frameChoice(f);
     pb::Frame frame;
     frame.set_iteration(source.iteration);
@@ -88,7 +88,8 @@ pb::Frame buildFrame(const FrameSource& source, const pb::FrameSubscription& f) 
     Image image;
     ToneMap toneMap;
     if (choice.falseColour) {
-        const Image small = resizeToFit(source.image, int(f.max_width()), int(f.max_height()));
+        const Image small =
+            resizeToFit(std::move(source.image), int(f.max_width()), int(f.max_height()));
         const std::vector<float> values = falseColourValues(small, choice.quantity);
         FalseColourScale scale{f.logarithmic(), f.range_min(), f.range_max(), int(f.bands())};
         if (f.range_min() == 0 && f.range_max() == 0) {
@@ -119,7 +120,7 @@ pb::Frame buildFrame(const FrameSource& source, const pb::FrameSubscription& f) 
             frame.add_ticks(t.value);
         }
     } else {
-        image = resizeToFit(source.image, int(f.max_width()), int(f.max_height()));
+        image = resizeToFit(std::move(source.image), int(f.max_width()), int(f.max_height()));
         toneMap.exposure = f.fixed_exposure() ? f.exposure_ev() : automaticExposure(image);
     }
     frame.set_width(uint32_t(image.width));

@@ -30,7 +30,7 @@ struct FrameSource {
     uint64_t iteration = 0;
 };
 FrameSource frameSource(const LiveSession& live, const pb::FrameSubscription& frames);
-pb::Frame buildFrame(const FrameSource& source, const pb::FrameSubscription& frames);
+pb::Frame buildFrame(FrameSource source, const pb::FrameSubscription& frames);
 
 enum class Precision : uint8_t {
     Stream,

@@ -17,6 +17,7 @@ std::string serialised(google::protobuf::Message& canonical) {
 std::string frameCacheKey(const pb::FrameSubscription& frames) {
     pb::FrameSubscription k = frames;
     k.clear_max_rate_hz();
+    k.clear_taper_rate();
     if (isFalseColour(k)) { // a fixed colour mapping, no exposure
         k.clear_fixed_exposure();
         k.clear_exposure_ev();

@@ -15,6 +15,11 @@ int64_t nowTicks() {
     return std::chrono::steady_clock::now().time_since_epoch().count();
 }
 
+double secondsSince(int64_t ticks) {
+    return double(nowTicks() - ticks) * std::chrono::steady_clock::period::num /
+           std::chrono::steady_clock::period::den;
+}
+
 constexpr size_t kRatePasses = 8; // photons/s is measured over this many recent passes
 
 void setDefinition(pb::ToolInfo& t, const pb::ProbeDefinition& d) {
@@ -37,7 +42,8 @@ Session::Session(std::string id, std::string sceneId, const Scene& scene,
       limits_(limits), live_(std::make_unique<LiveSession>(scene, engine, camera, pool)),
       settings_(std::move(settings)),
       state_(paused ? pb::SESSION_STATE_PAUSED : pb::SESSION_STATE_RUNNING),
-      resetTime_(std::chrono::steady_clock::now()), lastActivity_(nowTicks()) {}
+      resetTime_(std::chrono::steady_clock::now()), sceneChangedTicks_(nowTicks()),
+      lastActivity_(nowTicks()) {}
 
 Session::~Session() {
     close();
@@ -48,11 +54,11 @@ void Session::touch() {
 }
 
 double Session::idleSeconds() const {
-    if (watcherCount() > 0) {
-        return 0;
-    }
-    return double(nowTicks() - lastActivity_.load()) * std::chrono::steady_clock::period::num /
-           std::chrono::steady_clock::period::den;
+    return watcherCount() > 0 ? 0 : secondsSince(lastActivity_.load());
+}
+
+double Session::secondsSinceSceneChange() const {
+    return secondsSince(sceneChangedTicks_.load());
 }
 
 void Session::setCamera(const Camera& camera) {
@@ -256,6 +262,7 @@ LiveSession::FirstLook Session::firstLook() const {
 
 void Session::sceneChanged(pb::SceneChangeReason reason) {
     sceneChangeReason_ = reason;
+    sceneChangedTicks_ = nowTicks();
     ++sceneVersion_;
 }
 
@@ -361,40 +368,45 @@ void Session::wakeWatchers() {
     }
 }
 
-std::shared_ptr<const pb::Event>
-Session::cachedEvent(const std::string& key, const std::function<pb::Event()>& build) const {
+std::shared_ptr<const pb::Event> Session::cachedEvent(const std::string& key,
+                                                      const std::function<pb::Event()>& build,
+                                                      std::optional<uint64_t> step) const {
     const uint64_t v = version_;
+    const uint64_t tag = step.value_or(v);
     std::promise<std::shared_ptr<const pb::Event>> built;
     {
         std::unique_lock lock(cacheMutex_);
-        if (const auto it = cache_.find(key); it != cache_.end() && it->second.version == v) {
+        if (const auto it = cache_.find(key); it != cache_.end() && it->second.tag == tag) {
             const auto event = it->second.event; // built, or being built by another watcher
             lock.unlock();
             return event.get();
         }
         // Only the current state's events are worth keeping: an older one is never asked for
-        // again.
+        // again. Stepped events stay until a later step of their key, or until room is needed.
+        const bool full = cache_.size() >= kMaxCachedEvents || cacheBytes_ >= kMaxCachedBytes;
         std::erase_if(cache_, [&](const auto& entry) {
-            if (entry.second.version >= v) {
-                return false;
+            const CachedEvent& e = entry.second;
+            const bool stale = e.stepped ? (entry.first == key && e.tag < tag) ||
+                                               (full && e.bytes > 0 && e.version < v)
+                                         : e.version < v;
+            if (stale) {
+                cacheBytes_ -= e.bytes;
             }
-            cacheBytes_ -= entry.second.bytes;
-            return true;
+            return stale;
         });
         if (cache_.contains(key) || cache_.size() >= kMaxCachedEvents ||
             cacheBytes_ >= kMaxCachedBytes) {
             lock.unlock(); // kept for a newer state meanwhile, or the cache is full
             return std::make_shared<const pb::Event>(build());
         }
-        cache_.emplace(key, CachedEvent{v, built.get_future().share(), 0});
+        cache_.emplace(key, CachedEvent{tag, step.has_value(), v, built.get_future().share(), 0});
     }
-    // This key's entry of version v is this call's until it is filled in (bytes > 0) or evicted;
+    // This key's entry of this tag is this call's until it is filled in (bytes > 0) or evicted;
     // with cacheMutex_ held.
     const auto ours = [&] {
         const auto it = cache_.find(key);
-        return it != cache_.end() && it->second.version == v && it->second.bytes == 0
-                   ? it
-                   : cache_.end();
+        return it != cache_.end() && it->second.tag == tag && it->second.bytes == 0 ? it
+                                                                                    : cache_.end();
     };
     try {
         auto event = std::make_shared<const pb::Event>(build());

@@ -108,6 +108,7 @@ public:
     pb::SessionState state() const { return state_.load(); }
     uint64_t version() const { return version_.load(); } // increases with every new state
     uint64_t sceneVersion() const { return sceneVersion_.load(); }
+    double secondsSinceSceneChange() const; // the view's age: camera, scene or settings
     SceneChange sceneChange() const;
     bool closed() const { return state() == pb::SESSION_STATE_CLOSED; }
 
@@ -129,9 +130,12 @@ public:
 
     // An event for `key` (event_cache_key.h) at the current version, built once per version for
     // all watchers while the cache has room: a watcher that asks while another builds it waits
-    // for that one's event instead of building its own.
+    // for that one's event instead of building its own. With a `step` (frame_taper.h), the event
+    // serves every watcher that asks with that step, over versions, until a later step's event
+    // replaces it; keys with steps must not be asked for without.
     std::shared_ptr<const pb::Event> cachedEvent(const std::string& key,
-                                                 const std::function<pb::Event()>& build) const;
+                                                 const std::function<pb::Event()>& build,
+                                                 std::optional<uint64_t> step = std::nullopt) const;
 
 private:
     void applyPending(std::unique_lock<std::mutex>& lock);
@@ -160,7 +164,8 @@ private:
     pb::SceneChangeReason sceneChangeReason_ = pb::SCENE_CHANGE_REASON_UNSPECIFIED;
     std::deque<std::pair<uint64_t, double>> recentPasses_; // photons and seconds of recent passes
     std::chrono::steady_clock::time_point resetTime_;
-    std::atomic<double> computeSeconds_{0}; // written by the scheduler, read by create() too
+    std::atomic<double> computeSeconds_{0};  // written by the scheduler, read by create() too
+    std::atomic<int64_t> sceneChangedTicks_; // steady_clock ticks of the last sceneChanged()
     std::atomic<int64_t> lastActivity_;
 
     mutable std::mutex watchersMutex_;
@@ -171,7 +176,9 @@ private:
     static constexpr size_t kMaxCachedEvents = 64;
     static constexpr size_t kMaxCachedBytes = 256u << 20;
     struct CachedEvent {
-        uint64_t version = 0;
+        uint64_t tag = 0;     // the step, or the version of an event without one
+        bool stepped = false; // kept over versions
+        uint64_t version = 0; // the session's version when it was built
         std::shared_future<std::shared_ptr<const pb::Event>> event;
         size_t bytes = 0; // 0 while it is being built
     };

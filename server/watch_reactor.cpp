@@ -6,6 +6,7 @@
 #include "server/convert.h"
 #include "server/event_builder.h"
 #include "server/event_cache_key.h"
+#include "server/frame_taper.h"
 
 #include <cmath>
 
@@ -215,11 +216,11 @@ pb::Event WatchReactor::build(const std::string& key) const {
         // The scene version changes under the session's lock, so reading it there tags the image
         // with the view it shows.
         uint64_t sceneVersion = 0;
-        const FrameSource source = session_->read([&](const LiveSession& live) {
+        FrameSource source = session_->read([&](const LiveSession& live) {
             sceneVersion = session_->sceneVersion();
             return frameSource(live, request_.frames());
         });
-        *event.mutable_frame() = buildFrame(source, request_.frames());
+        *event.mutable_frame() = buildFrame(std::move(source), request_.frames());
         event.mutable_frame()->set_scene_version(sceneVersion);
         return event;
     }
@@ -285,26 +286,41 @@ std::shared_ptr<const pb::Event> WatchReactor::nextEvent() {
             std::chrono::duration<double>(now - ch.sent).count() < interval) {
             continue;
         }
+        // Tapered frames go out once per step of the view's age, on a grid that every watcher of
+        // the session shares, and so share their encoding too. A session that stopped sends its
+        // last state as it is.
+        std::optional<uint64_t> step;
+        if (key == "frame" && request_.frames().taper_rate() &&
+            session_->state() == pb::SESSION_STATE_RUNNING) {
+            step = taperStep(session_->sceneVersion(), session_->secondsSinceSceneChange());
+            if (*step == ch.step) {
+                continue;
+            }
+        }
         if (ch.version > 0 && version > ch.version + 1) {
             metrics_.eventsSkipped += version - ch.version - 1;
         }
         cursor_ = (cursor_ + k + 1) % list.size();
         ch.version = version;
         ch.sent = now;
+        ch.step = step.value_or(0);
         // Events that depend only on the session's state and the subscription's parameters are
         // built once per state for every watcher with the same parameters.
         std::string cacheKey = key;
         if (key == "frame") {
-            cacheKey += frameKey_;
+            cacheKey += step ? "tapered" + frameKey_ : frameKey_;
         } else if (key.rfind("probe:", 0) == 0) {
             cacheKey += probeKey_;
         } else if (key.rfind("paths:", 0) == 0) {
             cacheKey += pathsKey_;
         }
-        auto event = session_->cachedEvent(cacheKey, [&] {
-            ++metrics_.eventsBuilt;
-            return build(key);
-        });
+        auto event = session_->cachedEvent(
+            cacheKey,
+            [&] {
+                ++metrics_.eventsBuilt;
+                return build(key);
+            },
+            step);
         if (event->event_case() == pb::Event::EVENT_NOT_SET) {
             continue; // the tool is gone
         }
@@ -312,6 +328,7 @@ std::shared_ptr<const pb::Event> WatchReactor::nextEvent() {
             // The view changed while the frame was built: its announcement goes first, the frame
             // (again, at the next wake) after it.
             ch.version = 0;
+            ch.step = 0;
             if (auto changed = announce(event->frame().scene_version())) {
                 return changed;
             }

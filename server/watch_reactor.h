@@ -40,6 +40,7 @@ private:
     struct Channel {
         uint64_t version = 0; // session version of the last state sent
         std::chrono::steady_clock::time_point sent{};
+        uint64_t step = 0; // tapered frames: the step sent (frame_taper.h)
     };
     void schedule();
     void sendNext(); // with mutex_ held

@@ -10,5 +10,6 @@
 namespace ls {
 
 std::vector<float> displayEncode(std::span<const float> linear, const ToneMap& toneMap);
+Image displayEncode(const Image& linear, const ToneMap& toneMap); // the same, as an image
 
 } // namespace ls

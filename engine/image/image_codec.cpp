@@ -49,12 +49,10 @@ std::string encodeImage(const Image& image, ImageEncoding encoding, const ToneMa
     if (encoding == ImageEncoding::Half) {
         return encodeHalf(image.data);
     }
-    Image display(image.width, image.height);
-    display.data = displayEncode(image.data, toneMap);
-    return imageFiles().encode(display, encoding == ImageEncoding::Jpeg);
+    return imageFiles().encode(displayEncode(image, toneMap), encoding == ImageEncoding::Jpeg);
 }
 
-Image resizeToFit(const Image& image, int maxWidth, int maxHeight) {
+Image resizeToFit(Image image, int maxWidth, int maxHeight) {
     if (maxWidth <= 0 || maxHeight <= 0 || (image.width <= maxWidth && image.height <= maxHeight)) {
         return image;
     }

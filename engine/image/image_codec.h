@@ -27,7 +27,7 @@ std::string encodeHalf(std::span<const float> values);
 std::vector<float> decodeHalf(std::string_view bytes);
 
 // The image box-filtered down (area-weighted) so it fits in maxWidth x maxHeight with its aspect
-// ratio kept; returned unchanged when it already fits or a limit is 0.
-Image resizeToFit(const Image& image, int maxWidth, int maxHeight);
+// ratio kept; returned unchanged (not copied, when moved in) when it already fits or a limit is 0.
+Image resizeToFit(Image image, int maxWidth, int maxHeight);
 
 } // namespace ls

@@ -38,6 +38,14 @@ std::vector<float> displayEncode(std::span<const float> linear, const ToneMap& t
     return out;
 }
 
+Image displayEncode(const Image& linear, const ToneMap& toneMap) {
+    Image display;
+    display.width = linear.width;
+    display.height = linear.height;
+    display.data = displayEncode(linear.data, toneMap);
+    return display;
+}
+
 float automaticExposure(const Image& image) {
     std::vector<float> lum;
     lum.reserve(size_t(image.width) * size_t(image.height));
@@ -73,9 +81,7 @@ void writeImage(const std::string& path, const Image& image, const ToneMap& tone
     }
     attributes.emplace_back("lightscope:exposure_ev", std::to_string(toneMap.exposure));
     attributes.emplace_back("oiio:ColorSpace", "sRGB");
-    Image display(image.width, image.height);
-    display.data = displayEncode(image.data, toneMap);
-    imageFiles().write(path, display, true, attributes);
+    imageFiles().write(path, displayEncode(image, toneMap), true, attributes);
 }
 
 Image readImage(const std::string& path, uint64_t maxPixels) {

@@ -1,9 +1,11 @@
 // The session's event cache against a real server: watchers whose subscriptions differ in ways
 // that do not change an event's bytes (rates, unknown fields) or that do (sizes) leave the
-// server's memory bounded however many of them come and go, and watchers that arrive together
-// share one encode.
+// server's memory bounded however many of them come and go, watchers that arrive together share
+// one encode, and tapered watchers share theirs however they arrived.
 #include "server/session_helpers.h"
 
+#include <atomic>
+#include <chrono>
 #include <google/protobuf/unknown_field_set.h>
 #include <gtest/gtest.h>
 #include <thread>
@@ -91,6 +93,43 @@ TEST(StreamEventCache, WatchersArrivingTogetherShareOneEncode) {
     }
     EXPECT_EQ(frames, kWatchers);
     EXPECT_EQ(metricValue(server, "lightscope_stream_events_built_total") - before, 1);
+    EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+// Tapered frames (FrameSubscription.taper_rate) go out on a grid of the view's age that all
+// watchers share, so watchers that joined at different moments (here 150 ms apart, out of phase
+// with any one watcher's own timer) still share each step's encode: from 2 s to 6 s of the view's
+// age there are about 1 + ln 3 / ln 1.1 ~ 13 steps, and 8 watchers receive some 90 frames.
+TEST(StreamEventCache, TaperedWatchersShareEachStepsEncode) {
+    ServerProcess server;
+    const DemoSession demo = openDemoSession(server, fixedSettings(128, 4000, 1, 0));
+    const auto opened = std::chrono::steady_clock::now();
+    std::this_thread::sleep_until(opened + std::chrono::seconds(2));
+    const double before = metricValue(server, "lightscope_stream_events_built_total");
+    const double sentBefore = metricValue(server, "lightscope_stream_events_sent_total");
+    pb::WatchRequest w;
+    w.set_session_id(demo.sessionId);
+    w.mutable_frames()->set_taper_rate(true);
+    constexpr int kWatchers = 8;
+    std::atomic<int> frames{0};
+    std::vector<std::thread> watchers;
+    for (int i = 0; i < kWatchers; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(150));
+        watchers.emplace_back([&] {
+            const auto until = opened + std::chrono::seconds(6);
+            watchUntil(server, w, [&](const pb::Event& e) {
+                frames += e.has_frame() ? 1 : 0;
+                return std::chrono::steady_clock::now() >= until;
+            });
+        });
+    }
+    for (std::thread& t : watchers) {
+        t.join();
+    }
+    const double built = metricValue(server, "lightscope_stream_events_built_total") - before;
+    const double sent = metricValue(server, "lightscope_stream_events_sent_total") - sentBefore;
+    EXPECT_GE(frames.load(), 2 * kWatchers);
+    EXPECT_LE(built * 3, sent) << built << " frames built, " << sent << " sent";
     EXPECT_EQ(server.stop(), 0) << server.output();
 }
 

@@ -4,7 +4,9 @@
 #include "server/session_helpers.h"
 
 #include <atomic>
+#include <chrono>
 #include <gtest/gtest.h>
+#include <optional>
 #include <thread>
 
 namespace ls::test {
@@ -120,6 +122,54 @@ TEST(Stream, ManyWatchersShareOneSessionAndMetricsCountThem) {
     ASSERT_NE(sent, std::string::npos) << metrics;
     EXPECT_GE(std::stod(metrics.substr(sent + sample.size())), 3.0 * kWatchers);
     EXPECT_EQ(httpGet(server.httpPort(), "/healthz"), "ok\n");
+    EXPECT_EQ(server.stop(), 0) << server.output();
+}
+
+// FrameSubscription.taper_rate: a still view's frames come once per step of its age, steps 10 %
+// longer each, so from 2 s to 4 s after the view appeared at most 1 + ln 2 / ln 1.1 ~ 8.3 of them
+// (load only makes fewer);
+// untapered, the same session sends one per pass up to 30 per second. A camera change brings the
+// full rate back: at least 5 frames in its first second (the session's 64 x 64 passes of 4,000
+// photons take a few milliseconds; 5 per second allows a pass of 200 ms on a loaded machine).
+TEST(Stream, TaperedFramesSlowDownAsTheViewConvergesAndComeBackOnACameraChange) {
+    ServerProcess server;
+    const DemoSession demo = openDemoSession(server, fixedSettings(64, 4000, 1, 0));
+    pb::WatchRequest w;
+    w.set_session_id(demo.sessionId);
+    w.mutable_frames()->set_taper_rate(true);
+    using Clock = std::chrono::steady_clock;
+    const auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
+    std::optional<Clock::time_point> first, changed;
+    int convergingFrames = 0, changedFrames = 0;
+    bool moved = false;
+    EXPECT_TRUE(watchUntil(server, w, [&](const pb::Event& e) {
+        const auto now = Clock::now();
+        if (e.has_scene_changed()) {
+            changed = now;
+        }
+        if (!e.has_frame()) {
+            return false;
+        }
+        if (!first) {
+            first = now;
+        }
+        const double age = seconds(now - *first);
+        if (changed) {
+            if (seconds(now - *changed) > 1) {
+                return true;
+            }
+            ++changedFrames;
+        } else if (age >= 2 && age < 4) {
+            ++convergingFrames;
+        } else if (age >= 4 && !moved) {
+            moved = true;
+            setCamera(server, newView(demo.sessionId));
+        }
+        return false;
+    }));
+    EXPECT_LE(convergingFrames, 9);
+    EXPECT_GE(convergingFrames, 2); // tapered, not stopped
+    EXPECT_GE(changedFrames, 5);
     EXPECT_EQ(server.stop(), 0) << server.output();
 }
 

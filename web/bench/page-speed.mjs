@@ -16,11 +16,14 @@
 // Prints JSON with medians. On a machine of two cores or more the server runs on CPU 0 and
 // Chromium (with this script) on the others, so that the photon rates compare the server's
 // own cost of watchers, not the browsers' rendering, which runs elsewhere in a deployment.
+// SwiftShader (Chromium's software WebGL) pins one rendering thread to each core of the machine,
+// whatever the affinity it inherits, so every Chromium thread is pinned again once the pages are
+// open.
 //
 //   npm --prefix web run build && scripts/npm-install.sh
 //   LIGHTSCOPE_SERVER=build-test/server/lightscope-server node web/bench/page-speed.mjs \
 //     [--seconds S] [--drags N] [--opens N] [--watchers N]
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawnSync } from 'node:child_process';
 import { availableParallelism } from 'node:os';
 import { parseArgs } from 'node:util';
 import {
@@ -51,6 +54,19 @@ if (pinned) execFileSync('taskset', ['-a', '-p', '-c', `1-${cpus - 1}`, String(p
 const server = await startPageServer();
 if (pinned) execFileSync('taskset', ['-a', '-p', '-c', '0', String(server.server.proc.pid)], { stdio: 'ignore' });
 const browser = await launchBrowser();
+
+// Every thread of Chromium's processes (this process's descendants but the server) off CPU 0.
+function pinBrowserOffServer() {
+  if (!pinned) return;
+  const descendants = (pid) => {
+    const children = spawnSync('pgrep', ['-P', String(pid)], { encoding: 'utf8' }).stdout
+      .split('\n').filter(Boolean).map(Number).filter((c) => c !== server.server.proc.pid);
+    return children.flatMap((c) => [c, ...descendants(c)]);
+  };
+  for (const pid of descendants(process.pid)) {
+    spawnSync('taskset', ['-a', '-p', '-c', `1-${cpus - 1}`, String(pid)], { stdio: 'ignore' });
+  }
+}
 const sessions = grpcService(server.server.address);
 
 async function photonsTotal() {
@@ -68,6 +84,7 @@ const firstFrame = (page) => waitFor('the first frame', async () => (await image
 async function openLive(viewport) {
   const page = await openPage(browser, server.base + '/', viewport);
   await firstFrame(page);
+  pinBrowserOffServer();
   await page.getByTestId('connection').filter({ hasText: 'live' }).waitFor({ timeout: 60000 });
   return page;
 }
@@ -104,6 +121,7 @@ await page.context().close();
 for (const tool of (await sessions.call('GetSession', { session_id: id })).tools) {
   await sessions.call('RemoveTool', { session_id: id, tool_id: tool.tool_id });
 }
+pinBrowserOffServer();
 const idleBefore = await photonRate();
 const pages = [];
 // Small pages (frames of 640 px), so that Chromium on its core keeps up with ten of them.

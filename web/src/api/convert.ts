@@ -113,10 +113,12 @@ const mapValue = {
 } as const;
 
 // Frames sized to the canvas (`size` device pixels on the longer side): JPEG previews while
-// the camera moves, PNG otherwise (false colour always PNG: its colours are read back).
+// the camera moves, PNG otherwise (false colour always PNG: its colours are read back). A still
+// view's frames taper off as it converges (FrameSubscription.taper_rate); previews come at the
+// server's full rate.
 export function frameSubscription(f: FalseColourState, exposure: number | null, size: number,
                                   preview: boolean): FrameSubscription {
-  const common = { maxWidth: size, maxHeight: size, maxRateHz: preview ? 30 : 0 };
+  const common = { maxWidth: size, maxHeight: size, maxRateHz: preview ? 30 : 0, taperRate: !preview };
   if (f.on) {
     return create(FrameSubscriptionSchema, {
       ...common, kind: FrameKind.FALSE_COLOUR, encoding: FrameEncoding.PNG,

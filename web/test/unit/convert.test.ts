@@ -1,15 +1,17 @@
 // UI state to API messages: selections with filters become light-path expressions; light
-// paths read "30 % Lamp → Mirror (S) → probe"; the throttle and the backoff.
+// paths read "30 % Lamp → Mirror (S) → probe"; frames: previews at full rate, still views tapered;
+// the throttle and the backoff.
 import { create } from '@bufbuild/protobuf';
 import { describe, expect, it, vi } from 'vitest';
 import {
-  emitterDefinition, filterExpression, probeDefinition, selectionMessage, volumeDefinition,
+  emitterDefinition, filterExpression, frameSubscription, probeDefinition, selectionMessage,
+  volumeDefinition,
 } from '../../src/api/convert';
 import { backoffSeconds } from '../../src/api/sessionStream';
 import { SelectionPreset } from '../../src/gen/lightscope/v1/common_pb';
-import { InteractionEvent, LightPathSchema } from '../../src/gen/lightscope/v1/events_pb';
+import { FrameEncoding, InteractionEvent, LightPathSchema } from '../../src/gen/lightscope/v1/events_pb';
 import { pathLabel } from '../../src/lightPaths';
-import { defaultSelection } from '../../src/state/uiState';
+import { defaultSelection, defaultState } from '../../src/state/uiState';
 import { throttle } from '../../src/throttle';
 
 describe('selections', () => {
@@ -47,6 +49,15 @@ describe('tool definitions', () => {
                                   selection: defaultSelection() });
     expect([e.radius, e.spawnPerStep, e.speed, e.lifetimeSteps, e.trailLength, e.attract, e.followReflections])
       .toEqual([0.25, 5, 0.5, 40, 12, true, true]);
+  });
+});
+
+describe('frame subscriptions', () => {
+  it('asks for JPEG previews at the full rate while moving, tapered PNG frames when still', () => {
+    const still = frameSubscription(defaultState().falseColour, null, 640, false);
+    expect(still).toMatchObject({ encoding: FrameEncoding.PNG, taperRate: true, maxRateHz: 0, maxWidth: 640 });
+    const moving = frameSubscription(defaultState().falseColour, null, 160, true);
+    expect(moving).toMatchObject({ encoding: FrameEncoding.JPEG, taperRate: false, maxRateHz: 30 });
   });
 });
 
