@@ -122,6 +122,7 @@ uint32_t Session::addTool(const std::function<uint32_t(LiveSession&)>& add,
     }
     const uint32_t id = add(*live_);
     toolLog_[id] = definition;
+    toolKinds_ = std::make_shared<const ToolKinds>(live_->tools());
     ++version_;
     return id;
 }
@@ -147,6 +148,7 @@ void Session::removeTool(uint32_t id) {
         throw notFound("tool " + std::to_string(id) + " in session " + id_);
     }
     toolLog_.erase(id);
+    toolKinds_ = std::make_shared<const ToolKinds>(live_->tools());
     ++version_;
 }
 

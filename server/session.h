@@ -98,6 +98,11 @@ public:
     // What survives a restart: the settings and camera asked for last, edits, tools, paused.
     SessionRecord record() const;
 
+    // The session's tools and their kinds, without taking the session's lock (watchers ask on
+    // every wake, and the lock is held through each gather).
+    using ToolKinds = std::map<uint32_t, ToolKind>;
+    std::shared_ptr<const ToolKinds> toolKinds() const { return toolKinds_.load(); }
+
     // Reads the live state under the session's lock.
     template <class F> auto read(F&& f) const {
         std::lock_guard lock(mutex_);
@@ -159,6 +164,7 @@ private:
     std::atomic<bool> cameraPending_{false};    // pendingCamera_ is set: the trace's gather stops
     std::vector<pb::EditSceneRequest> editLog_; // every edit, for the record
     std::map<uint32_t, ToolDefinitionProto> toolLog_; // every tool's definition, for the record
+    std::atomic<std::shared_ptr<const ToolKinds>> toolKinds_{std::make_shared<const ToolKinds>()};
     std::atomic<bool> wakeQueued_{false};
     std::atomic<uint64_t> version_{1}, sceneVersion_{1};
     pb::SceneChangeReason sceneChangeReason_ = pb::SCENE_CHANGE_REASON_UNSPECIFIED;

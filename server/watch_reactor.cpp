@@ -179,8 +179,7 @@ std::vector<std::pair<std::string, double>> WatchReactor::channels() const {
     if (request_.has_frames()) {
         out.emplace_back("frame", interval(request_.frames().max_rate_hz()));
     }
-    const auto tools = session_->read([](const LiveSession& l) { return l.tools(); });
-    for (const auto& [id, kind] : tools) {
+    for (const auto& [id, kind] : *session_->toolKinds()) {
         const std::string n = std::to_string(id);
         if (kind == ToolKind::Probe && request_.has_probes() &&
             wanted(request_.probes().tool_ids(), id)) {
