@@ -370,6 +370,17 @@ void Session::wakeWatchers() {
     }
 }
 
+void Session::wakeOnEncoders(SessionWatcher* watcher) {
+    watcher->addRef();
+    const auto wake = [watcher] {
+        watcher->wake();
+        watcher->release();
+    };
+    if (!encoders_.post(wake)) {
+        wake(); // the encoders are stopping or flooded: wake it here
+    }
+}
+
 std::shared_ptr<const pb::Event> Session::cachedEvent(const std::string& key,
                                                       const std::function<pb::Event()>& build,
                                                       std::optional<uint64_t> step) const {

@@ -129,6 +129,8 @@ public:
     size_t watcherCount() const;
     // Queues one wake of every watcher on the encoders (one queued wake covers later calls).
     void wakeWatchers();
+    // Queues a wake of this watcher on the encoders (holding a reference to it until it ran).
+    void wakeOnEncoders(SessionWatcher* watcher);
     // Seconds since the last call or watcher activity.
     double idleSeconds() const;
     void touch();

@@ -119,7 +119,9 @@ void WatchReactor::OnWriteDone(bool ok) {
         std::lock_guard lock(mutex_);
         finishStatus_ = grpc::Status(grpc::StatusCode::CANCELLED, "the client went away");
     }
-    wake();
+    // The next event may be a frame to encode: on the encoders, not on gRPC's callback thread,
+    // which every other stream's and call's callbacks wait for.
+    session_->wakeOnEncoders(this);
 }
 
 void WatchReactor::OnCancel() {
