@@ -55,14 +55,14 @@ if [ "${LIGHTSCOPE_QUICK:-0}" != "1" ]; then
   # gRPC is not instrumented: tests/server/tsan.supp says what that hides and what it does not.
   # Every process writes its reports to its own file under the log folder; any file fails the run
   # (a race in a server process does not fail the test that drove it).
-  tsan_server_tests=(lightscope-server stream_test concurrency_test heavy_calls_test
-                     http_port_test request_validation_test scene_upload_test
+  tsan_server_tests=(lightscope-server stream_test event_cache_test concurrency_test
+                     heavy_calls_test http_port_test request_validation_test scene_upload_test
                      session_restart_test session_tools_test)
   cmake --build "$root/build-tsan" --parallel "$(nproc)" --target "${tsan_server_tests[@]}"
   tsan_logs=$(mktemp -d)
   TSAN_OPTIONS="halt_on_error=0 history_size=4 ignore_noninstrumented_modules=1 second_deadlock_stack=1 suppressions=$root/tests/server/tsan.supp log_path=$tsan_logs/report" \
     ctest --test-dir "$root/build-tsan" --output-on-failure --timeout 900 \
-    -R 'Stream\.|ServerConcurrency|HeavyCalls|HttpPort|RequestValidation|SceneUpload|SessionRestart|SessionTools'
+    -R 'Stream\.|StreamEventCache\.(WatchersArriving|Tapered)|ServerConcurrency|HeavyCalls|HttpPort|RequestValidation|SceneUpload|SessionRestart|SessionTools'
   if compgen -G "$tsan_logs/report.*" >/dev/null; then
     cat "$tsan_logs"/report.*
     echo "ThreadSanitizer reported races in the server tests (above)" >&2
