@@ -12,7 +12,8 @@
 //   - bytes per second the page receives (Chromium's network events, all responses) with a
 //     sphere probe, a 64³ volume and an emitter of 1,000 particles on, for SECONDS (default 20);
 //   - the server's photons/s (lightscope_photons_total from /metrics) with 10 pages watching
-//     the image, against none before and after, SECONDS each.
+//     the image, against none before and after, SECONDS each, and where the server's CPU went
+//     meanwhile: cores used by each of its threads, by name (ls-scheduler renders; see README).
 // Prints JSON with medians. On a machine of two cores or more the server runs on CPU 0 and
 // Chromium (with this script) on the others, so that the photon rates compare the server's
 // own cost of watchers, not the browsers' rendering, which runs elsewhere in a deployment.
@@ -24,6 +25,7 @@
 //   LIGHTSCOPE_SERVER=build-test/server/lightscope-server node web/bench/page-speed.mjs \
 //     [--seconds S] [--drags N] [--opens N] [--watchers N]
 import { execFileSync, spawnSync } from 'node:child_process';
+import { readdirSync, readFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { parseArgs } from 'node:util';
 import {
@@ -73,10 +75,26 @@ async function photonsTotal() {
   const text = await (await fetch(`${server.base}/metrics`)).text();
   return Number(/^lightscope_photons_total (\S+)$/m.exec(text)[1]);
 }
+// CPU seconds (user + system) of the server's threads, summed by thread name.
+function threadSeconds() {
+  const pid = server.server.proc.pid, tick = 100; // USER_HZ on Linux
+  const out = {};
+  for (const task of readdirSync(`/proc/${pid}/task`)) {
+    const stat = readFileSync(`/proc/${pid}/task/${task}/stat`, 'utf8');
+    const name = stat.slice(stat.indexOf('(') + 1, stat.lastIndexOf(')'));
+    const fields = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
+    out[name] = (out[name] ?? 0) + (Number(fields[11]) + Number(fields[12])) / tick;
+  }
+  return out;
+}
+// Photons per second over SECONDS, and the cores each server thread used meanwhile (over 0.002).
 async function photonRate() {
-  const [n0, t0] = [await photonsTotal(), performance.now()];
+  const [n0, cpu0, t0] = [await photonsTotal(), threadSeconds(), performance.now()];
   await sleep(seconds * 1000);
-  return ((await photonsTotal()) - n0) / ((performance.now() - t0) / 1000);
+  const [n1, cpu1, dt] = [await photonsTotal(), threadSeconds(), (performance.now() - t0) / 1000];
+  const cores = Object.fromEntries(Object.entries(cpu1).map(([k, v]) => [k, round((v - (cpu0[k] ?? 0)) / dt, 3)])
+    .filter(([, v]) => v > 0.002));
+  return { rate: (n1 - n0) / dt, cores };
 }
 const imageData = (page) => page.evaluate(() => ({ ...document.getElementById('image').dataset }));
 const firstFrame = (page) => waitFor('the first frame', async () => (await imageData(page)).firstFrameMs, 120000);
@@ -130,7 +148,7 @@ const watched = await photonRate();
 for (const p of pages) await p.context().close();
 await sleep(2000);
 const idleAfter = await photonRate();
-const idle = (idleBefore + idleAfter) / 2;
+const idle = (idleBefore.rate + idleAfter.rate) / 2;
 
 sessions.close();
 await browser.close();
@@ -144,6 +162,8 @@ console.log(JSON.stringify({
                                max: round(Math.max(...drag.totals.from_input)) },
   camera_drag_steps_median_ms: Object.fromEntries(Object.entries(drag.steps).map(([k, v]) => [k, round(median(v))])),
   page_bytes_per_second_probe_volume_particles: Math.round(bytesPerSecond),
-  photons_per_second: { idle: Math.round(idle), idle_before: Math.round(idleBefore), idle_after: Math.round(idleAfter),
-                        watched: Math.round(watched), watchers, ratio: round(watched / idle, 3), goal_ratio: 0.95 },
+  photons_per_second: { idle: Math.round(idle), idle_before: Math.round(idleBefore.rate),
+                        idle_after: Math.round(idleAfter.rate), watched: Math.round(watched.rate), watchers,
+                        ratio: round(watched.rate / idle, 3), goal_ratio: 0.95 },
+  server_cores_by_thread: { idle_before: idleBefore.cores, watched: watched.cores },
 }, null, 1));
