@@ -84,6 +84,12 @@ public:
     grpc::ServerUnaryReactor* UpdateProbe(grpc::CallbackServerContext* c,
                                           const pb::UpdateProbeRequest* r,
                                           pb::ToolInfo* out) override;
+    grpc::ServerUnaryReactor* UpdateVolume(grpc::CallbackServerContext* c,
+                                           const pb::UpdateVolumeRequest* r,
+                                           pb::ToolInfo* out) override;
+    grpc::ServerUnaryReactor* UpdateEmitter(grpc::CallbackServerContext* c,
+                                            const pb::UpdateEmitterRequest* r,
+                                            pb::ToolInfo* out) override;
     grpc::ServerUnaryReactor* RemoveTool(grpc::CallbackServerContext* c, const pb::ToolRef* r,
                                          pb::RemoveToolResponse* out) override;
     grpc::ServerUnaryReactor* QueryLightPaths(grpc::CallbackServerContext* c,

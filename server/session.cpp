@@ -115,40 +115,54 @@ void Session::close(bool shuttingDown) {
 
 uint32_t Session::addTool(const std::function<uint32_t(LiveSession&)>& add,
                           const ToolDefinitionProto& definition) {
-    std::lock_guard lock(mutex_);
-    if (live_->tools().size() >= limits_.maxToolsPerSession) {
-        throw limitExceeded("--max-tools", limits_.maxToolsPerSession,
-                            "the session's number of probes, volumes and emitters");
+    uint32_t id = 0;
+    {
+        std::lock_guard lock(mutex_);
+        if (toolKinds_.load()->size() >= limits_.maxToolsPerSession) {
+            throw limitExceeded("--max-tools", limits_.maxToolsPerSession,
+                                "the session's number of probes, volumes and emitters");
+        }
+        id = add(*live_);
+        toolLog_[id] = definition;
+        toolsChanged();
     }
-    const uint32_t id = add(*live_);
-    toolLog_[id] = definition;
-    toolKinds_ = std::make_shared<const ToolKinds>(live_->tools());
-    ++version_;
+    wakeWatchers();
     return id;
 }
 
-void Session::updateProbe(uint32_t id, ProbeDefinition definition,
-                          const pb::ProbeDefinition& proto) {
-    std::lock_guard lock(mutex_);
-    if (!live_->probe(id)) {
-        throw notFound("probe " + std::to_string(id) + " in session " + id_);
+void Session::updateTool(uint32_t id,
+                         const std::function<ToolDefinition(const LiveSession&)>& convert,
+                         const ToolDefinitionProto& definition) {
+    {
+        std::lock_guard lock(mutex_);
+        const auto tools = toolKinds_.load();
+        if (const auto it = tools->find(id);
+            it == tools->end() || size_t(it->second) != definition.index()) {
+            throw notFound(std::string(toolKindName(ToolKind(definition.index()))) + " " +
+                           std::to_string(id) + " in session " + id_);
+        }
+        live_->updateTool(id, convert(*live_));
+        toolLog_[id] = definition;
+        toolsChanged();
     }
-    const RenderSettings& settings = live_->settings();
-    checkSessionMemory(live_->estimatedBytes(settings, id) +
-                           estimatedToolBytes(definition, settings),
-                       limits_.maxSessionMemoryBytes, "probe " + std::to_string(id));
-    live_->updateProbe(id, std::move(definition));
-    toolLog_[id] = proto;
-    ++version_;
+    wakeWatchers();
 }
 
 void Session::removeTool(uint32_t id) {
-    std::lock_guard lock(mutex_);
-    if (!live_->removeTool(id)) {
-        throw notFound("tool " + std::to_string(id) + " in session " + id_);
+    {
+        std::lock_guard lock(mutex_);
+        if (!live_->removeTool(id)) {
+            throw notFound("tool " + std::to_string(id) + " in session " + id_);
+        }
+        toolLog_.erase(id);
+        toolsChanged();
     }
-    toolLog_.erase(id);
+    wakeWatchers();
+}
+
+void Session::toolsChanged() {
     toolKinds_ = std::make_shared<const ToolKinds>(live_->tools());
+    ++toolsVersion_;
     ++version_;
 }
 
@@ -181,6 +195,7 @@ pb::SessionInfo Session::info() const {
     const SessionProgress p = progress();
     toProto(p, sceneVersion_, *out.mutable_progress());
     std::lock_guard lock(mutex_);
+    out.set_tools_version(toolsVersion_); // the list below is of this version
     *out.mutable_settings() = settings_;
     toProto(live_->camera(), *out.mutable_camera());
     for (const auto& [toolId, kind] : live_->tools()) {

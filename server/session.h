@@ -91,8 +91,10 @@ public:
     // `add` adds the tool that `definition` describes and returns its id.
     uint32_t addTool(const std::function<uint32_t(LiveSession&)>& add,
                      const ToolDefinitionProto& definition);
-    // NOT_FOUND for an unknown probe.
-    void updateProbe(uint32_t id, ProbeDefinition definition, const pb::ProbeDefinition& proto);
+    // Replaces tool `id`'s definition with what `convert` makes of `definition`, keeping the id;
+    // NOT_FOUND when the session has no tool `id` of that kind.
+    void updateTool(uint32_t id, const std::function<ToolDefinition(const LiveSession&)>& convert,
+                    const ToolDefinitionProto& definition);
     void removeTool(uint32_t id);            // NOT_FOUND for an unknown tool
     void continueToolIdsFrom(uint32_t next); // a restored session: ids as before the restart
     // What survives a restart: the settings and camera asked for last, edits, tools, paused.
@@ -102,6 +104,8 @@ public:
     // every wake, and the lock is held through each gather).
     using ToolKinds = std::map<uint32_t, ToolKind>;
     std::shared_ptr<const ToolKinds> toolKinds() const { return toolKinds_.load(); }
+    // Increases with every tool added, updated or removed (ToolsChanged events).
+    uint64_t toolsVersion() const { return toolsVersion_.load(); }
 
     // Reads the live state under the session's lock.
     template <class F> auto read(F&& f) const {
@@ -148,7 +152,8 @@ private:
     void applyPending(std::unique_lock<std::mutex>& lock);
     void sceneChanged(pb::SceneChangeReason reason); // with mutex_ held
     void settled();                                  // with mutex_ held: changesPending_ again
-    LiveSession::FirstLook firstLook() const;        // what a camera change shows at once
+    void toolsChanged();                      // with mutex_ held: a new tool snapshot and versions
+    LiveSession::FirstLook firstLook() const; // what a camera change shows at once
     void forEachWatcher(const std::function<void(SessionWatcher*)>& f);
 
     const std::string id_, sceneId_;
@@ -168,7 +173,7 @@ private:
     std::map<uint32_t, ToolDefinitionProto> toolLog_; // every tool's definition, for the record
     std::atomic<std::shared_ptr<const ToolKinds>> toolKinds_{std::make_shared<const ToolKinds>()};
     std::atomic<bool> wakeQueued_{false};
-    std::atomic<uint64_t> version_{1}, sceneVersion_{1};
+    std::atomic<uint64_t> version_{1}, sceneVersion_{1}, toolsVersion_{1};
     pb::SceneChangeReason sceneChangeReason_ = pb::SCENE_CHANGE_REASON_UNSPECIFIED;
     std::deque<std::pair<uint64_t, double>> recentPasses_; // photons and seconds of recent passes
     std::chrono::steady_clock::time_point resetTime_;

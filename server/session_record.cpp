@@ -29,8 +29,6 @@ template <class Message> Message fromJson(const nlohmann::json& json) {
     return message;
 }
 
-constexpr const char* kToolKinds[] = {"probe", "volume", "emitter"}; // variant index order
-
 } // namespace
 
 fs::path sessionRecordPath(const fs::path& folder, const std::string& id) {
@@ -43,7 +41,7 @@ void writeSessionRecord(const fs::path& folder, const SessionRecord& r) {
         std::visit(
             [&](const auto& d) {
                 tools.push_back({{"id", tool.first},
-                                 {"kind", kToolKinds[tool.second.index()]},
+                                 {"kind", toolKindName(ToolKind(tool.second.index()))},
                                  {"definition", toJson(d)}});
             },
             tool.second);

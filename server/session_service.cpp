@@ -29,9 +29,29 @@ auto copiedTool(Session& session, uint32_t id, const char* kind, Source source) 
     return std::move(*copy);
 }
 
-void toolInfo(uint32_t id, ToolKind kind, pb::ToolInfo& out) {
+void toolInfo(uint32_t id, const ToolDefinitionProto& definition, pb::ToolInfo& out) {
     out.set_tool_id(id);
-    out.set_kind(toProto(kind));
+    out.set_kind(toProto(ToolKind(definition.index())));
+}
+
+// Add<Kind>: the new tool's id and kind.
+template <class Request>
+void addedTool(SessionManager& sessions, const Limits& limits, const Request& r,
+               const ToolDefinitionProto& definition, pb::ToolInfo& out) {
+    auto session = sessionOf(sessions, r);
+    const uint32_t id = addTool(*session, limits, definition);
+    sessions.save(*session);
+    toolInfo(id, definition, out);
+}
+
+// Update<Kind>: the same id, a new definition.
+template <class Request>
+void updatedTool(SessionManager& sessions, const Limits& limits, const Request& r,
+                 const ToolDefinitionProto& definition, pb::ToolInfo& out) {
+    auto session = sessionOf(sessions, r);
+    updateTool(*session, limits, r.tool_id(), definition);
+    sessions.save(*session);
+    toolInfo(r.tool_id(), definition, out);
 }
 
 } // namespace
@@ -161,10 +181,7 @@ grpc::ServerUnaryReactor* SessionServiceImpl::AddProbe(grpc::CallbackServerConte
                                                        const pb::AddProbeRequest* r,
                                                        pb::ToolInfo* out) {
     return guardUnary(env_, "AddProbe", c, [&] {
-        auto session = sessionOf(sessions_, *r);
-        const uint32_t id = addTool(*session, limits_, ToolDefinitionProto(r->probe()));
-        sessions_.save(*session);
-        toolInfo(id, ToolKind::Probe, *out);
+        addedTool(sessions_, limits_, *r, ToolDefinitionProto(r->probe()), *out);
     });
 }
 
@@ -172,10 +189,7 @@ grpc::ServerUnaryReactor* SessionServiceImpl::AddVolume(grpc::CallbackServerCont
                                                         const pb::AddVolumeRequest* r,
                                                         pb::ToolInfo* out) {
     return guardUnary(env_, "AddVolume", c, [&] {
-        auto session = sessionOf(sessions_, *r);
-        const uint32_t id = addTool(*session, limits_, ToolDefinitionProto(r->volume()));
-        sessions_.save(*session);
-        toolInfo(id, ToolKind::Volume, *out);
+        addedTool(sessions_, limits_, *r, ToolDefinitionProto(r->volume()), *out);
     });
 }
 
@@ -183,10 +197,7 @@ grpc::ServerUnaryReactor* SessionServiceImpl::AddEmitter(grpc::CallbackServerCon
                                                          const pb::AddEmitterRequest* r,
                                                          pb::ToolInfo* out) {
     return guardUnary(env_, "AddEmitter", c, [&] {
-        auto session = sessionOf(sessions_, *r);
-        const uint32_t id = addTool(*session, limits_, ToolDefinitionProto(r->emitter()));
-        sessions_.save(*session);
-        toolInfo(id, ToolKind::Emitter, *out);
+        addedTool(sessions_, limits_, *r, ToolDefinitionProto(r->emitter()), *out);
     });
 }
 
@@ -194,12 +205,23 @@ grpc::ServerUnaryReactor* SessionServiceImpl::UpdateProbe(grpc::CallbackServerCo
                                                           const pb::UpdateProbeRequest* r,
                                                           pb::ToolInfo* out) {
     return guardUnary(env_, "UpdateProbe", c, [&] {
-        auto session = sessionOf(sessions_, *r);
-        const ProbeDefinition probe = session->read(
-            [&](const LiveSession& live) { return probeFromProto(r->probe(), live.scene()); });
-        session->updateProbe(r->tool_id(), probe, r->probe());
-        sessions_.save(*session);
-        toolInfo(r->tool_id(), ToolKind::Probe, *out);
+        updatedTool(sessions_, limits_, *r, ToolDefinitionProto(r->probe()), *out);
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::UpdateVolume(grpc::CallbackServerContext* c,
+                                                           const pb::UpdateVolumeRequest* r,
+                                                           pb::ToolInfo* out) {
+    return guardUnary(env_, "UpdateVolume", c, [&] {
+        updatedTool(sessions_, limits_, *r, ToolDefinitionProto(r->volume()), *out);
+    });
+}
+
+grpc::ServerUnaryReactor* SessionServiceImpl::UpdateEmitter(grpc::CallbackServerContext* c,
+                                                            const pb::UpdateEmitterRequest* r,
+                                                            pb::ToolInfo* out) {
+    return guardUnary(env_, "UpdateEmitter", c, [&] {
+        updatedTool(sessions_, limits_, *r, ToolDefinitionProto(r->emitter()), *out);
     });
 }
 

@@ -1,4 +1,4 @@
-// Adding tools from their API definitions; see session_tools.h.
+// Adding and updating tools from their API definitions; see session_tools.h.
 #include "server/session_tools.h"
 
 #include "server/api_error.h"
@@ -31,24 +31,40 @@ uint32_t addDefinition(LiveSession& live, EmitterDefinition d) {
     return live.addEmitter(std::move(d));
 }
 
-constexpr const char* kWhat[] = {"the new probe", "the new volume", "the new emitter"};
+// The engine's definition, checked against --max-session-memory in place of tool `replacing`
+// (0: a new tool).
+ToolDefinition checkedDefinition(const LiveSession& live, const Limits& limits,
+                                 const ToolDefinitionProto& definition, uint32_t replacing) {
+    const std::string kind = toolKindName(ToolKind(definition.index()));
+    const std::string what = replacing ? kind + " " + std::to_string(replacing) : "the new " + kind;
+    return std::visit(
+        [&](const auto& proto) -> ToolDefinition {
+            auto d = engineDefinition(proto, live.scene(), limits);
+            const RenderSettings& settings = live.settings();
+            checkSessionMemory(live.estimatedBytes(settings, replacing) +
+                                   estimatedToolBytes(d, settings),
+                               limits.maxSessionMemoryBytes, what);
+            return d;
+        },
+        definition);
+}
 
 } // namespace
 
 uint32_t addTool(Session& session, const Limits& limits, const ToolDefinitionProto& definition) {
     return session.addTool(
         [&](LiveSession& live) {
-            return std::visit(
-                [&](const auto& proto) {
-                    auto d = engineDefinition(proto, live.scene(), limits);
-                    const RenderSettings& settings = live.settings();
-                    checkSessionMemory(live.estimatedBytes(settings) +
-                                           estimatedToolBytes(d, settings),
-                                       limits.maxSessionMemoryBytes, kWhat[definition.index()]);
-                    return addDefinition(live, std::move(d));
-                },
-                definition);
+            return std::visit([&](auto d) { return addDefinition(live, std::move(d)); },
+                              checkedDefinition(live, limits, definition, 0));
         },
+        definition);
+}
+
+void updateTool(Session& session, const Limits& limits, uint32_t id,
+                const ToolDefinitionProto& definition) {
+    session.updateTool(
+        id,
+        [&](const LiveSession& live) { return checkedDefinition(live, limits, definition, id); },
         definition);
 }
 

@@ -26,6 +26,13 @@ bool wanted(const google::protobuf::RepeatedField<uint32_t>& ids, uint32_t id) {
     return ids.empty() || std::find(ids.begin(), ids.end(), id) != ids.end();
 }
 
+// Records `version` as the one sent; whether it is to be announced (not the stream's first).
+bool recordSent(uint64_t& sent, uint64_t version) {
+    const bool first = sent == 0;
+    sent = version;
+    return !first;
+}
+
 } // namespace
 
 void validateWatchRequest(const pb::WatchRequest& r, const Limits&) {
@@ -62,7 +69,8 @@ WatchReactor::WatchReactor(std::shared_ptr<Session> session, pb::WatchRequest re
     : session_(std::move(session)), request_(std::move(request)), limits_(limits),
       metrics_(metrics), frameKey_(frameCacheKey(request_.frames())),
       probeKey_(probeCacheKey(request_.probes())),
-      pathsKey_(lightPathCacheKey(request_.light_paths())) {
+      pathsKey_(lightPathCacheKey(request_.light_paths())),
+      toolsVersionSent_(request_.tools_version()) {
     // Check and count in one step, so that parallel Watch calls cannot all pass the limit.
     int64_t open = metrics_.streamClients.load();
     do {
@@ -258,9 +266,7 @@ pb::Event WatchReactor::build(const std::string& key) const {
 }
 
 std::shared_ptr<const pb::Event> WatchReactor::announce(uint64_t sceneVersion) {
-    const bool first = sceneVersionSent_ == 0;
-    sceneVersionSent_ = sceneVersion;
-    if (first) {
+    if (!recordSent(sceneVersionSent_, sceneVersion)) {
         return nullptr;
     }
     auto event = std::make_shared<pb::Event>();
@@ -270,9 +276,23 @@ std::shared_ptr<const pb::Event> WatchReactor::announce(uint64_t sceneVersion) {
     return event;
 }
 
+std::shared_ptr<const pb::Event> WatchReactor::announceTools(uint64_t toolsVersion) {
+    if (!recordSent(toolsVersionSent_, toolsVersion)) {
+        return nullptr;
+    }
+    auto event = std::make_shared<pb::Event>();
+    event->mutable_tools_changed()->set_tools_version(toolsVersion);
+    return event;
+}
+
 std::shared_ptr<const pb::Event> WatchReactor::nextEvent() {
     if (const uint64_t sceneVersion = session_->sceneVersion(); sceneVersion != sceneVersionSent_) {
         if (auto changed = announce(sceneVersion)) {
+            return changed;
+        }
+    }
+    if (const uint64_t toolsVersion = session_->toolsVersion(); toolsVersion != toolsVersionSent_) {
+        if (auto changed = announceTools(toolsVersion)) {
             return changed;
         }
     }

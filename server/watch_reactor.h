@@ -47,6 +47,9 @@ private:
     std::shared_ptr<const pb::Event> nextEvent();
     // Records the scene version sent; the SceneChanged event for it (none for the first).
     std::shared_ptr<const pb::Event> announce(uint64_t sceneVersion);
+    // Records the tools version sent; the ToolsChanged event for it (none for the first, unless
+    // the client said which version it has).
+    std::shared_ptr<const pb::Event> announceTools(uint64_t toolsVersion);
     std::vector<std::pair<std::string, double>> channels() const; // key, min interval (s)
     pb::Event build(const std::string& key) const;
     void finish(grpc::Status status);
@@ -63,6 +66,7 @@ private:
     std::shared_ptr<const pb::Event> inFlight_;
     std::map<std::string, Channel> sent_;
     uint64_t sceneVersionSent_ = 0;
+    uint64_t toolsVersionSent_; // the client's at the start (WatchRequest.tools_version)
     size_t cursor_ = 0;
 };
 

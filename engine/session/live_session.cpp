@@ -309,10 +309,11 @@ uint32_t LiveSession::addEmitter(EmitterDefinition definition) {
     return add({std::move(definition), nullptr});
 }
 
-void LiveSession::updateProbe(uint32_t id, ProbeDefinition definition) {
+void LiveSession::updateTool(uint32_t id, ToolDefinition definition) {
     auto it = tools_.find(id);
-    if (it == tools_.end() || !std::holds_alternative<ProbeDefinition>(it->second.definition)) {
-        throw std::out_of_range("no probe " + std::to_string(id) + " in this session");
+    if (it == tools_.end() || it->second.definition.index() != definition.index()) {
+        throw std::out_of_range("no " + std::string(toolKindName(ToolKind(definition.index()))) +
+                                " " + std::to_string(id) + " in this session");
     }
     Tool tool{std::move(definition), nullptr};
     tool.consumer = makeConsumer(tool);

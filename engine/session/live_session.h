@@ -63,6 +63,13 @@ struct SceneEdits {
 Scene editedScene(const Scene& scene, const SceneEdits& edits);
 
 enum class ToolKind : uint8_t { Probe, Volume, Emitter };
+// "probe", "volume", "emitter": for messages and records.
+constexpr const char* toolKindName(ToolKind kind) {
+    constexpr const char* kNames[] = {"probe", "volume", "emitter"};
+    return kNames[size_t(kind)];
+}
+// A tool's definition; its index is its ToolKind.
+using ToolDefinition = std::variant<ProbeDefinition, VolumeDefinition, EmitterDefinition>;
 
 class LiveSession {
 public:
@@ -109,8 +116,9 @@ public:
     uint32_t addProbe(ProbeDefinition definition);
     uint32_t addVolume(VolumeDefinition definition);
     uint32_t addEmitter(EmitterDefinition definition);
-    // Replaces a probe's definition, clearing it; throws std::out_of_range for an unknown probe.
-    void updateProbe(uint32_t id, ProbeDefinition definition);
+    // Replaces a tool's definition under the same id, clearing what it gathered; throws
+    // std::out_of_range when there is no tool `id` of the definition's kind.
+    void updateTool(uint32_t id, ToolDefinition definition);
     // Returns false when there is no such tool.
     bool removeTool(uint32_t id);
     // The id the next tool gets. A session restored after a restart continues from its saved one,
@@ -136,7 +144,7 @@ public:
 
 private:
     struct Tool {
-        std::variant<ProbeDefinition, VolumeDefinition, EmitterDefinition> definition;
+        ToolDefinition definition;
         std::unique_ptr<SegmentConsumer> consumer;
     };
     std::unique_ptr<SegmentConsumer> makeConsumer(const Tool& tool) const;

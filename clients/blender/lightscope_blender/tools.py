@@ -1,8 +1,8 @@
 # Owns the tools as Blender objects: the definition an Empty tagged as a probe, volume box or
 # particle emitter stands for (in the server's axes), and keeping the session's tools in step
 # with them (add, update, remove with its results) through the request thread: every tool Empty
-# when a session opens, then only the Empties a depsgraph update named. Probes change by
-# UpdateProbe; volumes and emitters have no update call, so a changed one is removed and added.
+# when a session opens, then only the Empties a depsgraph update named. A changed tool keeps its
+# server id (UpdateProbe, UpdateVolume, UpdateEmitter); one that changed kind is removed and added.
 import dataclasses
 
 from mathutils import Vector
@@ -52,10 +52,6 @@ def definition(obj):
     return "emitter", args
 
 
-def _add(client, session_id, kind, args):
-    return getattr(client, "add_" + kind)(session_id, **args).tool_id
-
-
 def sync(scene, names=None):
     """Main thread: sends what changed among the tool Empties of `names` (objects a depsgraph
     update named; None: every object of the scene) and removes the tools whose Empty left the
@@ -92,18 +88,16 @@ def sync(scene, names=None):
         LINK.tools[name] = new_state
 
         def job(kind=kind, args=args, old=old):
-            if old is not None and kind == "probe":
-                return client.update_probe(sid, old, **args).tool_id
             if old is not None:
-                client.remove_tool(sid, old)
-            return _add(client, sid, kind, args)
+                return getattr(client, "update_" + kind)(sid, old, **args).tool_id
+            return getattr(client, "add_" + kind)(sid, **args).tool_id
 
         def done(tool_id, state=new_state):
             state.tool_id, state.pending = tool_id, False
             LINK.report_success()
 
-        def failed(error, state=new_state, kept=old if kind == "probe" else None):
-            state.tool_id, state.pending = kept, False  # a refused UpdateProbe keeps the old
+        def failed(error, state=new_state, kept=old):
+            state.tool_id, state.pending = kept, False  # a refused update keeps the old
             LINK.report_error(error)
 
         LINK.submit(job, done, failed)

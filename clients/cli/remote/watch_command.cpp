@@ -204,6 +204,11 @@ public:
                          static_cast<unsigned long long>(e.scene_changed().scene_version()),
                          enumWord(e.scene_changed().reason()).c_str());
             break;
+        case pb::Event::kToolsChanged:
+            newline();
+            std::fprintf(stderr, "watch: the session's tools changed (tools version %llu)\n",
+                         static_cast<unsigned long long>(e.tools_changed().tools_version()));
+            break;
         case pb::Event::kError:
             newline();
             std::fprintf(stderr, "warning: server: %s\n", e.error().message().c_str());

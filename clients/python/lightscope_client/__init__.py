@@ -14,6 +14,7 @@ from .client import (
     camera,
     decode_float,
     decode_half,
+    emitter_definition,
     enum_number,
     enum_word,
     enum_word_of,
@@ -28,6 +29,7 @@ from .client import (
     to_half_precision,
     to_selection,
     vec3,
+    volume_definition,
     volume_radiance,
 )
 
@@ -41,6 +43,7 @@ __all__ = [
     "camera",
     "decode_float",
     "decode_half",
+    "emitter_definition",
     "enum_number",
     "enum_word",
     "enum_word_of",
@@ -55,5 +58,6 @@ __all__ = [
     "to_half_precision",
     "to_selection",
     "vec3",
+    "volume_definition",
     "volume_radiance",
 ]

@@ -317,8 +317,8 @@ class WatchStream:
 
 
 def event_key(event):
-    """"frame", "progress", "scene_changed", "error", or "probe:ID" (likewise light_paths,
-    volume, particles): the key under which EventPump keeps an event."""
+    """"frame", "progress", "scene_changed", "tools_changed", "error", or "probe:ID" (likewise
+    light_paths, volume, particles): the key under which EventPump keeps an event."""
     kind = event.WhichOneof("event")
     if kind in ("probe", "light_paths", "volume", "particles"):
         return "%s:%d" % (kind, getattr(event, kind).tool_id)
@@ -436,6 +436,25 @@ def probe_definition(centre, radius, normal=None, side="", resolution=0, selecti
     else:
         definition.disc.CopyFrom(build(pb.sessions.DiscShape, centre=vec3(centre),
                                        normal=vec3(normal), radius=radius, side=side))
+    _set_selection(definition, selection)
+    return definition
+
+
+def volume_definition(centre, half_extent=None, axis_x=None, axis_y=None, resolution=0,
+                      density=0.0, selection=None):
+    """A VolumeDefinition (see Client.add_volume)."""
+    definition = pb.sessions.VolumeDefinition(centre=vec3(centre), resolution=resolution,
+                                              density=density)
+    for field, value in (("half_extent", half_extent), ("axis_x", axis_x), ("axis_y", axis_y)):
+        if value is not None:
+            getattr(definition, field).CopyFrom(vec3(value))
+    _set_selection(definition, selection)
+    return definition
+
+
+def emitter_definition(centre, radius, selection=None, **fields):
+    """An EmitterDefinition (see Client.add_emitter)."""
+    definition = pb.sessions.EmitterDefinition(centre=vec3(centre), radius=radius, **fields)
     _set_selection(definition, selection)
     return definition
 
@@ -626,25 +645,37 @@ class Client:
         """AddVolume: a box (centre, half extents in m, orthonormal axes; unset = the scene
         bounds and world axes) of resolution^3 voxels (0 = 64) that shows scattered light of
         `density` (1/m, 0 = 1). Returns ToolInfo (kind TOOL_KIND_VOLUME)."""
-        definition = pb.sessions.VolumeDefinition(centre=vec3(centre), resolution=resolution,
-                                                  density=density)
-        for field, value in (("half_extent", half_extent), ("axis_x", axis_x),
-                             ("axis_y", axis_y)):
-            if value is not None:
-                getattr(definition, field).CopyFrom(vec3(value))
-        _set_selection(definition, selection)
+        definition = volume_definition(centre, half_extent, axis_x, axis_y, resolution, density,
+                                       selection)
         req = pb.sessions.AddVolumeRequest(session_id=session_id, volume=definition)
         return self._call(self.sessions.AddVolume, req)
+
+    def update_volume(self, session_id, tool_id, centre, half_extent=None, axis_x=None,
+                      axis_y=None, resolution=0, density=0.0, selection=None):
+        """UpdateVolume: replaces volume `tool_id`'s definition (arguments as add_volume); its
+        grid starts again. Returns ToolInfo."""
+        definition = volume_definition(centre, half_extent, axis_x, axis_y, resolution, density,
+                                       selection)
+        req = pb.sessions.UpdateVolumeRequest(session_id=session_id, tool_id=tool_id,
+                                              volume=definition)
+        return self._call(self.sessions.UpdateVolume, req)
 
     def add_emitter(self, session_id, centre, radius, selection=None, **fields):
         """AddEmitter: a particle emitter sphere (centre, radius in m). `fields` are the other
         EmitterDefinition fields (spawn_per_step, lifetime_steps, speed, trail_length,
         particle_radius, max_particles, attract, follow_reflections). Returns ToolInfo (kind
         TOOL_KIND_EMITTER)."""
-        definition = pb.sessions.EmitterDefinition(centre=vec3(centre), radius=radius, **fields)
-        _set_selection(definition, selection)
+        definition = emitter_definition(centre, radius, selection, **fields)
         req = pb.sessions.AddEmitterRequest(session_id=session_id, emitter=definition)
         return self._call(self.sessions.AddEmitter, req)
+
+    def update_emitter(self, session_id, tool_id, centre, radius, selection=None, **fields):
+        """UpdateEmitter: replaces emitter `tool_id`'s definition (arguments as add_emitter);
+        its particles start again. Returns ToolInfo."""
+        definition = emitter_definition(centre, radius, selection, **fields)
+        req = pb.sessions.UpdateEmitterRequest(session_id=session_id, tool_id=tool_id,
+                                               emitter=definition)
+        return self._call(self.sessions.UpdateEmitter, req)
 
     def remove_tool(self, session_id, tool_id):
         self._call(self.sessions.RemoveTool,
@@ -712,12 +743,15 @@ class Client:
                           pb.sessions.ToolRef(session_id=session_id, tool_id=tool_id))
 
     def watch(self, session_id, frames=None, probes=None, progress=False, light_paths=None,
-              volumes=None, particles=None, timeout=None):
+              volumes=None, particles=None, timeout=None, tools_version=0):
         """Opens Watch and returns a WatchStream of Events. Each subscription is a dict of the
         fields of its message, enums by word or number (e.g. frames={"encoding": "half",
         "max_rate_hz": 10}), the message itself, or None for none; frames=True means beauty
-        frames in half floats."""
-        req = pb.events.WatchRequest(session_id=session_id, progress=progress)
+        frames in half floats. Every stream has tools_changed events; `tools_version` (the
+        SessionInfo.tools_version the caller has) makes the first one come at once when the
+        session's tools changed since."""
+        req = pb.events.WatchRequest(session_id=session_id, progress=progress,
+                                     tools_version=tools_version)
         subs = (("frames", frames, pb.events.FrameSubscription),
                 ("probes", probes, pb.events.ProbeSubscription),
                 ("light_paths", light_paths, pb.events.LightPathSubscription),

@@ -186,6 +186,80 @@ class ClientCallsTest(ClientTestCase):
             self.assertAlmostEqual(got / want, 1.0, delta=4.0 / math.sqrt(photons))
         c.close_session(sid)
 
+    def test_update_volume_and_emitter_keep_their_ids_and_start_again(self):
+        """UpdateVolume and UpdateEmitter replace the definitions under the same ids: the
+        session lists the new ones, one tools version later each; what the tools gathered
+        starts again (the moved volume exports an empty grid of its new box, the moved emitter
+        holds only its first spawn, of age 0, in its new sphere) until the session runs on. UpdateVolume of a probe's id is
+        NOT_FOUND, and a refused update keeps the old definition."""
+        sid = self.session(2)
+        c = self.client
+        volume = c.add_volume(sid, CENTRE, (1.0, 1.0, 1.0), resolution=32).tool_id
+        emitter = c.add_emitter(sid, CENTRE, 0.2, max_particles=50).tool_id
+        probe = c.add_probe(sid, CENTRE, 0.1).tool_id
+        c.resume_session(sid)
+        self.wait_finished(c, sid)
+        self.assertGreater(max(lc.volume_radiance(c.export_volume(sid, volume))), 0.0)
+        before = c.get_session(sid).tools_version
+
+        box = (0.0, 0.5, 0.0), (0.5, 0.5, 0.5)
+        self.assertEqual(c.update_volume(sid, volume, box[0], box[1], resolution=32).tool_id,
+                         volume)
+        self.assertEqual(c.update_emitter(sid, emitter, (0.0, 1.5, 0.0), 0.1).tool_id, emitter)
+        info = c.get_session(sid)
+        self.assertEqual(info.tools_version, before + 2)
+        self.assertEqual(sorted(t.tool_id for t in info.tools), sorted([volume, emitter, probe]))
+        listed = {t.tool_id: t for t in info.tools}
+        self.assertEqual(listed[volume].volume.half_extent, lc.vec3(box[1]))
+        self.assertAlmostEqual(listed[emitter].emitter.centre.y, 1.5, places=6)
+        moved = c.export_volume(sid, volume)
+        self.assertEqual((moved.centre, moved.half_extent), (lc.vec3(box[0]), lc.vec3(box[1])))
+        self.assertEqual(max(lc.volume_radiance(moved)), 0.0)
+        with c.watch(sid, particles={}, timeout=WATCH_TIMEOUT) as stream:
+            states = next(e.particles for e in stream if e.HasField("particles"))
+        self.assertEqual((states.tool_id, states.spawned, len(states.particles)), (emitter, 10, 10))
+        for p in states.particles:
+            self.assertEqual(p.age, 0)
+            self.assertLessEqual(math.dist((p.position.x, p.position.y, p.position.z),
+                                           (0.0, 1.5, 0.0)), 0.1 * 1.0001)
+
+        self.assertStatus(grpc.StatusCode.NOT_FOUND, c.update_volume, sid, probe, CENTRE)
+        self.assertStatus(grpc.StatusCode.NOT_FOUND, c.update_emitter, sid, volume + 100,
+                          CENTRE, 0.1)
+        self.assertStatus(grpc.StatusCode.INVALID_ARGUMENT, c.update_volume, sid, volume,
+                          CENTRE, (-1.0, 1.0, 1.0))
+        after = c.get_session(sid)
+        self.assertEqual(after.tools_version, before + 2)
+        self.assertEqual({t.tool_id: t for t in after.tools}[volume], listed[volume])
+        c.close_session(sid)
+
+    def test_watchers_hear_of_tool_changes(self):
+        """Every watcher gets ToolsChanged for another client's AddProbe, UpdateProbe and
+        RemoveTool, at the version GetSession then shows, whatever it subscribed to; a stream
+        that says which version it has starts with one only when the session's is newer."""
+        sid = self.session(1)
+        c = self.client
+        start = c.get_session(sid).tools_version
+        with c.watch(sid, timeout=WATCH_TIMEOUT) as stream:
+            tool = c.add_probe(sid, CENTRE, 0.1).tool_id
+            added = next(stream).tools_changed.tools_version
+            self.assertEqual(added, start + 1)
+            c.update_probe(sid, tool, CENTRE, 0.2)
+            self.assertEqual(next(stream).tools_changed.tools_version, start + 2)
+            c.remove_tool(sid, tool)
+            self.assertEqual(next(stream).tools_changed.tools_version, start + 3)
+        self.assertEqual(c.get_session(sid).tools_version, start + 3)
+        with c.watch(sid, progress=True, tools_version=start + 1,
+                     timeout=WATCH_TIMEOUT) as stream:
+            first = next(stream)
+        self.assertEqual(first.WhichOneof("event"), "tools_changed")
+        self.assertEqual(first.tools_changed.tools_version, start + 3)
+        with c.watch(sid, progress=True, tools_version=start + 3,
+                     timeout=WATCH_TIMEOUT) as stream:
+            first = next(stream)
+        self.assertEqual(first.WhichOneof("event"), "progress")
+        c.close_session(sid)
+
     def test_volume_stream_matches_the_export(self):
         """The streamed LOG8_ZLIB volume decodes to the exported float32 one within half a
         quantisation step, and voxels below max x 2^-16 decode to zero."""
