@@ -1,5 +1,5 @@
 // Owns the particle tool's wiring: "+ emitter" then a click on a surface places an emitter
-// above it, the gizmo and the panel replace it, and each streamed ParticleStates goes to the
+// above it, the gizmo and the panel update it, and each streamed ParticleStates goes to the
 // overlay (trails and moving heads) and, with the distance moved per step, to the panel.
 import type * as THREE from 'three';
 import { emitterDefinition } from './api/convert';
@@ -7,7 +7,7 @@ import type { ParticleStates } from './gen/lightscope/v1/events_pb';
 import { meanStepDistance, type ParticleState } from './particleMotion';
 import { EmitterPanel } from './panels/emitterPanel';
 import { defaultSelection, type EmitterDef } from './state/uiState';
-import { addTool, knownDefs, removeTool, type ToolContext } from './toolContext';
+import { addTool, knownDefs, removeTool, updateTool, type ToolContext } from './toolContext';
 import { ParticleOverlay } from './view/particleOverlay';
 
 const round2 = (v: number) => Number(v.toPrecision(2));
@@ -17,15 +17,17 @@ export function setupEmitters(ctx: ToolContext, onPlace: () => void) {
   const previous = new Map<number, { iteration: bigint; particles: ParticleState[] }>();
   let ids: number[] = [];
 
-  const add = (def: EmitterDef, replacing = 0) => void addTool(ctx, 'AddEmitter', def,
-    () => ctx.api.sessions.addEmitter({ sessionId: ctx.sessionId, emitter: emitterDefinition(def) }), replacing);
+  const add = (def: EmitterDef) => void addTool(ctx, 'AddEmitter', def,
+    () => ctx.api.sessions.addEmitter({ sessionId: ctx.sessionId, emitter: emitterDefinition(def) }));
+  const update = (id: number, def: EmitterDef) => void updateTool(ctx, 'UpdateEmitter', id, def,
+    () => ctx.api.sessions.updateEmitter({ sessionId: ctx.sessionId, toolId: id, emitter: emitterDefinition(def) }));
   const panel = new EmitterPanel(ctx.store, ctx.selection, {
     place: onPlace,
     remove: (id) => void removeTool(ctx, id),
-    update: (id, def) => add(def, id),
+    update,
     setMode: (mode) => overlay.setMode(mode),
   });
-  overlay.onEdit = (id, def) => add(def, id);
+  overlay.onEdit = update;
   const redraw = () => overlay.setTools(knownDefs(ctx.store, ids, ['emitter']), ctx.store.get().selected);
   ctx.store.subscribe((s, p) => { if (s.tools !== p.tools || s.selected !== p.selected) redraw(); });
 

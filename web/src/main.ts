@@ -30,7 +30,7 @@ import { Store } from './state/store';
 import type { ProbeDef, SelectionState } from './state/uiState';
 import { decodeState, encodeState } from './state/url';
 import { throttle } from './throttle';
-import { addTool, knownDefs, removeTool, setToolDef, type ToolContext } from './toolContext';
+import { addTool, knownDefs, removeTool, updateTool, type ToolContext } from './toolContext';
 import { ToolSync } from './toolSync';
 import { applyCamera, readCamera } from './view/cameraSync';
 import { ImageLayer } from './view/imageLayer';
@@ -153,7 +153,7 @@ async function start(): Promise<void> {
       const s = store.get();
       image.logScale = s.falseColour.log;
       const request: WatchInit = {
-        sessionId, progress: true,
+        sessionId, progress: true, toolsVersion: sync.version,
         frames: frameSubscription(s.falseColour, s.exposure, moving ? Math.max(96, Math.round(size / 4)) : size, moving),
         probes: { plot: true, cubeMap: true, maxRateHz: 4 },
         lightPaths: { epsilon: s.epsilon, maxRateHz: 2,
@@ -198,10 +198,8 @@ async function start(): Promise<void> {
     api, sessionId, store, viewer, selection: selectionContext, diagonal, call, bounds,
     refreshTools: () => sync.refresh(),
   };
-  const updateProbe = (id: number, def: ProbeDef) => void call('UpdateProbe', async () => {
-    await api.sessions.updateProbe({ sessionId, toolId: id, probe: probeDefinition(def) });
-    setToolDef(store, id, def);
-  });
+  const updateProbe = (id: number, def: ProbeDef) => void updateTool(tools, 'UpdateProbe', id, def,
+    () => api.sessions.updateProbe({ sessionId, toolId: id, probe: probeDefinition(def) }));
   const probePanel = new ProbePanel(store, selectionContext, names, {
     place: (kind) => setPlacing(kind),
     remove: (id) => void removeTool(tools, id),
@@ -229,7 +227,6 @@ async function start(): Promise<void> {
     const selected = store.get().selected;
     if (selected && !current.tools.some((t) => t.toolId === selected)) store.set({ selected: 0 });
   }
-  sync.poll();
   await call('GetSession', () => sync.refresh());
 
   // Another viewer moved the camera: follow it, or offer to.
@@ -275,6 +272,7 @@ async function start(): Promise<void> {
           if (!ownVersions.has(sessionVersion)) void sessionCameraChanged();
         }
         break;
+      case 'toolsChanged': sync.changed(event.value.toolsVersion); break;
       case 'error': notice(`server: ${event.value.message}`); break;
       default: break;
     }

@@ -1,8 +1,6 @@
 // Owns what every tool's wiring shares: the session, the page's calls and messages, and the
-// tool definitions kept in the UI state (and so in the URL; ToolSync adds the session's): set,
-// remove, and replace, which is how volumes and emitters change (the API has UpdateProbe only:
-// the new tool is added first, then the old one removed, and the new id takes over the
-// selection).
+// tool definitions kept in the UI state (and so in the URL; ToolSync adds the session's): add,
+// update (the same id) and remove.
 import type { Api } from './api/client';
 import type { SceneBounds } from './api/toolDefinitions';
 import type { ToolInfo } from './gen/lightscope/v1/sessions_pb';
@@ -46,16 +44,19 @@ export async function removeTool(ctx: ToolContext, id: number): Promise<void> {
   });
 }
 
-// Adds a tool with `add` and selects it; with `replacing`, removes that one afterwards.
+// Adds a tool with `add` and selects it.
 export async function addTool(ctx: ToolContext, what: string, def: ToolDef,
-                              add: () => Promise<ToolInfo>, replacing = 0): Promise<void> {
+                              add: () => Promise<ToolInfo>): Promise<void> {
   const tool = await ctx.call(what, add);
   if (!tool) return;
   setToolDef(ctx.store, tool.toolId, def);
   ctx.store.set({ selected: tool.toolId });
-  if (replacing) {
-    await ctx.call('RemoveTool', () => ctx.api.sessions.removeTool({ sessionId: ctx.sessionId, toolId: replacing }));
-    setToolDef(ctx.store, replacing, null);
-  }
   await ctx.call('GetSession', () => ctx.refreshTools());
+}
+
+// Gives tool `id` the definition `def` with `update` (UpdateProbe, UpdateVolume or
+// UpdateEmitter); a refused update leaves the tool as it was.
+export async function updateTool(ctx: ToolContext, what: string, id: number, def: ToolDef,
+                                 update: () => Promise<ToolInfo>): Promise<void> {
+  if (await ctx.call(what, update)) setToolDef(ctx.store, id, def);
 }

@@ -1,6 +1,7 @@
 // Owns keeping the page's tools in step with the session's: GetSession's list (every viewer's
-// tools), read every 2 s, after the page's own changes, and when the stream brings an update of
-// a tool the list lacks (the stream has no event for tools added or changed). Each answer goes
+// tools), read after the page's own changes, when the stream says the tools changed (ToolsChanged,
+// for a version newer than the one shown) and when it brings an update of a tool the list lacks
+// (a stream opened before the page's first list). Each answer goes
 // to `show` (the panels and overlays), after the definitions the page can draw and edit are
 // taken into the UI state: another viewer's tools are drawn as the page's own, and the session's
 // definition wins over one this page held, unless the two make the same tool (the page's keeps
@@ -12,20 +13,23 @@ import type { SessionInfo, ToolInfo } from './gen/lightscope/v1/sessions_pb';
 import type { Store } from './state/store';
 import type { UiState } from './state/uiState';
 
-const pollMs = 2000;
-
 export class ToolSync {
   private listed = new Set<number>();
   private asked = new Set<number>();  // unlisted tools whose updates already asked for a list
   private running: Promise<void> | null = null;
   private again: Promise<void> | null = null;
+  private shown = 0n;  // the newest tools version shown (SessionInfo.tools_version)
 
   constructor(private api: Api, private sessionId: string, private store: Store,
               private bounds: SceneBounds, private show: (info: SessionInfo) => void) {}
 
-  // Reads the session's tools every 2 s from now on.
-  poll(): void {
-    setInterval(() => void this.refresh().catch(() => {}), pollMs);
+  // The tools version of the list shown: what a new Watch stream says it has
+  // (WatchRequest.tools_version), so that it hears of the changes since.
+  get version(): bigint { return this.shown; }
+
+  // The stream said the session's tools are at `version` now.
+  changed(version: bigint): void {
+    if (version > this.shown) void this.refresh().catch(() => {});
   }
 
   // Resolves once a list asked for after this call is shown: a GetSession already on its way
@@ -53,6 +57,7 @@ export class ToolSync {
   private async read(): Promise<void> {
     const before = this.store.get().tools;
     const info = await this.api.sessions.getSession({ sessionId: this.sessionId });
+    if (info.toolsVersion > this.shown) this.shown = info.toolsVersion;
     this.listed = new Set(info.tools.map((t) => t.toolId));
     this.adopt(info.tools, before);
     this.show(info);

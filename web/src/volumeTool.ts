@@ -1,12 +1,12 @@
 // Owns the volume tool's wiring: "+ volume box" adds a box around the scene, the gizmo and the
-// panel replace it, and each streamed VolumeUpdate is decoded (in order, per volume) into the
+// panel update it, and each streamed VolumeUpdate is decoded (in order, per volume) into the
 // panel's totals and the overlay's 3D texture.
 import { volumeDefinition } from './api/convert';
 import { logBytes, voxelRadiance, volumeTotals } from './api/volumeGrid';
 import type { VolumeUpdate } from './gen/lightscope/v1/events_pb';
 import { VolumePanel } from './panels/volumePanel';
 import { defaultSelection, type VolumeDef } from './state/uiState';
-import { addTool, knownDefs, removeTool, type ToolContext } from './toolContext';
+import { addTool, knownDefs, removeTool, updateTool, type ToolContext } from './toolContext';
 import { VolumeOverlay } from './view/volumeOverlay';
 
 export function setupVolumes(ctx: ToolContext) {
@@ -15,8 +15,8 @@ export function setupVolumes(ctx: ToolContext) {
   const newest = new Map<number, bigint>();
   let ids: number[] = [];
 
-  const replace = (id: number, def: VolumeDef) => void addTool(ctx, 'AddVolume', def,
-    () => ctx.api.sessions.addVolume({ sessionId: ctx.sessionId, volume: volumeDefinition(def) }), id);
+  const update = (id: number, def: VolumeDef) => void updateTool(ctx, 'UpdateVolume', id, def,
+    () => ctx.api.sessions.updateVolume({ sessionId: ctx.sessionId, toolId: id, volume: volumeDefinition(def) }));
   const texture = (id: number) => {
     const g = grids.get(id);
     if (g) overlay.setGrid(id, logBytes(g.radiance, g.update.maxRadiance, panel.stops), g.update.resolution);
@@ -33,11 +33,11 @@ export function setupVolumes(ctx: ToolContext) {
                    () => ctx.api.sessions.addVolume({ sessionId: ctx.sessionId, volume: volumeDefinition(def) }));
     },
     remove: (id) => void removeTool(ctx, id),
-    update: replace,
+    update,
     setMode: (mode) => overlay.setMode(mode),
     setStops: () => { for (const id of grids.keys()) texture(id); },
   });
-  overlay.onEdit = replace;
+  overlay.onEdit = update;
   const redraw = () => overlay.setTools(knownDefs(ctx.store, ids, ['volume']), ctx.store.get().selected);
   ctx.store.subscribe((s, p) => { if (s.tools !== p.tools || s.selected !== p.selected) redraw(); });
 

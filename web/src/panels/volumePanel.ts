@@ -63,6 +63,7 @@ export class VolumePanel extends ToolPanel<VolumeReading> {
     const t = r.totals;
     this.readings.dataset.scattered = String(t.scatteredLuminance);
     this.readings.dataset.iteration = String(r.iteration);
+    this.readings.dataset.resolution = String(r.resolution);
     this.showReadings([
       ['scattered', `${withUnit(t.scatteredLuminance, 'W')} per pass (luminance)`],
       ['RGB', `${t.scatteredPerPass.map((v) => formatNumber(v)).join(', ')} W`],

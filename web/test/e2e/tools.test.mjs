@@ -93,6 +93,16 @@ test('a volume box draws its grid in the box; its total is ExportVolume\'s', asy
     .filter({ hasText: '64³' }).waitFor({ timeout: 30000 });
   await waitFor('the linked page drawing the box', async () => drawnFraction(await overlayPixels(page, inside)) > 0.5);
   await sessions.call('ResumeSession', { session_id: sessionId });
+
+  // Fewer voxels change the volume in place (UpdateVolume): the same id, on the page and the
+  // server, and the grids that follow are of the new resolution.
+  await page.getByTestId('volume-resolution').selectOption('32');
+  await page.locator(`[data-testid="volume-list"] li[data-tool="${toolId}"]`)
+    .filter({ hasText: '32³' }).waitFor({ timeout: 30000 });
+  const { tools } = await sessions.call('GetSession', { session_id: sessionId });
+  const volumes = tools.filter((t) => t.kind === 'TOOL_KIND_VOLUME');
+  assert.deepEqual(volumes.map((t) => [t.tool_id, t.volume.resolution]), [[toolId, 32]]);
+  await waitFor('a 32³ grid streamed', async () => (await totals())?.resolution === '32', 60000);
 });
 
 test('the scene\'s surfaces hide the part of a volume behind them', async () => {

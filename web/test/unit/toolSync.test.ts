@@ -1,7 +1,8 @@
 // ToolSync against a scripted GetSession: the session's definitions enter the UI state, the
 // session's wins over a different one the page held and not over the same tool, a change made
 // here while GetSession was on its way survives its answer, answers come one at a time and in
-// order, and an update of an unlisted tool brings the list once.
+// order, an update of an unlisted tool brings the list once, and a ToolsChanged brings it only
+// when it is newer than the list shown.
 import { create, fromBinary, toBinary } from '@bufbuild/protobuf';
 import { describe, expect, it } from 'vitest';
 import type { Api } from '../../src/api/client';
@@ -15,8 +16,8 @@ const bounds = { min: [0, 0, 0] as [number, number, number], max: [1, 1, 1] as [
 const probe = (x: number, selection = defaultSelection()): ProbeDef =>
   ({ kind: 'sphere', centre: [x, 0.5, 0.5], radius: 0.25, selection });
 // A GetSession answer listing these probes, through the wire (numbers as float32).
-const session = (probes: Record<number, ProbeDef>) => fromBinary(SessionInfoSchema, toBinary(SessionInfoSchema,
-  create(SessionInfoSchema, { sessionId: 's', tools: Object.entries(probes).map(([id, def]) => ({
+const session = (probes: Record<number, ProbeDef>, toolsVersion = 0n) => fromBinary(SessionInfoSchema, toBinary(SessionInfoSchema,
+  create(SessionInfoSchema, { sessionId: 's', toolsVersion, tools: Object.entries(probes).map(([id, def]) => ({
     toolId: Number(id), kind: ToolKind.PROBE, definition: { case: 'probe' as const, value: probeDefinition(def) } })) })));
 
 // GetSession answers when the test says: `answer(info)` settles the oldest call waiting.
@@ -98,5 +99,22 @@ describe('ToolSync', () => {
     await answer(session({ 3: probe(0.2), 8: probe(0.8) }));
     sync.noticed(8);
     expect(waiting.length).toBe(0);
+  });
+
+  it('reads the list for a ToolsChanged newer than the one shown, and only then', async () => {
+    const { sync, shown, waiting, answer } = scripted();
+    expect(sync.version).toBe(0n);
+    const done = sync.refresh();
+    await answer(session({ 3: probe(0.2) }, 4n));
+    await done;
+    expect(sync.version).toBe(4n);
+    sync.changed(4n);  // the page's own change, already listed
+    sync.changed(3n);  // an older one, from a stream opened before the list
+    expect(waiting.length).toBe(0);
+    sync.changed(5n);  // another viewer's
+    expect(waiting.length).toBe(1);
+    await answer(session({ 3: probe(0.2), 6: probe(0.6) }, 5n));
+    expect(shown).toEqual([[3], [3, 6]]);
+    expect(sync.version).toBe(5n);
   });
 });
