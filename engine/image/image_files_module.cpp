@@ -17,6 +17,28 @@ OIIO::ImageSpec specOf(const Image& pixels, bool eightBit) {
                            eightBit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
 }
 
+// The pixels as 8-bit values, [0, 1] to [0, 255] rounded, as OIIO converts them (NaN to 0). Here
+// and on this thread: OIIO 2.4 converts each scanline of a PNG with its thread pool, a thousand
+// thread switches a second for frames that the server's encoder threads build in parallel
+// already.
+std::vector<unsigned char> eightBitPixels(const Image& pixels) {
+    std::vector<unsigned char> out(pixels.data.size());
+    for (size_t i = 0; i < out.size(); ++i) {
+        const float v = pixels.data[i];
+        out[i] = static_cast<unsigned char>((v > 0.0f ? std::min(v, 1.0f) : 0.0f) * 255.0f + 0.5f);
+    }
+    return out;
+}
+
+// Writes the pixels into an opened output: 8-bit ones converted here, float ones as they are.
+bool writePixels(OIIO::ImageOutput& out, const Image& pixels, bool eightBit) {
+    if (!eightBit) {
+        return out.write_image(OIIO::TypeDesc::FLOAT, pixels.data.data());
+    }
+    const std::vector<unsigned char> bytes = eightBitPixels(pixels);
+    return out.write_image(OIIO::TypeDesc::UINT8, bytes.data());
+}
+
 void writeFile(const std::string& path, const Image& pixels, bool eightBit,
                const ImageMetadata& metadata) {
     OIIO::ImageSpec spec = specOf(pixels, eightBit);
@@ -28,8 +50,7 @@ void writeFile(const std::string& path, const Image& pixels, bool eightBit,
         throw std::runtime_error(path + ": cannot write this image format (" + OIIO::geterror() +
                                  ")");
     }
-    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data.data()) ||
-        !out->close()) {
+    if (!out->open(path, spec) || !writePixels(*out, pixels, eightBit) || !out->close()) {
         throw std::runtime_error(path + ": " + out->geterror());
     }
 }
@@ -49,8 +70,7 @@ std::string encode(const Image& pixels, bool jpeg) {
     } else {
         spec.attribute("png:compressionLevel", 3); // fast: frames are streamed, not archived
     }
-    if (!out->open(name, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data.data()) ||
-        !out->close()) {
+    if (!out->open(name, spec) || !writePixels(*out, pixels, true) || !out->close()) {
         throw std::runtime_error(std::string("encoding ") + name + ": " + out->geterror());
     }
     return std::string(bytes.begin(), bytes.end());
