@@ -14,6 +14,12 @@
 //   - the server's photons/s (lightscope_photons_total from /metrics) with 10 pages watching
 //     the image, against none before and after, SECONDS each, and where the server's CPU went
 //     meanwhile: cores used by each of its threads, by name (ls-scheduler renders; see README).
+//     The pages watch for SECONDS before their window: in the first seconds after opening, the
+//     browser still builds ten pages (scripts, WebGL, the scene's mesh) on the other core, and
+//     the memory traffic of that slows the render; that window is reported too
+//     (watched_while_pages_settle). Then the same with as many gRPC clients in this script
+//     (direct_watchers: the pages' still-frame subscription, PNG frames of 640 px tapered, and
+//     progress), for the server's own cost without ten browser pages busy on the other core.
 // Prints JSON with medians. On a machine of two cores or more the server runs on CPU 0 and
 // Chromium (with this script) on the others, so that the photon rates compare the server's
 // own cost of watchers, not the browsers' rendering, which runs elsewhere in a deployment.
@@ -144,11 +150,24 @@ const idleBefore = await photonRate();
 const pages = [];
 // Small pages (frames of 640 px), so that Chromium on its core keeps up with ten of them.
 for (let i = 0; i < watchers; ++i) pages.push(await openLive({ width: 900, height: 500 }));
+const settling = await photonRate();
 const watched = await photonRate();
 for (const p of pages) await p.context().close();
-await sleep(2000);
+await sleep(5000); // the browser closes the pages
 const idleAfter = await photonRate();
 const idle = (idleBefore.rate + idleAfter.rate) / 2;
+const streams = [];
+for (let i = 0; i < watchers; ++i) {
+  const stream = sessions.stream('Watch', { session_id: id, progress: true, frames: {
+    kind: 'FRAME_KIND_BEAUTY', encoding: 'FRAME_ENCODING_PNG', max_width: 640, max_height: 640,
+    taper_rate: true } });
+  stream.on('data', () => {});
+  stream.on('error', () => {}); // cancelled below
+  streams.push(stream);
+}
+await sleep(3000);
+const direct = await photonRate();
+for (const stream of streams) stream.cancel();
 
 sessions.close();
 await browser.close();
@@ -164,6 +183,10 @@ console.log(JSON.stringify({
   page_bytes_per_second_probe_volume_particles: Math.round(bytesPerSecond),
   photons_per_second: { idle: Math.round(idle), idle_before: Math.round(idleBefore.rate),
                         idle_after: Math.round(idleAfter.rate), watched: Math.round(watched.rate), watchers,
-                        ratio: round(watched.rate / idle, 3), goal_ratio: 0.95 },
-  server_cores_by_thread: { idle_before: idleBefore.cores, watched: watched.cores },
+                        ratio: round(watched.rate / idle, 3), goal_ratio: 0.95,
+                        watched_while_pages_settle: Math.round(settling.rate),
+                        ratio_while_pages_settle: round(settling.rate / idle, 3),
+                        direct_watchers: Math.round(direct.rate), ratio_direct: round(direct.rate / idle, 3) },
+  server_cores_by_thread: { idle_before: idleBefore.cores, watched_while_pages_settle: settling.cores,
+                            watched: watched.cores, direct_watchers: direct.cores },
 }, null, 1));
