@@ -9,15 +9,19 @@ set(proto_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${out_dir})
 set(proto_sources "")
+set(proto_headers "")
 set(proto_files "")
 foreach(name IN LISTS proto_names)
   set(file ${proto_dir}/lightscope/v1/${name}.proto)
   list(APPEND proto_files ${file})
   set(base ${out_dir}/lightscope/v1/${name})
   list(APPEND proto_sources ${base}.pb.cc ${base}.grpc.pb.cc)
+  list(APPEND proto_headers ${base}.pb.h ${base}.grpc.pb.h)
 endforeach()
+# The headers are outputs too: without them, ninja does not know that a compile which includes
+# one must wait for protoc, and an incremental build after a .proto edit compiles stale code.
 add_custom_command(
-  OUTPUT ${proto_sources}
+  OUTPUT ${proto_sources} ${proto_headers}
   COMMAND ${PROTOC} -I${proto_dir} --cpp_out=${out_dir} --grpc_out=${out_dir}
           --plugin=protoc-gen-grpc=${GRPC_CPP_PLUGIN} ${proto_files}
   DEPENDS ${proto_files}
