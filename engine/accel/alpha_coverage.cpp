@@ -61,6 +61,15 @@ float surfaceAlpha(const AlphaSurface& surface, uint32_t triangle, float b1, flo
     return materialAlpha(*surface.scene, m, uv, uv);
 }
 
+float presentShare(const Scene& scene, const Shape& shape, uint32_t triangle, float b1, float b2) {
+    const Material& m = scene.materials[shape.material];
+    if (!needsAlphaFilter(m)) {
+        return 1.0f;
+    }
+    const float alpha = surfaceAlpha({&scene, &shape, &m}, triangle, b1, b2);
+    return m.alphaMode == AlphaMode::Mask ? (alpha >= m.alphaCutoff ? 1.0f : 0.0f) : alpha;
+}
+
 float blendCoverage(const Scene& scene, const SurfaceInteraction& si) {
     const Material& m = scene.materials[si.material];
     return m.alphaMode == AlphaMode::Blend ? materialAlpha(scene, m, si.uv, si.uv1) : 1.0f;

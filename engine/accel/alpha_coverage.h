@@ -31,6 +31,12 @@ float surfaceAlpha(const AlphaSurface& surface, uint32_t triangle, float b1, flo
 // (per unit of the whole area) is divided by it to give what the surface itself receives.
 float blendCoverage(const Scene& scene, const SurfaceInteraction& si);
 
+// The share of the shape's surface that is there at barycentrics (b1, b2) of `triangle`, as rays
+// find it: 0 or 1 by the cut-off for MASK, alpha for BLEND, else 1. An emissive surface emits
+// this share of its emission, so that a cut-out part emits no photons, as camera rays see no
+// light there.
+float presentShare(const Scene& scene, const Shape& shape, uint32_t triangle, float b1, float b2);
+
 // Embree intersection (and occlusion) filter for shapes with needsAlphaFilter().
 void alphaFilter(const RTCFilterFunctionNArguments* args);
 

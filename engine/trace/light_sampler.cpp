@@ -1,6 +1,7 @@
 // Photon emission from every kind of light; see light_sampler.h.
 #include "trace/light_sampler.h"
 
+#include "accel/alpha_coverage.h"
 #include "core/sampling.h"
 #include "core/units.h"
 #include "shading/material_eval.h"
@@ -180,11 +181,11 @@ PhotonEmission LightSampler::sampleTriangle(const Emitter& e, const float u[6]) 
         out.surfaceNormal = -e.normal;
     }
     out.direction = Frame(out.surfaceNormal).toWorld(sampleCosineHemisphere(u[3], u[4]));
-    out.object = scene_.shapes[e.shape].object;
+    const Shape& shape = scene_.shapes[e.shape];
+    out.object = shape.object;
     out.flux = e.uniformPower;
     if (maxComponent(e.uniformPower) <= 0) {
         // Textured emission: the radiance at this point, over the triangle's area and sides.
-        const Shape& shape = scene_.shapes[e.shape];
         SurfaceInteraction si;
         si.position = out.origin;
         si.geometricNormal = si.shadingNormal = e.normal;
@@ -195,6 +196,8 @@ PhotonEmission LightSampler::sampleTriangle(const Emitter& e, const float u[6]) 
         out.flux = evaluateMaterial(scene_, si).emission / kLumensPerWatt *
                    (kPi * sides * 0.5f * length(cross(e.e1, e.e2)));
     }
+    // What alphaMode cuts away of the triangle emits nothing (the pick stays by its whole area).
+    out.flux = out.flux * presentShare(scene_, shape, e.triangle, b.x, b.y);
     return out;
 }
 

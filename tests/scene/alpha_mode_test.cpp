@@ -1,6 +1,7 @@
 // glTF alphaMode on the photon and the camera paths: a plate between a sun and a floor, seen by a
 // camera from above. MASK removes the plate where its alpha is below alphaCutoff; BLEND lets
-// 1 - alpha of the light (and of the camera rays) pass straight through.
+// 1 - alpha of the light (and of the camera rays) pass straight through; a cut-out part of an
+// emissive plate emits nothing.
 #include "core/units.h"
 #include "scene/test_gltf.h"
 #include "sppm/camera_rays.h"
@@ -9,6 +10,7 @@
 #include "support/trace_fixture.h"
 
 #include <cmath>
+#include <functional>
 #include <gtest/gtest.h>
 #include <vector>
 
@@ -160,6 +162,48 @@ TEST(AlphaMode, OpaqueIgnoresAlphaAndMaskKeepsAlphaAboveTheCutoff) {
                              {{"metallicFactor", 0}, {"baseColorFactor", {1, 1, 1, 0.25}}}}};
         EXPECT_EQ(traceDirect(plateOverFloor(t, plate)).floorBelowPlate, 0.0);
     }
+}
+
+// The power that photons of a lone emissive plate (1000 cd/m^2, one-sided, alpha as `alpha`
+// gives) carry over two passes, and whether any of them started on its left half (x < 0).
+struct Emitted {
+    double power = 0;
+    bool fromLeft = false;
+};
+Emitted emittedByPlate(const std::function<json(TestGltf&)>& alpha) {
+    TestGltf t;
+    json plate = alpha(t);
+    plate["emissiveFactor"] = {1, 1, 1};
+    plate["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] = 1000;
+    t.doc["extensionsUsed"].push_back("KHR_materials_emissive_strength");
+    t.push("materials", plate);
+    t.addRoot({{"name", "plate"}, {"mesh", addHorizontalSquare(t, 1, 1, {{"material", 0}})}});
+    TracedScene traced(t.load(), 2);
+    Emitted emitted;
+    const EnergyTally energy = traced.traceSegments(2, 100'000, [&](const Segment& s) {
+        emitted.fromLeft |= s.interactions() == 0 && s.start().x < -1e-3f;
+    });
+    emitted.power = energy.emitted[1];
+    return emitted;
+}
+
+// A cut-out part emits nothing, as camera rays see nothing there: the half-masked plate emits
+// half the opaque one's power (its photons all start on the right half), a BLEND plate of alpha
+// 0.3 emits 0.3 of it. The opaque plate: L pi A / 683 W per pass, A = 4 m^2.
+TEST(AlphaMode, CutOutEmissionEmitsNothing) {
+    const Emitted opaque = emittedByPlate([](TestGltf&) {
+        return json{{"pbrMetallicRoughness", {{"metallicFactor", 0}}}};
+    });
+    EXPECT_NEAR(opaque.power / (2 * 1000 * kPi * 4 / kLumensPerWatt), 1.0, 1e-3);
+    const Emitted masked = emittedByPlate(halfMaskedPlate);
+    EXPECT_NEAR(masked.power / opaque.power, 0.5, 0.01);
+    EXPECT_FALSE(masked.fromLeft);
+    const Emitted blend = emittedByPlate([](TestGltf&) {
+        return json{
+            {"alphaMode", "BLEND"},
+            {"pbrMetallicRoughness", {{"metallicFactor", 0}, {"baseColorFactor", {1, 1, 1, 0.3}}}}};
+    });
+    EXPECT_NEAR(blend.power / opaque.power, 0.3, 1e-3);
 }
 
 } // namespace

@@ -65,6 +65,9 @@ void CpuPhotonTracer::tracePhoton(uint32_t pass, uint32_t photon, float photonSh
         x = rng.uniform();
     }
     const PhotonEmission emission = lights_.sample(u);
+    if (!(maxComponent(emission.flux) > 0)) {
+        return; // a black texel or a cut-out part: no path, rather than one that carries nothing
+    }
     const Scene& scene = accel_.scene();
 
     // The photon's state between interactions; each vertex is written straight into the block
