@@ -13,8 +13,6 @@ namespace ls::cli {
 
 namespace {
 
-constexpr float kDegree = kPi / 180.0f;
-
 Vec3 point(const std::string& text, const std::string& option) {
     const std::vector<float> v = numberList(text, option, 3);
     return {v[0], v[1], v[2]};

@@ -159,8 +159,14 @@ SurfaceInteraction Accel::surface(const Ray& ray, const Hit& hit) const {
         si.uv1 = shape.texCoord(1, hit.triangle, hit.u, hit.v);
     }
     if (normalMapped_[hit.shape]) {
-        si.shadingNormal = mappedNormal(scene_, shape, hit.triangle, hit.u, hit.v, si.shadingNormal,
-                                        si.geometricNormal, si.uv, si.uv1);
+        const Vec3 mapped = mappedNormal(scene_, shape, hit.triangle, hit.u, hit.v,
+                                         si.shadingNormal, si.geometricNormal, si.uv, si.uv1);
+        // The bend works on the side the ray arrives from; the result goes back to the front.
+        const Vec3 wo = -ray.direction;
+        const float side = dot(wo, si.geometricNormal) >= 0 ? 1.0f : -1.0f;
+        si.unmappedNormal = si.shadingNormal;
+        si.shadingNormal =
+            side * reflectionSafeNormal(side * mapped, side * si.geometricNormal, normalize(wo));
     }
     si.object = shape.object;
     si.material = shape.material;

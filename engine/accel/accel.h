@@ -34,6 +34,8 @@ struct SurfaceInteraction {
     Vec3 geometricNormal; // unit, front side by the triangle's counter-clockwise winding
     Vec3 shadingNormal;   // unit, interpolated vertex normal (normal-mapped where the material
                           // has a map), on the geometric normal's side
+    Vec3 unmappedNormal;  // the interpolated normal before the normal map bent it; zero where
+                          // no map applies (see shading/bump_shadowing.h)
     Vec2 uv;              // TEXCOORD_0
     Vec2 uv1;             // TEXCOORD_1
     ObjectId object = kNoId;

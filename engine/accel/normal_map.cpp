@@ -1,6 +1,9 @@
 // Normal mapping; see normal_map.h.
 #include "accel/normal_map.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace ls {
 
 Vec3 mappedNormal(const Scene& scene, const Shape& shape, uint32_t triangle, float b1, float b2,
@@ -30,6 +33,28 @@ Vec3 mappedNormal(const Scene& scene, const Shape& shape, uint32_t triangle, flo
         return shadingNormal;
     }
     return mapped;
+}
+
+// In the frame (X, ng), X the direction `n` leans towards, a normal at angle phi from ng
+// reflects wo = (Ix, Iz) to a height Ix sin 2phi + Iz cos 2phi = A cos(2phi - delta) above the
+// surface, A = |(Ix, Iz)|, delta = atan2(Ix, Iz). That height is Iz > threshold at phi = 0 and
+// under it at n's own angle, so the largest phi that keeps it at the threshold is the upper edge
+// of the arc around 0: 2phi = delta + acos(threshold / A).
+Vec3 reflectionSafeNormal(Vec3 n, Vec3 ng, Vec3 wo) {
+    const float iz = dot(wo, ng);
+    const float threshold = std::min(0.9f * iz, 0.01f);
+    if (!(iz > 0) || dot(ng, reflect(wo, n)) >= threshold) {
+        return n;
+    }
+    const Vec3 lean = n - ng * dot(n, ng);
+    if (!(dot(lean, lean) > 1e-12f)) {
+        return n;
+    }
+    const Vec3 x = normalize(lean);
+    const float ix = dot(wo, x);
+    const float a = std::sqrt(ix * ix + iz * iz);
+    const float phi = 0.5f * (std::atan2(ix, iz) + std::acos(std::min(1.0f, threshold / a)));
+    return normalize(ng * std::cos(phi) + x * std::sin(phi));
 }
 
 } // namespace ls

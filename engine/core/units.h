@@ -10,5 +10,7 @@ inline constexpr float kLumensPerWatt = 683.0f;
 
 inline constexpr float kPi = 3.14159265358979323846f;
 inline constexpr float kInvPi = 1.0f / kPi;
+// One degree in radians.
+inline constexpr float kDegree = kPi / 180.0f;
 
 } // namespace ls

@@ -11,7 +11,6 @@ constexpr Rgb kGreen{0.14f, 0.45f, 0.091f};
 constexpr float kHalf = 1.0f;       // box half-width in x and z
 constexpr float kHeight = 2.0f;     // box height
 constexpr float kLightHalf = 0.25f; // area light half-size
-constexpr float kDegree = kPi / 180.0f;
 
 // A ceiling cell x in [x0, x1], z in [z0, z1] at y = kHeight, facing down.
 MeshData ceilingCell(float x0, float x1, float z0, float z1) {

@@ -112,7 +112,7 @@ std::string applyEnvironment(Scene& scene, const EnvironmentSetting& setting) {
     }
     Environment environment;
     environment.strength = setting.strength;
-    environment.rotation = setting.rotationDegrees * (kPi / 180.0f);
+    environment.rotation = setting.rotationDegrees * kDegree;
     std::string note;
     switch (setting.kind) {
     case Kind::None:

@@ -4,6 +4,7 @@
 
 #include "core/sampling.h"
 #include "core/units.h"
+#include "shading/bump_shadowing.h"
 #include "shading/layers.h"
 
 namespace ls {
@@ -74,7 +75,8 @@ bool refract(Vec3 wo, Vec3 n, float eta, Vec3& wi) {
 // Lambert base: cosine sampled around the shading normal for camera paths, where a direction
 // below the geometric surface is turned to -wi (which keeps the pdf |wi.ns| / pi over the whole
 // geometric hemisphere, so f |wi.ns| / pdf is the weight exactly); photons sample around the
-// geometric normal, where the adjoint factor leaves |wo.ns| / |wo.ng|.
+// geometric normal, where the adjoint factor leaves |wo.ns| / |wo.ng|. On a normal map, the
+// light's direction (a photon's wo, a camera path's wi) is shadowed by bumpShadowing.
 bool sampleDiffuse(const LobeChoice& choice, const ShadingParams& params,
                    const SurfaceInteraction& si, Vec3 wo, float u1, float u2, Transport transport,
                    BsdfSample& sample) {
@@ -85,11 +87,13 @@ bool sampleDiffuse(const LobeChoice& choice, const ShadingParams& params,
         sample.wi = Frame(ng).toWorld(local);
         const float cosG = std::abs(dot(wo, ng));
         shadingFactor = cosG > 0 ? std::abs(dot(wo, si.shadingNormal)) / cosG : 0.0f;
+        shadingFactor *= bumpShadowing(si, wo);
     } else {
         sample.wi = Frame(facingNormal(si, wo)).toWorld(local);
         if (!sameSide(si, wo, sample.wi)) {
             sample.wi = -sample.wi;
         }
+        shadingFactor = bumpShadowing(si, sample.wi);
     }
     const LobeAngles angles{std::abs(dot(wo, si.shadingNormal)),
                             std::abs(dot(sample.wi, si.shadingNormal))};

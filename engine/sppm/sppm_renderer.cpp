@@ -4,6 +4,7 @@
 #include "core/lanes.h"
 #include "core/thread_pool.h"
 #include "core/units.h"
+#include "shading/bump_shadowing.h"
 
 #include <cstring>
 
@@ -126,17 +127,27 @@ SppmRenderer::Gathered SppmRenderer::gather(const VisiblePoint& vp, float radius
     const Lanes nsx = Lanes{} + side * ns.x, nsy = Lanes{} + side * ns.y;
     const Lanes nsz = Lanes{} + side * ns.z;
     const Lanes ngx = Lanes{} + n.x, ngy = Lanes{} + n.y, ngz = Lanes{} + n.z;
+    // A diffuse lobe on a normal map is also shadowed by bumpShadowing, per photon.
+    const bool bumped = vp.choice.lobe == Lobe::Diffuse && isBumped(vp.surface);
+    const Vec3 n0 = side * vp.surface.unmappedNormal;
+    const Lanes n0x = Lanes{} + n0.x, n0y = Lanes{} + n0.y, n0z = Lanes{} + n0.z;
+    const float tilt = std::max(1e-6f, dot(n0, side * ns));
     const auto cosineRatio = [&](Lanes wx, Lanes wy, Lanes wz) {
         const Lanes cs = wx * nsx + wy * nsy + wz * nsz;
         const Lanes cg = lanes::abs(wx * ngx + wy * ngy + wz * ngz);
-        return cs > 0 ? cs / (cg > 1e-6f ? cg : Lanes{} + 1e-6f) : Lanes{};
+        const Lanes ratio = cs > 0 ? cs / (cg > 1e-6f ? cg : Lanes{} + 1e-6f) : Lanes{};
+        if (!bumped) {
+            return ratio;
+        }
+        const Lanes c0 = wx * n0x + wy * n0y + wz * n0z;
+        return ratio * terminatorSmoothing(c0 / ((cs > 1e-6f ? cs : Lanes{} + 1e-6f) * tilt));
     };
     Lanes r{}, g{}, b{}, rs{}, gs{}, bs{};
     Gathered gathered;
     forEachNearLanes(grid_.deposits(), hood, vp.surface.position, n, radius, woFront,
                      [&](Mask near, Lanes wx, Lanes wy, Lanes wz, Lanes fr, Lanes fg, Lanes fb) {
                          r += fr, g += fg, b += fb;
-                         if (bent) {
+                         if (bent || bumped) {
                              const Lanes ratio = cosineRatio(wx, wy, wz);
                              fr *= ratio, fg *= ratio, fb *= ratio;
                          }

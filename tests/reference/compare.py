@@ -2,8 +2,7 @@
 """The Cycles reference test (ctest label "reference"): renders each scene of scenes.py with
 Lightscope at fixed seeds and compares it with the committed Cycles render (cycles/<name>.exr),
 block by block: the median and the 90th percentile of the relative error of 16 x 16 pixel block
-luminances must stay within the scene's tolerances (a scene marked with a known Lightscope bug
-must stay outside them). Prints one JSON line per scene; exits 1 if a scene fails or its
+luminances must stay within the scene's tolerances. Prints one JSON line per scene; exits 1 if a scene fails or its
 reference was rendered from another version of the scene file.
 
     python3 tests/reference/compare.py --lightscope build/clients/cli/lightscope [--scene NAME]
@@ -59,17 +58,12 @@ def compare(lightscope, reference, recorded, out_dir):
                                     read_rgb(os.path.join(HERE, "cycles", reference.name + ".exr")),
                                     BLOCK)
     median, p90 = float(numpy.median(errors)), float(numpy.percentile(errors, 90))
-    within = median <= reference.median and p90 <= reference.p90
-    # A scene marked with a known bug is expected over its tolerances; once within them, it
-    # fails too, so that the mark goes when the bug does.
-    row.update({"pass": within != bool(reference.known_bug), "within_tolerance": within,
+    row.update({"pass": median <= reference.median and p90 <= reference.p90,
                 "median": round(median, 4), "median_tolerance": reference.median,
                 "p90": round(p90, 4), "p90_tolerance": reference.p90,
                 "max": round(float(errors.max()), 4), "mean_ratio": round(float(ratio), 4),
                 "lightscope_s": round(seconds, 1), "iterations": reference.iterations,
                 "photons": reference.photons, "cycles_samples": recorded["samples"]})
-    if reference.known_bug:
-        row["known_bug"] = reference.known_bug
     return row
 
 

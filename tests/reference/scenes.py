@@ -29,14 +29,6 @@ LUMENS_PER_WATT = 683.0
 SIZE = 128          # image width and height (pixels)
 BLOCK = 16          # block edge (pixels)
 
-# The SPPM gather weighs each photon by f(wo, wi) alone, so its cosine is the geometric normal's
-# |wi . ng| (the photon density) where the shading normal's |wi . ns| belongs: the factor
-# |wi . ns| / |wi . ng| is missing. A Lambertian surface shows no normal map at all.
-NORMAL_MAP_BUG = ("a normal-mapped Lambertian ball is off Cycles by up to 30 % per block (p90 "
-                  "0.136 with the gather's |wi.ns|/|wi.ng| factor, 0.17-0.19 without it); the "
-                  "glossy ball passes since that factor: cause of the rest not found yet")
-
-
 @dataclass(frozen=True)
 class Reference:
     name: str
@@ -46,7 +38,6 @@ class Reference:
     photons: int            # Lightscope photons per iteration (-p)
     median: float           # tolerance on the median relative block error
     p90: float              # tolerance on its 90th percentile
-    known_bug: str = ""     # a Lightscope bug that puts it over its tolerances, until fixed
 
 
 REFERENCES = [
@@ -58,16 +49,22 @@ REFERENCES = [
     # ball is a sub-pixel highlight that only some of Lightscope's jittered camera rays meet.
     Reference("glass_sphere", environment=0.0, cycles_samples=32768, iterations=64,
               photons=400000, median=0.02, p90=0.06),
-    # Normal map: Diffuse BSDF with Blender's Normal Map node (tangent space). Where the mapped
-    # normal leans over, Cycles takes no light from below the geometric surface and Lightscope
-    # keeps the interpolated normal if the mapped one points below it. Tolerances as measured on
-    # the scene without its normal map (both renderers).
+    # Normal map: Diffuse BSDF with Blender's Normal Map node (tangent space). Both renderers
+    # shadow a normal-mapped diffuse surface by Chiang et al.'s bump term (Cycles'
+    # bump_shadowing_term, Lightscope's shading/bump_shadowing.h: without it p90 was 0.136 here)
+    # and bend a mapped normal whose mirror image of the view would fall below the surface (the
+    # Normal Map node's ensure_valid_reflection, Lightscope's reflectionSafeNormal: without it the
+    # ball's rim was black where the map leans away). Lightscope bends a photon's normal by the
+    # photon's arriving direction, Cycles by the camera side's: this only matters for light the
+    # ball reflects onto the dark floor. Where the mapped normal leans over, Cycles takes no light
+    # from below the geometric surface and Lightscope keeps the interpolated normal if the mapped
+    # one points below it. Tolerances as measured on the scene without its normal map.
     Reference("normal_map", environment=1000.0, cycles_samples=4096, iterations=64,
-              photons=400000, median=0.03, p90=0.07, known_bug=NORMAL_MAP_BUG),
+              photons=400000, median=0.03, p90=0.07),
     # The same kind of normal map (30 degrees) on rough metal (Principled v1, metallic 1,
-    # roughness 0.5): the map turns the glossy reflection between sky and floor. Cycles also
-    # bends a mapped normal whose mirror direction would go below the geometric surface, near the
-    # silhouette. Tolerances as measured without the normal map: glossy gathers are noisier.
+    # roughness 0.5): the map turns the glossy reflection between sky and floor; the bend of the
+    # mapped normal as above, no bump term (Cycles applies it to diffuse closures only).
+    # Tolerances as measured without the normal map: glossy gathers are noisier.
     Reference("normal_map_glossy", environment=1000.0, cycles_samples=4096, iterations=64,
               photons=400000, median=0.04, p90=0.08),
     # Alpha mask: Cycles cuts the base colour texture's alpha at the cut-off (Math less-than, to

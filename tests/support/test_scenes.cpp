@@ -10,8 +10,6 @@ namespace ls::test {
 
 namespace {
 
-constexpr float kDegree = kPi / 180.0f;
-
 // A Lambertian floor quad y = 0 of half size `half`, normal +Y.
 MeshData floorQuad(float half) {
     return mesh::quad({-half, 0, -half}, {0, 0, 2 * half}, {2 * half, 0, 0});
