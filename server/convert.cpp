@@ -394,6 +394,20 @@ SceneEdits editsFromProto(const pb::EditSceneRequest& r) {
             e.ior = m.ior();
         if (m.has_emission())
             e.emission = fromProto(m.emission(), f + ".emission");
+        if (m.has_specular())
+            e.specular = m.specular();
+        if (m.has_specular_color())
+            e.specularColor = fromProto(m.specular_color(), f + ".specular_color");
+        if (m.has_clearcoat())
+            e.clearcoat = m.clearcoat();
+        if (m.has_clearcoat_roughness())
+            e.clearcoatRoughness = m.clearcoat_roughness();
+        if (m.has_anisotropy_strength())
+            e.anisotropyStrength = m.anisotropy_strength();
+        if (m.has_anisotropy_rotation_radians())
+            e.anisotropyRotation = m.anisotropy_rotation_radians();
+        if (m.has_attenuation())
+            e.attenuation = fromProto(m.attenuation(), f + ".attenuation");
         edits.materials.push_back(e);
     }
     for (int i = 0; i < r.lights_size(); ++i) {
@@ -499,6 +513,14 @@ pb::SceneInfo sceneSummary(const Scene& scene) {
         mat->set_transmission(m.transmission);
         mat->set_ior(m.ior);
         toProto(m.emission, *mat->mutable_emission());
+        mat->set_specular(m.specular);
+        toProto(m.specularColor, *mat->mutable_specular_color());
+        mat->set_clearcoat(m.clearcoat);
+        mat->set_clearcoat_roughness(m.clearcoatRoughness);
+        mat->set_anisotropy_strength(m.anisotropyStrength);
+        mat->set_anisotropy_rotation_radians(m.anisotropyRotation);
+        toProto(m.attenuation, *mat->mutable_attenuation());
+        mat->set_thin_walled(m.thinWalled);
     }
     for (const Camera& c : scene.cameras) {
         pb::SceneCamera* cam = out.add_cameras();

@@ -8,7 +8,10 @@
 #include "sppm/camera_rays.h"
 
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <spdlog/spdlog.h>
+#include <sstream>
 #include <stdexcept>
 
 namespace ls {
@@ -33,8 +36,24 @@ void requireUnit(float value, const char* field) {
 
 void requireColour(Rgb c, const char* field, float max) {
     if (!isFinite(c) || c.x < 0 || c.y < 0 || c.z < 0 || maxComponent(c) > max) {
-        throw std::invalid_argument(std::string(field) + " must be finite and in [0, " +
-                                    std::to_string(max) + "]");
+        std::ostringstream message;
+        message << field << " must be finite and in [0, " << max << "]";
+        throw std::invalid_argument(message.str());
+    }
+}
+
+// Sets `field` to the edit's value, if it has one, once it passes the check.
+void setUnit(const std::optional<float>& value, float& field, const char* name) {
+    if (value) {
+        requireUnit(*value, name);
+        field = *value;
+    }
+}
+
+void setColour(const std::optional<Rgb>& value, Rgb& field, const char* name, float max) {
+    if (value) {
+        requireColour(*value, name, max);
+        field = *value;
     }
 }
 
@@ -94,32 +113,29 @@ void applyMaterial(Scene& scene, const MaterialEdit& e) {
                                     " is not a material of the scene");
     }
     Material& m = scene.materials[e.material];
-    if (e.baseColor) {
-        requireColour(*e.baseColor, "materials.base_color", 1);
-        m.baseColor = *e.baseColor;
-    }
-    if (e.metallic) {
-        requireUnit(*e.metallic, "materials.metallic");
-        m.metallic = *e.metallic;
-    }
-    if (e.roughness) {
-        requireUnit(*e.roughness, "materials.roughness");
-        m.roughness = *e.roughness;
-    }
-    if (e.transmission) {
-        requireUnit(*e.transmission, "materials.transmission");
-        m.transmission = *e.transmission;
-    }
+    setColour(e.baseColor, m.baseColor, "materials.base_color", 1);
+    setUnit(e.metallic, m.metallic, "materials.metallic");
+    setUnit(e.roughness, m.roughness, "materials.roughness");
+    setUnit(e.transmission, m.transmission, "materials.transmission");
     if (e.ior) {
         if (!(*e.ior >= 1 && *e.ior <= 3)) {
             throw std::invalid_argument("materials.ior must be in [1, 3]");
         }
         m.ior = *e.ior;
     }
-    if (e.emission) {
-        requireColour(*e.emission, "materials.emission", 1e9f);
-        m.emission = *e.emission;
+    setColour(e.emission, m.emission, "materials.emission", 1e9f);
+    setUnit(e.specular, m.specular, "materials.specular");
+    setColour(e.specularColor, m.specularColor, "materials.specular_color", 100);
+    setUnit(e.clearcoat, m.clearcoat, "materials.clearcoat");
+    setUnit(e.clearcoatRoughness, m.clearcoatRoughness, "materials.clearcoat_roughness");
+    setUnit(e.anisotropyStrength, m.anisotropyStrength, "materials.anisotropy_strength");
+    if (e.anisotropyRotation) {
+        if (!std::isfinite(*e.anisotropyRotation)) {
+            throw std::invalid_argument("materials.anisotropy_rotation_radians must be finite");
+        }
+        m.anisotropyRotation = *e.anisotropyRotation;
     }
+    setColour(e.attenuation, m.attenuation, "materials.attenuation", 1e6f);
 }
 
 void applyLight(Scene& scene, const LightEdit& e) {

@@ -46,6 +46,9 @@ struct MaterialEdit {
     std::optional<Rgb> baseColor;
     std::optional<float> metallic, roughness, transmission, ior;
     std::optional<Rgb> emission;
+    std::optional<float> specular, clearcoat, clearcoatRoughness, anisotropyStrength,
+        anisotropyRotation;
+    std::optional<Rgb> specularColor, attenuation; // attenuation: 1/m
 };
 struct LightEdit {
     LightId light = kNoId;

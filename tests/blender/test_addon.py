@@ -71,13 +71,15 @@ def plane(name, size, location, rotation, colour, metallic, roughness):
 
 
 def build_scene():
-    """A grey floor, a vertical mirror at x = 1 facing the lamp, a 1000 W point light, a
+    """A grey floor, a vertical mirror at x = 1 facing the lamp (clearcoated), a 1000 W point light, a
     camera looking at them (Blender axes, Z up)."""
     bpy.ops.wm.read_factory_settings(use_empty=True)
     scene = bpy.context.scene
     scene.render.resolution_x, scene.render.resolution_y = 160, 90
     plane("Floor", 6.0, (0, 0, 0), (0, 0, 0), (0.3, 0.3, 0.3), 0.0, 1.0)
     mirror = plane("Mirror", 2.0, (1, 0, 1), (0, math.pi / 2, 0), (0.95, 0.95, 0.95), 1.0, 0.0)
+    coat = mirror.data.materials[0].node_tree.nodes["Principled BSDF"].inputs
+    coat["Clearcoat"].default_value, coat["Clearcoat Roughness"].default_value = 0.5, 0.1
     lamp_data = bpy.data.lights.new("Lamp", "POINT")
     lamp_data.energy = 1000.0
     lamp = bpy.data.objects.new("Lamp", lamp_data)
@@ -351,6 +353,11 @@ def check_edit_values_match_the_export(addon, link):
         if not close(fields["base_color"] + (fields["metallic"], fields["roughness"]),
                      (m.base_color.r, m.base_color.g, m.base_color.b, m.metallic, m.roughness)):
             fail("material %s: %s for the edits, %s in the export" % (m.name, fields, m))
+        coat = (fields["clearcoat"], fields["clearcoat_roughness"])
+        if not close(coat[:1], (m.clearcoat,)) or (
+                m.clearcoat > 0 and not close(coat[1:], (m.clearcoat_roughness,))):
+            fail("material %s: clearcoat %s for the edits, %s in the export"
+                 % (m.name, coat, (m.clearcoat, m.clearcoat_roughness)))
     view = addon.camera.view_of(bpy.context.scene.camera, 160, 90)  # the render's aspect
     exported = link.scene.cameras[0].camera
     for name in ("position", "forward", "up"):

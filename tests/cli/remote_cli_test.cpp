@@ -85,6 +85,9 @@ TEST_F(RemoteCli, UploadIsContentAddressedAndListsTheScene) {
     EXPECT_NE(show.output.find("area_light"), std::string::npos) << show.output;
     EXPECT_NE(show.output.find("triangles: "), std::string::npos) << show.output;
     EXPECT_NE(show.output.find(" W"), std::string::npos) << "light power with its unit";
+    // The demo's glass sphere is solid (KHR_materials_volume): the extension line says so.
+    EXPECT_NE(show.output.find("solid, attenuation (0, 0, 0) 1/m"), std::string::npos)
+        << show.output;
 }
 
 // Splits a GLB into a .gltf whose buffer is the external file `binPath` (relative to the .gltf).

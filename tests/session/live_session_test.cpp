@@ -1,9 +1,11 @@
-// LiveSession: scene edits (transforms move geometry and turn normals, bad values are refused
-// naming the field), tools fed by every pass, and a camera change that keeps the photon passes.
+// LiveSession: scene edits (transforms move geometry and turn normals, materials' core and
+// extension factors change, bad values are refused naming the field), tools fed by every pass, and
+// a camera change that keeps the photon passes.
 #include "scene/demo_scenes.h"
 #include "session/live_session.h"
 #include "support/trace_fixture.h"
 
+#include <cmath>
 #include <gtest/gtest.h>
 
 namespace ls {
@@ -61,6 +63,45 @@ TEST(SceneEdits, BadValuesAreRefusedNamingTheField) {
     LightEdit unknown;
     unknown.light = 99;
     EXPECT_THROW(editedScene(demo(), {{}, {}, {unknown}}), std::invalid_argument);
+}
+
+// The glTF extensions' factors are edited like the core ones, each checked by its own name; a
+// refused edit leaves the scene as it was (editedScene works on a copy).
+TEST(SceneEdits, MaterialExtensionFactorsAreEditedAndCheckedByName) {
+    MaterialEdit coat;
+    coat.material = 0;
+    coat.specular = 0.25f;
+    coat.specularColor = Rgb{1, 0.5f, 0.25f};
+    coat.clearcoat = 0.75f;
+    coat.clearcoatRoughness = 0.125f;
+    coat.anisotropyStrength = 0.5f;
+    coat.anisotropyRotation = 1.25f;
+    coat.attenuation = Rgb{2, 3, 4};
+    const Material& m = editedScene(demo(), {{}, {coat}, {}}).materials[0];
+    EXPECT_EQ(m.specular, 0.25f);
+    EXPECT_EQ(m.specularColor.z, 0.25f);
+    EXPECT_EQ(m.clearcoat, 0.75f);
+    EXPECT_EQ(m.clearcoatRoughness, 0.125f);
+    EXPECT_EQ(m.anisotropyStrength, 0.5f);
+    EXPECT_EQ(m.anisotropyRotation, 1.25f);
+    EXPECT_EQ(m.attenuation.y, 3.0f);
+    EXPECT_EQ(m.baseColor.x, demo().materials[0].baseColor.x) << "fields not named stay";
+    const auto refused = [](void (*change)(MaterialEdit&), const char* field) {
+        MaterialEdit edit;
+        change(edit);
+        try {
+            editedScene(demo(), {{}, {edit}, {}});
+            ADD_FAILURE() << field << " accepted";
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+        }
+    };
+    refused([](MaterialEdit& e) { e.clearcoat = 1.5f; }, "materials.clearcoat");
+    refused([](MaterialEdit& e) { e.clearcoatRoughness = -0.1f; }, "materials.clearcoat_roughness");
+    refused([](MaterialEdit& e) { e.anisotropyRotation = std::nanf(""); },
+            "materials.anisotropy_rotation_radians");
+    refused([](MaterialEdit& e) { e.attenuation = Rgb{-1, 0, 0}; }, "materials.attenuation");
+    refused([](MaterialEdit& e) { e.specularColor = Rgb{1e3f, 0, 0}; }, "materials.specular_color");
 }
 
 TEST(SceneEdits, LightIntensityAndColourScaleThePhotonPower) {

@@ -76,7 +76,8 @@ def light_fields(light):
 
 def material_fields(material):
     """A material's Principled BSDF -> MaterialEdit fields (base colour linear, emission =
-    colour x strength as the exporter writes emissiveFactor x emissive_strength)."""
+    colour x strength as the exporter writes emissiveFactor x emissive_strength, clearcoat and
+    its roughness as the exporter writes KHR_materials_clearcoat)."""
     if not material.use_nodes:
         return {"base_color": tuple(material.diffuse_color[:3])}
     node = next((n for n in material.node_tree.nodes if n.type == "BSDF_PRINCIPLED"), None)
@@ -86,7 +87,8 @@ def material_fields(material):
     strength = value("Emission Strength")
     return {"base_color": tuple(value("Base Color")[:3]), "metallic": value("Metallic"),
             "roughness": value("Roughness"), "transmission": value("Transmission"),
-            "emission": tuple(c * strength for c in value("Emission")[:3])}
+            "emission": tuple(c * strength for c in value("Emission")[:3]),
+            "clearcoat": value("Clearcoat"), "clearcoat_roughness": value("Clearcoat Roughness")}
 
 
 def _changed(key, fields):

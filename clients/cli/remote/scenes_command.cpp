@@ -1,6 +1,7 @@
 // `lightscope scenes`; see scenes_command.h.
 #include "scenes_command.h"
 
+#include "core/units.h"
 #include "enum_words.h"
 #include "remote_connection.h"
 #include "remote_format.h"
@@ -40,6 +41,36 @@ std::string lightLine(const pb::SceneLight& l) {
                       formatRgb(l.intensity()).c_str(), unit.c_str(), l.power_watts());
     }
     return text;
+}
+
+// The glTF extensions' factors that differ from a plain material, as one indented line ("" when
+// none do).
+std::string extensionLine(const pb::SceneMaterial& m) {
+    std::string line;
+    char part[160];
+    const auto& c = m.specular_color();
+    if (m.specular() != 1 || c.r() != 1 || c.g() != 1 || c.b() != 1) {
+        std::snprintf(part, sizeof part, ", specular %.3g x %s", double(m.specular()),
+                      formatRgb(c).c_str());
+        line += part;
+    }
+    if (m.clearcoat() > 0) {
+        std::snprintf(part, sizeof part, ", clearcoat %.3g (roughness %.3g)", double(m.clearcoat()),
+                      double(m.clearcoat_roughness()));
+        line += part;
+    }
+    if (m.anisotropy_strength() > 0) {
+        std::snprintf(part, sizeof part, ", anisotropy %.3g at %.3g degrees",
+                      double(m.anisotropy_strength()),
+                      double(m.anisotropy_rotation_radians() / kDegree));
+        line += part;
+    }
+    const auto& a = m.attenuation();
+    if (!m.thin_walled()) {
+        std::snprintf(part, sizeof part, ", solid, attenuation %s 1/m", formatRgb(a).c_str());
+        line += part;
+    }
+    return line.empty() ? line : "          " + line.substr(2) + "\n";
 }
 
 int listScenes(Remote& remote) {
@@ -93,6 +124,7 @@ void printScene(const pb::SceneInfo& s, bool full) {
                         m.id(), m.name().c_str(), formatRgb(m.base_color()).c_str(),
                         double(m.metallic()), double(m.roughness()), double(m.transmission()),
                         double(m.ior()), formatRgb(m.emission()).c_str());
+            std::printf("%s", extensionLine(m).c_str());
         }
         std::printf("  cameras (%d):\n", s.cameras_size());
         for (const auto& c : s.cameras()) {

@@ -701,7 +701,10 @@ class Client:
         transforms: {object_id: 16 floats}, a column-major 4x4 world-space matrix applied to
           the object's current placement (a move, not a placement);
         materials: {material_id: {"base_color": (r, g, b), "metallic": m, "roughness": r,
-          "transmission": t, "ior": n, "emission": (r, g, b)}}, any subset of the fields;
+          "transmission": t, "ior": n, "emission": (r, g, b), "specular": s,
+          "specular_color": (r, g, b), "clearcoat": c, "clearcoat_roughness": r,
+          "anisotropy_strength": a, "anisotropy_rotation_radians": angle,
+          "attenuation": (r, g, b) in 1/m}}, any subset of the fields (MaterialEdit's);
         lights: {light_id: {"color": (r, g, b), "intensity": cd or lx, "inner_cone_radians":
           a, "outer_cone_radians": b}}, any subset.
         Everything restarts accumulating. Returns SessionInfo (scene_version increased)."""

@@ -132,6 +132,9 @@ class ClientCallsTest(ClientTestCase):
         version = c.get_session(sid).scene_version
         self.assertStatus(grpc.StatusCode.INVALID_ARGUMENT, c.edit_scene, sid,
                           materials={0: {"roughness": 2.0}})
+        details = self.assertStatus(grpc.StatusCode.INVALID_ARGUMENT, c.edit_scene, sid,
+                                    materials={0: {"clearcoat": 2.0}})
+        self.assertIn("clearcoat", details)
         self.assertStatus(grpc.StatusCode.INVALID_ARGUMENT, c.edit_scene, sid,
                           transforms={0: [1.0] * 15})
         details = self.assertStatus(grpc.StatusCode.INVALID_ARGUMENT, c.edit_scene, sid,
@@ -139,7 +142,12 @@ class ClientCallsTest(ClientTestCase):
         self.assertIn("99", details)
         c.edit_scene(sid, materials={0: {"base_color": (0.2, 0.4, 0.6), "metallic": 0.5,
                                          "roughness": 0.3, "transmission": 0.0,
-                                         "emission": (0.0, 0.0, 0.0)}})
+                                         "emission": (0.0, 0.0, 0.0), "specular": 0.5,
+                                         "specular_color": (1.0, 0.9, 0.8), "clearcoat": 1.0,
+                                         "clearcoat_roughness": 0.1,
+                                         "anisotropy_strength": 0.5,
+                                         "anisotropy_rotation_radians": 0.3,
+                                         "attenuation": (0.0, 1.0, 2.0)}})
         c.resume_session(sid)
         self.assertEqual(self.wait_finished(c, sid).scene_version, version + 1)  # the good one
         self.assertStatus(grpc.StatusCode.NOT_FOUND, c.edit_scene, "no-such-session")
