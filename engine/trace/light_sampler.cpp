@@ -47,6 +47,24 @@ Rgb meanEmission(const Scene& scene, const Material& m) {
 
 } // namespace
 
+// The share of a triangle that alphaMode leaves (presentShare) at the 16 stratified points of a
+// 4 x 4 grid warped as emission samples the triangle: an estimate for the power the light
+// reports and for how often the triangle is picked.
+float estimatedPresentShare(const Scene& scene, const Shape& shape, uint32_t triangle) {
+    if (!needsAlphaFilter(scene.materials[shape.material])) {
+        return 1.0f;
+    }
+    constexpr int kGrid = 4;
+    float sum = 0;
+    for (int i = 0; i < kGrid; ++i) {
+        for (int j = 0; j < kGrid; ++j) {
+            const Vec2 b = sampleUniformTriangle((i + 0.5f) / kGrid, (j + 0.5f) / kGrid);
+            sum += presentShare(scene, shape, triangle, b.x, b.y);
+        }
+    }
+    return sum / (kGrid * kGrid);
+}
+
 Rgb punctualLightPower(const Light& light, float sceneRadius) {
     const Rgb radiometric = light.intensity / kLumensPerWatt;
     switch (light.type) {
@@ -100,7 +118,12 @@ LightSampler::LightSampler(const Scene& scene) : scene_(scene) {
                 if (!(average(power) > 0)) {
                     continue;
                 }
-                lightPower_[id] += power;
+                // A photon carries the whole triangle's power times the share present where it
+                // starts (sampleTriangle), so the pick needs only to stay above zero wherever a
+                // part is present: a triangle the estimate finds cut away keeps 1/32 of its
+                // power as weight.
+                const float present = estimatedPresentShare(scene, shape, t);
+                lightPower_[id] += power * present;
                 const uint32_t* tri = &shape.indices[3 * size_t(t)];
                 Emitter e{.light = id, .type = light.type, .shape = shapeIndex, .triangle = t};
                 e.p0 = shape.positions[tri[0]];
@@ -113,7 +136,7 @@ LightSampler::LightSampler(const Scene& scene) : scene_(scene) {
                         m.emission / kLumensPerWatt * (kPi * sides * triangleArea(shape, t));
                 }
                 emitters_.push_back(e);
-                weights.push_back(average(power));
+                weights.push_back(average(power) * std::max(present, 1.0f / 32));
             }
         }
     }
@@ -196,7 +219,7 @@ PhotonEmission LightSampler::sampleTriangle(const Emitter& e, const float u[6]) 
         out.flux = evaluateMaterial(scene_, si).emission / kLumensPerWatt *
                    (kPi * sides * 0.5f * length(cross(e.e1, e.e2)));
     }
-    // What alphaMode cuts away of the triangle emits nothing (the pick stays by its whole area).
+    // What alphaMode cuts away of the triangle emits nothing.
     out.flux = out.flux * presentShare(scene_, shape, e.triangle, b.x, b.y);
     return out;
 }

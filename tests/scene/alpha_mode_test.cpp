@@ -8,6 +8,7 @@
 #include "sppm/render_job.h"
 #include "sppm/visible_points.h"
 #include "support/trace_fixture.h"
+#include "trace/light_sampler.h"
 
 #include <cmath>
 #include <functional>
@@ -165,10 +166,12 @@ TEST(AlphaMode, OpaqueIgnoresAlphaAndMaskKeepsAlphaAboveTheCutoff) {
 }
 
 // The power that photons of a lone emissive plate (1000 cd/m^2, one-sided, alpha as `alpha`
-// gives) carry over two passes, and whether any of them started on its left half (x < 0).
+// gives) carry over two passes, whether any of them started on its left half (x < 0), and the
+// power per pass that the light reports (as SceneInfo does).
 struct Emitted {
     double power = 0;
     bool fromLeft = false;
+    double reported = 0;
 };
 Emitted emittedByPlate(const std::function<json(TestGltf&)>& alpha) {
     TestGltf t;
@@ -184,26 +187,32 @@ Emitted emittedByPlate(const std::function<json(TestGltf&)>& alpha) {
         emitted.fromLeft |= s.interactions() == 0 && s.start().x < -1e-3f;
     });
     emitted.power = energy.emitted[1];
+    emitted.reported = LightSampler(traced.scene).lightPower(0).y;
     return emitted;
 }
 
 // A cut-out part emits nothing, as camera rays see nothing there: the half-masked plate emits
 // half the opaque one's power (its photons all start on the right half), a BLEND plate of alpha
-// 0.3 emits 0.3 of it. The opaque plate: L pi A / 683 W per pass, A = 4 m^2.
+// 0.3 emits 0.3 of it, and the lights report so. The opaque plate: L pi A / 683 W per pass,
+// A = 4 m^2.
 TEST(AlphaMode, CutOutEmissionEmitsNothing) {
     const Emitted opaque = emittedByPlate([](TestGltf&) {
         return json{{"pbrMetallicRoughness", {{"metallicFactor", 0}}}};
     });
     EXPECT_NEAR(opaque.power / (2 * 1000 * kPi * 4 / kLumensPerWatt), 1.0, 1e-3);
+    EXPECT_NEAR(2 * opaque.reported / opaque.power, 1.0, 1e-3);
     const Emitted masked = emittedByPlate(halfMaskedPlate);
     EXPECT_NEAR(masked.power / opaque.power, 0.5, 0.01);
     EXPECT_FALSE(masked.fromLeft);
+    // The report estimates the present share from 16 points per triangle.
+    EXPECT_NEAR(masked.reported / opaque.reported, 0.5, 0.05);
     const Emitted blend = emittedByPlate([](TestGltf&) {
         return json{
             {"alphaMode", "BLEND"},
             {"pbrMetallicRoughness", {{"metallicFactor", 0}, {"baseColorFactor", {1, 1, 1, 0.3}}}}};
     });
     EXPECT_NEAR(blend.power / opaque.power, 0.3, 1e-3);
+    EXPECT_NEAR(blend.reported / opaque.reported, 0.3, 1e-3);
 }
 
 } // namespace
