@@ -113,7 +113,7 @@ void Session::close(bool shuttingDown) {
     forEachWatcher([&](SessionWatcher* w) { w->sessionClosed(shuttingDown); });
 }
 
-uint32_t Session::addTool(const std::function<uint32_t(LiveSession&)>& add,
+uint32_t Session::addTool(const std::function<ToolDefinition(const LiveSession&)>& convert,
                           const ToolDefinitionProto& definition) {
     uint32_t id = 0;
     {
@@ -122,7 +122,7 @@ uint32_t Session::addTool(const std::function<uint32_t(LiveSession&)>& add,
             throw limitExceeded("--max-tools", limits_.maxToolsPerSession,
                                 "the session's number of probes, volumes and emitters");
         }
-        id = add(*live_);
+        id = live_->addTool(convert(*live_));
         toolLog_[id] = definition;
         toolsChanged();
     }

@@ -88,8 +88,8 @@ public:
     void pause();
     void resume();
     void close(bool shuttingDown = false);
-    // `add` adds the tool that `definition` describes and returns its id.
-    uint32_t addTool(const std::function<uint32_t(LiveSession&)>& add,
+    // Adds what `convert` makes of `definition` as a new tool; returns its id.
+    uint32_t addTool(const std::function<ToolDefinition(const LiveSession&)>& convert,
                      const ToolDefinitionProto& definition);
     // Replaces tool `id`'s definition with what `convert` makes of `definition`, keeping the id;
     // NOT_FOUND when the session has no tool `id` of that kind.

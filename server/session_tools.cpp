@@ -21,16 +21,6 @@ EmitterDefinition engineDefinition(const pb::EmitterDefinition& d, const Scene& 
     return emitterFromProto(d, scene, limits);
 }
 
-uint32_t addDefinition(LiveSession& live, ProbeDefinition d) {
-    return live.addProbe(std::move(d));
-}
-uint32_t addDefinition(LiveSession& live, VolumeDefinition d) {
-    return live.addVolume(std::move(d));
-}
-uint32_t addDefinition(LiveSession& live, EmitterDefinition d) {
-    return live.addEmitter(std::move(d));
-}
-
 // The engine's definition, checked against --max-session-memory in place of tool `replacing`
 // (0: a new tool).
 ToolDefinition checkedDefinition(const LiveSession& live, const Limits& limits,
@@ -53,10 +43,7 @@ ToolDefinition checkedDefinition(const LiveSession& live, const Limits& limits,
 
 uint32_t addTool(Session& session, const Limits& limits, const ToolDefinitionProto& definition) {
     return session.addTool(
-        [&](LiveSession& live) {
-            return std::visit([&](auto d) { return addDefinition(live, std::move(d)); },
-                              checkedDefinition(live, limits, definition, 0));
-        },
+        [&](const LiveSession& live) { return checkedDefinition(live, limits, definition, 0); },
         definition);
 }
 

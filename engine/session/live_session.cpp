@@ -313,15 +313,7 @@ uint32_t LiveSession::add(Tool tool) {
     return id;
 }
 
-uint32_t LiveSession::addProbe(ProbeDefinition definition) {
-    return add({std::move(definition), nullptr});
-}
-
-uint32_t LiveSession::addVolume(VolumeDefinition definition) {
-    return add({std::move(definition), nullptr});
-}
-
-uint32_t LiveSession::addEmitter(EmitterDefinition definition) {
+uint32_t LiveSession::addTool(ToolDefinition definition) {
     return add({std::move(definition), nullptr});
 }
 

@@ -116,9 +116,8 @@ public:
                                                    const Camera& camera, ThreadPool& pool);
     void replace(std::unique_ptr<Pipeline> pipeline, RenderSettings settings);
 
-    uint32_t addProbe(ProbeDefinition definition);
-    uint32_t addVolume(VolumeDefinition definition);
-    uint32_t addEmitter(EmitterDefinition definition);
+    // Adds a probe, volume or emitter; returns its id.
+    uint32_t addTool(ToolDefinition definition);
     // Replaces a tool's definition under the same id, clearing what it gathered; throws
     // std::out_of_range when there is no tool `id` of the definition's kind.
     void updateTool(uint32_t id, ToolDefinition definition);

@@ -97,8 +97,8 @@ TEST(SessionEdits, EmissionGivenByAnEditEmitsPhotons) {
     const Scene scene = plateScene(true);
     LiveSession live(scene, settings, std::nullopt, pool);
     // A disc probe 0.1 m over the plate's centre, gathering what comes up from below.
-    const uint32_t probe =
-        live.addProbe({DiscProbe{{0, 0.1f, 0}, {0, 1, 0}, 0.05f, DiscSide::Back}, Selection(), 8});
+    const uint32_t probe = live.addTool(
+        ProbeDefinition{DiscProbe{{0, 0.1f, 0}, {0, 1, 0}, 0.05f, DiscSide::Back}, Selection(), 8});
     MaterialEdit glow;
     glow.material = 0;
     glow.emission = Rgb{kNits, kNits, kNits};

@@ -122,7 +122,8 @@ TEST(LiveSession, ToolsAccumulateEveryPassAndACameraChangeKeepsThePasses) {
     settings.sppm.width = settings.sppm.height = 16;
     settings.photonsPerIteration = 5000;
     LiveSession live(demo(), settings, std::nullopt, pool);
-    const uint32_t probe = live.addProbe({SphereProbe{{0, 1, 0}, 0.2f}, Selection(), 8});
+    const uint32_t probe =
+        live.addTool(ProbeDefinition{SphereProbe{{0, 1, 0}, 0.2f}, Selection(), 8});
     for (int i = 0; i < 3; ++i) {
         live.trace();
         live.consume();
