@@ -13,7 +13,8 @@
 //     sphere probe, a 64³ volume and an emitter of 1,000 particles on, for SECONDS (default 20);
 //   - the server's photons/s (lightscope_photons_total from /metrics) with 10 pages watching
 //     the image, against none before and after, SECONDS each, and where the server's CPU went
-//     meanwhile: cores used by each of its threads, by name (ls-scheduler renders; see README).
+//     meanwhile: cores used by each of its threads, by name (ls-scheduler renders; see README),
+//     and by the kernel's memory threads, which may run on the server's core.
 //     The pages watch for SECONDS before their window: in the first seconds after opening, the
 //     browser still builds ten pages (scripts, WebGL, the scene's mesh) on the other core, and
 //     the memory traffic of that slows the render; that window is reported too
@@ -81,26 +82,44 @@ async function photonsTotal() {
   const text = await (await fetch(`${server.base}/metrics`)).text();
   return Number(/^lightscope_photons_total (\S+)$/m.exec(text)[1]);
 }
-// CPU seconds (user + system) of the server's threads, summed by thread name.
+// Adds the CPU seconds (user + system) of the thread whose /proc stat file is `path` to
+// out[its name]; false when the thread is gone.
+function addThreadSeconds(out, path, only = null) {
+  let stat;
+  try { stat = readFileSync(path, 'utf8'); } catch { return false; }
+  const name = stat.slice(stat.indexOf('(') + 1, stat.lastIndexOf(')'));
+  if (only && !only.test(name)) return true;
+  const fields = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
+  out[name] = (out[name] ?? 0) + (Number(fields[11]) + Number(fields[12])) / 100; // USER_HZ
+  return true;
+}
+// CPU seconds of the server's threads, summed by thread name.
 function threadSeconds() {
-  const pid = server.server.proc.pid, tick = 100; // USER_HZ on Linux
+  const pid = server.server.proc.pid, out = {};
+  for (const task of readdirSync(`/proc/${pid}/task`)) addThreadSeconds(out, `/proc/${pid}/task/${task}/stat`);
+  return out;
+}
+// CPU seconds of the kernel's memory threads (DAMON's kdamond, kswapd, kcompactd): they run on
+// any core, the server's too, and the pages' memory traffic keeps them busy (kdamond.0 took 3-4 %
+// of the server's core with ten pages here, by perf record -C 0).
+const kernelMemoryThread = /^(kdamond|kswapd|kcompactd)/;
+function kernelMemorySeconds() {
   const out = {};
-  for (const task of readdirSync(`/proc/${pid}/task`)) {
-    const stat = readFileSync(`/proc/${pid}/task/${task}/stat`, 'utf8');
-    const name = stat.slice(stat.indexOf('(') + 1, stat.lastIndexOf(')'));
-    const fields = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
-    out[name] = (out[name] ?? 0) + (Number(fields[11]) + Number(fields[12])) / tick;
+  for (const pid of readdirSync('/proc')) {
+    if (/^\d+$/.test(pid)) addThreadSeconds(out, `/proc/${pid}/stat`, kernelMemoryThread);
   }
   return out;
 }
-// Photons per second over SECONDS, and the cores each server thread used meanwhile (over 0.002).
+const coresUsed = (before, after, dt) => Object.fromEntries(Object.entries(after)
+  .map(([k, v]) => [k, round((v - (before[k] ?? 0)) / dt, 3)]).filter(([, v]) => v > 0.002));
+// Photons per second over SECONDS, and the cores each server thread and each kernel memory
+// thread used meanwhile (over 0.002).
 async function photonRate() {
-  const [n0, cpu0, t0] = [await photonsTotal(), threadSeconds(), performance.now()];
+  const [n0, cpu0, kernel0, t0] = [await photonsTotal(), threadSeconds(), kernelMemorySeconds(), performance.now()];
   await sleep(seconds * 1000);
-  const [n1, cpu1, dt] = [await photonsTotal(), threadSeconds(), (performance.now() - t0) / 1000];
-  const cores = Object.fromEntries(Object.entries(cpu1).map(([k, v]) => [k, round((v - (cpu0[k] ?? 0)) / dt, 3)])
-    .filter(([, v]) => v > 0.002));
-  return { rate: (n1 - n0) / dt, cores };
+  const [n1, cpu1, kernel1] = [await photonsTotal(), threadSeconds(), kernelMemorySeconds()];
+  const dt = (performance.now() - t0) / 1000;
+  return { rate: (n1 - n0) / dt, cores: coresUsed(cpu0, cpu1, dt), kernel: coresUsed(kernel0, kernel1, dt) };
 }
 const imageData = (page) => page.evaluate(() => ({ ...document.getElementById('image').dataset }));
 const firstFrame = (page) => waitFor('the first frame', async () => (await imageData(page)).firstFrameMs, 120000);
@@ -189,4 +208,6 @@ console.log(JSON.stringify({
                         direct_watchers: Math.round(direct.rate), ratio_direct: round(direct.rate / idle, 3) },
   server_cores_by_thread: { idle_before: idleBefore.cores, watched_while_pages_settle: settling.cores,
                             watched: watched.cores, direct_watchers: direct.cores },
+  kernel_memory_threads_cores: { idle_before: idleBefore.kernel, watched_while_pages_settle: settling.kernel,
+                                 watched: watched.kernel, direct_watchers: direct.kernel },
 }, null, 1));
