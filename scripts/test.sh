@@ -84,7 +84,7 @@ ctest --test-dir "$root/build-test" --output-on-failure --parallel 2 --timeout 9
 if [ -x "$root/build-test/tests/opencl/opencl_tracer_test" ]; then
   echo "== tracer and tool tests on the OpenCL backend (LIGHTSCOPE_TEST_DEVICES=opencl:0)"
   LIGHTSCOPE_TEST_DEVICES=opencl:0 ctest --test-dir "$root/build-test" --output-on-failure \
-    --timeout 900 -R 'Determinism\.|EnrichedState\.|Probe\.PointLight|LightPathsTest\.'
+    --timeout 900 -R 'Determinism\.|EnrichedState\.|Probe\.PointLight|LightPathsTest\.|EnvironmentLight\.WhiteFurnace'
 fi
 
 echo "== the browser page (web/): vitest, then Chromium end to end against the server"

@@ -2,7 +2,8 @@
 // statistical error. Per-pass quantities are compared by their means over passes: the backends
 // agree when the difference is within 5 standard errors (the error estimated from the spread of
 // the passes; with 16 passes per backend a false alarm is about 1 in 10^4 per quantity).
-// Quantities: the escaped share, the flux arriving on each object, the light-path shares (flux by
+// Quantities: the escaped share, the flux arriving on each object (also under a uniform
+// environment), the light-path shares (flux by
 // the last event before a segment: L direct, D, G, S, T), a sphere probe's gathered flux, and the
 // caustic flux under the glass ball. The SPPM image's mean and 16 x 16 block luminance are
 // compared against the spread of two Embree renders with different seeds.
@@ -10,6 +11,7 @@
 #include "device/opencl_devices.h"
 #include "inspect/probe.h"
 #include "scene/demo_scenes.h"
+#include "scene/scene_environment.h"
 #include "sppm/render_job.h"
 #include "support/test_scenes.h"
 #include "support/trace_fixture.h"
@@ -75,38 +77,53 @@ std::vector<OpenClDevice> firstDevice() {
     return all;
 }
 
+// Both tracers of one scene.
+struct Backends {
+    ThreadPool pool{2};
+    Accel accel;
+    CpuPhotonTracer embree;
+    OpenClPhotonTracer opencl;
+
+    explicit Backends(const Scene& scene)
+        : accel(scene), embree(accel, pool, {}), opencl(scene, {}, firstDevice()) {}
+};
+
+// The pass's escaped share and the flux arriving on each object of `scene`.
+void measureObjectFluxes(const Scene& scene, const SegmentBatch& batch, PassSamples& s) {
+    const double emitted =
+        average(Rgb{float(batch.energy.emitted[0]), float(batch.energy.emitted[1]),
+                    float(batch.energy.emitted[2])});
+    s["escaped share"].push_back(
+        average(Rgb{float(batch.energy.escaped[0]), float(batch.energy.escaped[1]),
+                    float(batch.energy.escaped[2])}) /
+        emitted);
+    std::map<std::string, double> objects;
+    for (const Object& o : scene.objects) {
+        objects[o.name] = 0;
+    }
+    batch.forEachSegment([&](const Segment& seg) {
+        if (seg.endObject() != kNoId) {
+            objects[scene.objects[seg.endObject()].name] += luminance(seg.flux());
+        }
+    });
+    for (const auto& [name, flux] : objects) {
+        s["flux onto " + name].push_back(flux);
+    }
+}
+
 TEST(BackendParity, CornellBoxObjectFluxesLightPathSharesAndProbe) {
     const Scene scene = test::loadBuilt(makeCornellBox(CornellLight::Area), "cornell");
     ASSERT_FALSE(firstDevice().empty());
-    ThreadPool pool(2);
-    const Accel accel(scene);
-    CpuPhotonTracer embree(accel, pool, {});
-    OpenClPhotonTracer opencl(scene, {}, firstDevice());
+    Backends backends(scene);
     const auto measure = [&](const SegmentBatch& batch, PassSamples& s) {
-        const double emitted =
-            average(Rgb{float(batch.energy.emitted[0]), float(batch.energy.emitted[1]),
-                        float(batch.energy.emitted[2])});
-        s["escaped share"].push_back(
-            average(Rgb{float(batch.energy.escaped[0]), float(batch.energy.escaped[1]),
-                        float(batch.energy.escaped[2])}) /
-            emitted);
-        std::map<std::string, double> objects, paths;
-        for (const Object& o : scene.objects) {
-            objects[o.name] = 0;
-        }
+        measureObjectFluxes(scene, batch, s);
+        std::map<std::string, double> paths;
         for (const char* e : {"L", "D", "G", "S", "T"}) {
             paths[e] = 0;
         }
         batch.forEachSegment([&](const Segment& seg) {
-            const double y = luminance(seg.flux());
-            if (seg.endObject() != kNoId) {
-                objects[scene.objects[seg.endObject()].name] += y;
-            }
-            paths[std::string(1, eventLetter(seg.history().back()))] += y;
+            paths[std::string(1, eventLetter(seg.history().back()))] += luminance(seg.flux());
         });
-        for (const auto& [name, flux] : objects) {
-            s["flux onto " + name].push_back(flux);
-        }
         double total = 0;
         for (const auto& [e, flux] : paths) {
             total += flux;
@@ -115,22 +132,40 @@ TEST(BackendParity, CornellBoxObjectFluxesLightPathSharesAndProbe) {
             s["light-path share " + e].push_back(flux / total);
         }
         Probe probe(SphereProbe{{0, 1, 0}, 0.2f}, Selection{}, 16);
-        probe.consume(batch, pool);
+        probe.consume(batch, backends.pool);
         double gathered = 0;
         for (uint32_t t = 0; t < probe.layout().texelCount(); ++t) {
             gathered += luminance(probe.texelFlux(t));
         }
         s["probe flux"].push_back(gathered);
     };
-    expectSameMeans(measurePasses(embree, measure), measurePasses(opencl, measure));
+    expectSameMeans(measurePasses(backends.embree, measure),
+                    measurePasses(backends.opencl, measure));
+}
+
+// The Cornell box lit through its open front by a uniform environment of 500 cd/m^2 alone (its
+// own light switched off): photons from every direction through the disc over the scene.
+TEST(BackendParity, UniformEnvironmentObjectFluxes) {
+    Scene scene = test::loadBuilt(makeCornellBox(CornellLight::Area), "cornell");
+    for (Material& m : scene.materials) {
+        m.emission = {};
+    }
+    Environment sky;
+    sky.map = constantEnvironmentMap({500, 500, 500});
+    setEnvironment(scene, sky);
+    Backends backends(scene);
+    const auto measure = [&](const SegmentBatch& batch, PassSamples& s) {
+        measureObjectFluxes(scene, batch, s);
+        s["emitted"].push_back(batch.energy.emitted[1]);
+    };
+    const PassSamples onDevice = measurePasses(backends.opencl, measure);
+    EXPECT_GT(meanAndError(onDevice.at("flux onto floor")).mean, 0) << "light enters the box";
+    expectSameMeans(measurePasses(backends.embree, measure), onDevice);
 }
 
 TEST(BackendParity, GlassBallCausticOnTheFloor) {
     const Scene scene = test::loadBuilt(test::glassSphereOverFloor(), "caustic");
-    ThreadPool pool(2);
-    const Accel accel(scene);
-    CpuPhotonTracer embree(accel, pool, {});
-    OpenClPhotonTracer opencl(scene, {}, firstDevice());
+    Backends backends(scene);
     const ObjectId floor = test::objectNamed(scene, "floor");
     const auto measure = [&](const SegmentBatch& batch, PassSamples& s) {
         double caustic = 0, direct = 0;
@@ -150,7 +185,8 @@ TEST(BackendParity, GlassBallCausticOnTheFloor) {
         s["caustic flux within 0.28 m"].push_back(caustic);
         s["direct flux on the floor"].push_back(direct);
     };
-    expectSameMeans(measurePasses(embree, measure), measurePasses(opencl, measure));
+    expectSameMeans(measurePasses(backends.embree, measure),
+                    measurePasses(backends.opencl, measure));
 }
 
 // Block means (16 x 16 blocks) of an image's luminance.

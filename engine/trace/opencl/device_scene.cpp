@@ -3,6 +3,7 @@
 #include "trace/opencl/device_scene.h"
 
 #include "core/units.h"
+#include "trace/environment_light.h"
 #include "trace/light_sampler.h"
 
 #include <cmath>
@@ -86,6 +87,19 @@ DeviceEmitter punctualEmitter(const Light& light, LightId id, Vec3 centre, float
     return e;
 }
 
+// A map of one colour: photons from every direction through a disc of the bounding sphere's
+// radius, carrying the power the host's EnvironmentEmitter computes for it.
+DeviceEmitter uniformEnvironmentEmitter(Rgb power, LightId id, Vec3 centre, float radius) {
+    DeviceEmitter e{};
+    e.type = DeviceEmitterType::UniformEnvironment;
+    e.light = id;
+    e.object = kNoId;
+    copy3(e.p0, centre);
+    e.e1[0] = radius;
+    copy3(e.power, power);
+    return e;
+}
+
 } // namespace
 
 DeviceScene::DeviceScene(const Scene& scene) : bvh(scene), escape(scene) {
@@ -124,11 +138,17 @@ DeviceScene::DeviceScene(const Scene& scene) : bvh(scene), escape(scene) {
     for (LightId id = 0; id < scene.lights.size(); ++id) {
         const Light& light = scene.lights[id];
         if (light.type == LightType::Environment) {
-            if (scene.environment.enabled()) {
-                throw UnsupportedOnDevice(
-                    "the OpenCL kernels do not emit the environment light yet");
+            if (!scene.environment.enabled()) {
+                continue; // switched off: it keeps its id and emits nothing
             }
-            continue; // switched off: it keeps its id and emits nothing
+            if (scene.environment.map->radiance.size() != 1) {
+                throw UnsupportedOnDevice("the OpenCL kernels do not emit environment maps yet, "
+                                          "only a uniform environment");
+            }
+            const Rgb power = EnvironmentEmitter(scene.environment, centre, radius).power();
+            emitters.push_back(uniformEnvironmentEmitter(power, id, centre, radius));
+            weights.push_back(average(power));
+            continue;
         }
         if (light.type != LightType::Emissive) {
             emitters.push_back(punctualEmitter(light, id, centre, radius));

@@ -37,7 +37,7 @@ struct DeviceMaterial {
 };
 static_assert(sizeof(DeviceMaterial) == 32);
 
-enum class DeviceEmitterType : uint32_t { Point, Spot, Directional, Triangle };
+enum class DeviceEmitterType : uint32_t { Point, Spot, Directional, Triangle, UniformEnvironment };
 
 struct DeviceEmitter {
     float p0[3];

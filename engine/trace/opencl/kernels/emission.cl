@@ -1,7 +1,9 @@
 // Photon emission on the device, as engine/trace/light_sampler.cpp: an emitter picked by power
 // (the host's cumulative table), then a point light isotropically, a spot light in its outer cone
 // with the glTF falloff, a directional light from a disc covering the scene, an emissive triangle
-// uniformly over its area with cosine-distributed directions. Six uniform numbers, same roles.
+// uniformly over its area with cosine-distributed directions, a uniform environment from every
+// direction through a disc covering the scene (environment_light.cpp with a map of one colour).
+// Six uniform numbers, same roles.
 
 typedef struct {
     float3 origin;
@@ -72,6 +74,18 @@ Emission emit(__global const EmitterRecord* emitters, uint emitterCount, const f
         const float r = sqrt(u[1]), phi = 2.0f * PI_F * u[2];
         out.origin = p0 + load3(e->e1) * (r * cos(phi)) + load3(e->e2) * (r * sin(phi));
         out.direction = axis;
+        break;
+    }
+    case EMITTER_UNIFORM_ENVIRONMENT: {
+        // Arriving from `towards`, uniform over the sphere; the disc faces it outside the
+        // scene's bounding sphere.
+        const float3 towards = uniformSphere(u[1], u[2]);
+        const float radius = e->e1[0];
+        const Frame frame = frameAround(towards);
+        const float r = sqrt(u[3]) * radius, phi = 2.0f * PI_F * u[4];
+        out.origin = p0 + towards * (1.01f * radius) + frame.t * (r * cos(phi)) +
+                     frame.b * (r * sin(phi));
+        out.direction = -towards;
         break;
     }
     default: {

@@ -43,9 +43,11 @@ typedef struct {
 #define EMITTER_SPOT 1u
 #define EMITTER_DIRECTIONAL 2u
 #define EMITTER_TRIANGLE 3u
+#define EMITTER_UNIFORM_ENVIRONMENT 4u
 
 // Point, spot: p0 = position, normal = axis. Directional: p0 = disc centre, e1/e2 = disc axes
 // scaled by its radius, normal = direction. Triangle: corner, edges, unit front normal.
+// Uniform environment: p0 = the scene's centre, e1.x = the radius of its bounding sphere.
 // power: the photon flux (W) when this emitter is the only one, before the pick probability.
 typedef struct {
     float p0[3];
