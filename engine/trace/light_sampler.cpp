@@ -45,8 +45,6 @@ Rgb meanEmission(const Scene& scene, const Material& m) {
     return e;
 }
 
-} // namespace
-
 // The share of a triangle that alphaMode leaves (presentShare) at the 16 stratified points of a
 // 4 x 4 grid warped as emission samples the triangle: an estimate for the power the light
 // reports and for how often the triangle is picked.
@@ -64,6 +62,8 @@ float estimatedPresentShare(const Scene& scene, const Shape& shape, uint32_t tri
     }
     return sum / (kGrid * kGrid);
 }
+
+} // namespace
 
 Rgb punctualLightPower(const Light& light, float sceneRadius) {
     const Rgb radiometric = light.intensity / kLumensPerWatt;
