@@ -36,8 +36,6 @@ struct Texture {
         float r, g, b, a;
     };
     Sample sample(Vec2 uv) const;
-    // Mean of the RGB channels over the whole image (used to estimate emitter power).
-    Rgb average() const;
 };
 
 // A material's use of a texture (glTF textureInfo): the image, the TEXCOORD set it reads and the

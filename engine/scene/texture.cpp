@@ -83,20 +83,4 @@ Texture::Sample sampleTexture(const std::vector<Texture>& textures, const Textur
     return textures[static_cast<size_t>(ref.texture)].sample(ref.coordinates(uv0, uv1));
 }
 
-Rgb Texture::average() const {
-    double sum[3] = {0, 0, 0};
-    const size_t texels = rgba.size() / 4;
-    for (size_t i = 0; i < texels; ++i) {
-        for (int k = 0; k < 3; ++k) {
-            sum[k] += rgba[4 * i + static_cast<size_t>(k)];
-        }
-    }
-    if (texels == 0) {
-        return {0, 0, 0};
-    }
-    return {static_cast<float>(sum[0] / static_cast<double>(texels)),
-            static_cast<float>(sum[1] / static_cast<double>(texels)),
-            static_cast<float>(sum[2] / static_cast<double>(texels))};
-}
-
 } // namespace ls

@@ -4,7 +4,6 @@
 #include "accel/alpha_coverage.h"
 #include "core/sampling.h"
 #include "core/units.h"
-#include "shading/material_eval.h"
 
 namespace ls {
 
@@ -36,31 +35,38 @@ float triangleArea(const Shape& shape, uint32_t triangle) {
                                shape.positions[t[2]] - shape.positions[t[0]]));
 }
 
-// Mean emitted radiance of a material (nits), with the texture's mean for textured emission.
-Rgb meanEmission(const Scene& scene, const Material& m) {
-    Rgb e = m.emission;
-    if (m.emissiveTexture.present()) {
-        e *= scene.textures[size_t(m.emissiveTexture.texture)].average();
+// Emitted radiance (nits) at barycentrics b of a shape's triangle, times the share of the surface
+// that alphaMode leaves there (what is cut away emits nothing).
+Rgb emittedRadiance(const Scene& scene, const Shape& shape, uint32_t triangle, Vec2 b) {
+    const Material& m = scene.materials[shape.material];
+    Rgb radiance = m.emission;
+    if (m.emissiveTexture.present()) { // as evaluateMaterial reads it
+        const auto t =
+            sampleTexture(scene.textures, m.emissiveTexture, shape.texCoord(0, triangle, b.x, b.y),
+                          shape.texCoord(1, triangle, b.x, b.y));
+        radiance *= Rgb{t.r, t.g, t.b};
     }
-    return e;
+    return radiance * presentShare(scene, shape, triangle, b.x, b.y);
 }
 
-// The share of a triangle that alphaMode leaves (presentShare) at the 16 stratified points of a
-// 4 x 4 grid warped as emission samples the triangle: an estimate for the power the light
-// reports and for how often the triangle is picked.
-float estimatedPresentShare(const Scene& scene, const Shape& shape, uint32_t triangle) {
-    if (!needsAlphaFilter(scene.materials[shape.material])) {
-        return 1.0f;
+// A triangle's mean emitted radiance (nits): exact without an emissive texture or alpha, else
+// the mean of emittedRadiance at the 16 stratified points of a 4 x 4 grid warped as emission
+// samples the triangle. An estimate for the power the light reports and for how often the
+// triangle is picked; photons carry the radiance where they start.
+Rgb estimatedRadiance(const Scene& scene, const Shape& shape, uint32_t triangle) {
+    const Material& m = scene.materials[shape.material];
+    if (!m.emissiveTexture.present() && !needsAlphaFilter(m)) {
+        return m.emission;
     }
     constexpr int kGrid = 4;
-    float sum = 0;
+    Rgb sum{};
     for (int i = 0; i < kGrid; ++i) {
         for (int j = 0; j < kGrid; ++j) {
-            const Vec2 b = sampleUniformTriangle((i + 0.5f) / kGrid, (j + 0.5f) / kGrid);
-            sum += presentShare(scene, shape, triangle, b.x, b.y);
+            sum += emittedRadiance(scene, shape, triangle,
+                                   sampleUniformTriangle((i + 0.5f) / kGrid, (j + 0.5f) / kGrid));
         }
     }
-    return sum / (kGrid * kGrid);
+    return sum / float(kGrid * kGrid);
 }
 
 } // namespace
@@ -108,22 +114,19 @@ LightSampler::LightSampler(const Scene& scene) : scene_(scene) {
         for (uint32_t shapeIndex : scene.objects[light.object].shapes) {
             const Shape& shape = scene.shapes[shapeIndex];
             const Material& m = scene.materials[shape.material];
-            const Rgb radiance = meanEmission(scene, m) / kLumensPerWatt;
-            if (!(maxComponent(radiance) > 0)) {
-                continue;
-            }
             const float sides = m.doubleSided ? 2.0f : 1.0f;
             for (uint32_t t = 0; t < shape.triangleCount(); ++t) {
-                const Rgb power = radiance * (kPi * sides * triangleArea(shape, t));
-                if (!(average(power) > 0)) {
+                const float toPower = kPi * sides * triangleArea(shape, t) / kLumensPerWatt;
+                // The power at the emission factor alone: texels and alpha only take from it.
+                const Rgb full = m.emission * toPower;
+                if (!(average(full) > 0)) {
                     continue;
                 }
-                // A photon carries the whole triangle's power times the share present where it
-                // starts (sampleTriangle), so the pick needs only to stay above zero wherever a
-                // part is present: a triangle the estimate finds cut away keeps 1/32 of its
-                // power as weight.
-                const float present = estimatedPresentShare(scene, shape, t);
-                lightPower_[id] += power * present;
+                // A photon carries the radiance where it starts (sampleTriangle), so the pick only
+                // needs to stay above zero wherever the triangle emits: one that the estimate
+                // finds dark keeps 1/32 of its full power as weight.
+                const Rgb estimate = estimatedRadiance(scene, shape, t) * toPower;
+                lightPower_[id] += estimate;
                 const uint32_t* tri = &shape.indices[3 * size_t(t)];
                 Emitter e{.light = id, .type = light.type, .shape = shapeIndex, .triangle = t};
                 e.p0 = shape.positions[tri[0]];
@@ -131,12 +134,9 @@ LightSampler::LightSampler(const Scene& scene) : scene_(scene) {
                 e.e2 = shape.positions[tri[2]] - e.p0;
                 e.normal = normalize(cross(e.e1, e.e2));
                 e.doubleSided = m.doubleSided;
-                if (!m.emissiveTexture.present()) {
-                    e.uniformPower =
-                        m.emission / kLumensPerWatt * (kPi * sides * triangleArea(shape, t));
-                }
+                e.radianceToPower = toPower;
                 emitters_.push_back(e);
-                weights.push_back(average(power) * std::max(present, 1.0f / 32));
+                weights.push_back(std::max(average(estimate), average(full) / 32));
             }
         }
     }
@@ -206,21 +206,8 @@ PhotonEmission LightSampler::sampleTriangle(const Emitter& e, const float u[6]) 
     out.direction = Frame(out.surfaceNormal).toWorld(sampleCosineHemisphere(u[3], u[4]));
     const Shape& shape = scene_.shapes[e.shape];
     out.object = shape.object;
-    out.flux = e.uniformPower;
-    if (maxComponent(e.uniformPower) <= 0) {
-        // Textured emission: the radiance at this point, over the triangle's area and sides.
-        SurfaceInteraction si;
-        si.position = out.origin;
-        si.geometricNormal = si.shadingNormal = e.normal;
-        si.uv = shape.texCoord(0, e.triangle, b.x, b.y);
-        si.uv1 = shape.texCoord(1, e.triangle, b.x, b.y);
-        si.material = shape.material;
-        const float sides = e.doubleSided ? 2.0f : 1.0f;
-        out.flux = evaluateMaterial(scene_, si).emission / kLumensPerWatt *
-                   (kPi * sides * 0.5f * length(cross(e.e1, e.e2)));
-    }
-    // What alphaMode cuts away of the triangle emits nothing.
-    out.flux = out.flux * presentShare(scene_, shape, e.triangle, b.x, b.y);
+    // The radiance at this point, as if the whole triangle emitted it.
+    out.flux = emittedRadiance(scene_, shape, e.triangle, b) * e.radianceToPower;
     return out;
 }
 

@@ -30,10 +30,10 @@ private:
         LightType type = LightType::Point;
         uint32_t shape = kNoId;    // emissive triangles only
         uint32_t triangle = kNoId; // emissive triangles only
-        // Emissive triangles: corner, edges and unit front normal; the emitted power (W) when it
-        // is the same everywhere on the triangle (no emissive texture), else zero.
+        // Emissive triangles: corner, edges and unit front normal; what turns a radiance (nits)
+        // emitted all over the triangle into its power (W): pi x sides x area / 683.
         Vec3 p0{}, e1{}, e2{}, normal{};
-        Rgb uniformPower{};
+        float radianceToPower = 0;
         bool doubleSided = false;
     };
 

@@ -10,7 +10,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const ls::Scene scene = ls::loadGltfMemory({data, size}, "fuzz.gltf");
         for (const ls::Texture& texture : scene.textures) {
             static_cast<void>(texture.sample({0.3f, -1.7f}));
-            static_cast<void>(texture.average());
         }
     } catch (const ls::SceneError&) {
         // malformed input, reported properly

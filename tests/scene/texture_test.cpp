@@ -1,4 +1,4 @@
-// Tests of Texture::sample (bilinear, glTF wrap modes) and Texture::average (engine/scene/scene.h).
+// Tests of Texture::sample (bilinear, glTF wrap modes; engine/scene/scene.h).
 #include "scene/scene.h"
 
 #include <cmath>
@@ -69,15 +69,6 @@ TEST(Texture, SampleSurvivesNonFiniteAndHugeCoordinates) {
     }
     const Texture empty;
     EXPECT_EQ(empty.sample({0.5f, 0.5f}).a, 0.0f);
-}
-
-TEST(Texture, AverageIsTheMeanColour) {
-    const Texture t = row({0.0f, 0.25f, 0.5f, 1.0f}, TextureWrap::Repeat);
-    const Rgb mean = t.average();
-    EXPECT_FLOAT_EQ(mean.x, 0.4375f);
-    EXPECT_FLOAT_EQ(mean.y, 0.5625f);
-    EXPECT_FLOAT_EQ(mean.z, 0.0f);
-    EXPECT_FLOAT_EQ(Texture{}.average().x, 0.0f);
 }
 
 } // namespace

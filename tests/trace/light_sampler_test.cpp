@@ -1,8 +1,10 @@
 // Photon emission of every light type: the emitted flux equals the light's power (exactly or in
 // expectation), spot photons stay in the outer cone, directional photons travel parallel from a
-// disc that covers the scene, emissive photons leave the front face cosine-distributed.
+// disc that covers the scene, emissive photons leave the front face cosine-distributed, and a
+// textured emitter reports the power of the texels its UVs cover.
 #include "core/rng.h"
 #include "core/units.h"
+#include "scene/test_gltf.h"
 #include "support/trace_fixture.h"
 #include "trace/light_sampler.h"
 
@@ -171,6 +173,28 @@ TEST(LightSampler, EmissiveQuadEmitsFromItsFrontWithCosineDistribution) {
     }
     EXPECT_NEAR(meanCos, 2.0 / 3.0, 0.004); // 5 standard errors (sd 0.236)
     EXPECT_NEAR(s.totalX / sampler.totalPower().x, 1.0f, 1e-4f);
+}
+
+// An emissive texture whose UVs cover only its white half (KHR_texture_transform scales u by 0.25
+// on a clamped white | black texture): the light reports the plate's full power L pi A / 683, as
+// its photons carry, not the half that the whole texture's mean would give.
+TEST(LightSampler, TexturedEmitterReportsThePowerOfTheTexelsItsUvsCover) {
+    test::TestGltf t;
+    const int texture = test::addPngTexture(t, 2, 1, {255, 255, 255, 255, 0, 0, 0, 255},
+                                            {{"wrapS", 33071}, {"wrapT", 33071}});
+    t.doc["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_emissive_strength"};
+    const test::json scaled = {{"scale", {0.25, 1}}};
+    t.push("materials",
+           {{"emissiveFactor", {1, 1, 1}},
+            {"emissiveTexture",
+             {{"index", texture}, {"extensions", {{"KHR_texture_transform", scaled}}}}},
+            {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 100}}}}}});
+    t.addRoot({{"name", "plate"}, {"mesh", test::addHorizontalSquare(t, 0, 1, {{"material", 0}})}});
+    const Scene scene = t.load();
+    const LightSampler sampler(scene);
+    const double expected = 100 * kPi * 4 / kLumensPerWatt;
+    EXPECT_NEAR(sampler.lightPower(0).x / expected, 1.0, 1e-3);
+    EXPECT_NEAR(emit(sampler, 20'000).totalX / expected, 1.0, 1e-3);
 }
 
 } // namespace
